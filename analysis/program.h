@@ -1,0 +1,92 @@
+#pragma once
+/// The resolved program: every model with its parameters typed, its outcomes listed, its nodes
+/// bound to models and every method call bound to the interface method it calls. Produced once
+/// by Resolve (resolve.h) and shared by every later analysis.
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "analysis/types.h"
+#include "frontend/ast.h"
+#include "frontend/loader.h"
+#include "frontend/symbol_table.h"
+
+namespace lr {
+
+struct ParamInfo {
+  const ast::ParameterDecl* decl;
+  Type type;
+};
+
+struct MethodSignature {
+  std::vector<Type> params;
+  Type result;
+};
+
+/// One call `receiver.method(args)` found in an action, with what it resolved to.
+struct CallSite {
+  const ast::MemberExpr* call;
+  Span span;
+  const InterfaceSymbol* interface;  // where the method is declared
+  const ast::Method* method;
+  bool robot_api;
+};
+
+struct ModelInfo {
+  const ModelSymbol* symbol = nullptr;
+  std::vector<ParamInfo> params;       // actions and nets
+  std::vector<std::string> outcomes;   // exits of an action, declared outcomes of a net
+  // Nets: the model of each node (parallel to ast::Net::nodes), nullptr when unresolved.
+  std::vector<const ModelSymbol*> node_models;
+  // Actions: the calls in the execution block and in the entry/exit rules.
+  std::vector<CallSite> execution_calls;
+  std::vector<CallSite> rule_calls;
+
+  const ParamInfo* FindParam(std::string_view name) const;
+  bool HasOutcome(std::string_view name) const;
+};
+
+class Program {
+ public:
+  Program(const ModelSet& models, const SymbolTable& symbols);
+
+  const ModelSet& models() const { return models_; }
+  const SymbolTable& symbols() const { return symbols_; }
+  ModelInfo& info(const ModelSymbol* symbol) { return infos_[IndexOf(symbol)]; }
+  const ModelInfo& info(const ModelSymbol* symbol) const { return infos_[IndexOf(symbol)]; }
+  const std::vector<ModelInfo>& infos() const { return infos_; }
+
+  /// The resolved base interfaces of an interface (`extends`).
+  std::vector<const InterfaceSymbol*>& bases(const InterfaceSymbol* interface) {
+    return bases_[interface];
+  }
+  MethodSignature& signature(const ast::Method* method) { return signatures_[method]; }
+  const MethodSignature* FindSignature(const ast::Method* method) const;
+
+  struct MethodLookup {
+    const InterfaceSymbol* interface = nullptr;
+    const ast::Method* method = nullptr;
+  };
+  /// `name` declared in `interface` or any interface it extends (breadth first, cycle-safe).
+  MethodLookup FindMethod(const InterfaceSymbol* interface, std::string_view name) const;
+  /// Every method name available on `interface`, for suggestions.
+  std::vector<std::string> MethodNames(const InterfaceSymbol* interface) const;
+  bool Extends(const InterfaceSymbol* derived, const InterfaceSymbol* base) const;
+
+  /// Taught poses of the workcell given with `--workcell`, for LR109; null without one.
+  const std::map<std::string, Span>* poses = nullptr;
+
+ private:
+  std::size_t IndexOf(const ModelSymbol* symbol) const {
+    return static_cast<std::size_t>(symbol - symbols_.models().data());
+  }
+  const ModelSet& models_;
+  const SymbolTable& symbols_;
+  std::vector<ModelInfo> infos_;
+  std::map<const InterfaceSymbol*, std::vector<const InterfaceSymbol*>> bases_;
+  std::map<const ast::Method*, MethodSignature> signatures_;
+};
+
+}  // namespace lr

@@ -1,0 +1,288 @@
+#include "analysis/scope.h"
+
+#include <algorithm>
+#include <set>
+
+#include "frontend/lexer.h"
+
+namespace lr {
+
+FileScope::FileScope(const SymbolTable& symbols, const ast::ModelFile& file,
+                     const ModelSymbol* self, DiagnosticSink& sink)
+    : symbols_(symbols), sink_(sink), self_(self) {
+  package_ = file.package ? file.package->ToString() : std::string();
+  imports_.reserve(file.imports.size());
+  std::vector<const ast::Import*> singles_by_name;
+  for (const ast::Import& import : file.imports) {
+    ImportState state{&import};
+    const std::string name = import.name.ToString();
+    if (import.wildcard) {
+      state.valid = symbols.PackageExists(name);
+      if (!state.valid) {
+        Diagnostic& d = sink.Report(Code::LR107, import.name.span,
+                                    "package `" + name + "` has no models on the model path");
+        if (symbols.FindModel(name) != nullptr) {
+          d.help = "`" + name + "` is a model; import it with `import " + name + ";`";
+        }
+      } else if (symbols.ModelsInPackage(name).empty()) {
+        // A package of packages: nothing to import, but it exists. Treat as a missing model
+        // package so that the user learns the wildcard is not recursive.
+        Diagnostic& d = sink.Report(Code::LR107, import.name.span,
+                                    "package `" + name + "` holds no models, only sub-packages");
+        d.help = "a wildcard import does not include sub-packages; import them one by one";
+        state.valid = false;
+      }
+    } else {
+      state.model = symbols.FindModel(name);
+      state.valid = state.model != nullptr;
+      if (!state.valid) {
+        std::string message = "import of `" + name + "`, which is not a model on the model path";
+        Diagnostic& d = sink.Report(Code::LR107, import.name.span, message);
+        // `lbr.LBR.Arm`: an interface; its class diagram is what is imported.
+        if (import.name.parts.size() >= 2) {
+          std::string owner;
+          for (std::size_t i = 0; i + 1 < import.name.parts.size(); ++i) {
+            if (!owner.empty()) owner += '.';
+            owner += import.name.parts[i].name;
+          }
+          if (symbols.FindInterface(name) != nullptr) {
+            d.help = "`" + name + "` is an interface; import its class diagram with `import " +
+                     owner + ";`";
+          } else if (symbols.PackageExists(name)) {
+            d.help = "`" + name + "` is a package; import its models with `import " + name +
+                     ".*;`";
+          } else if (std::string suggestion = Suggest(name); !suggestion.empty()) {
+            d.help = "did you mean `" + suggestion + "`?";
+          }
+        }
+      } else {
+        for (const ast::Import* other : singles_by_name) {
+          if (other->name.parts.back().name == import.name.parts.back().name &&
+              other->name.ToString() != name) {
+            Diagnostic& d = sink.Report(Code::LR103, import.name.span,
+                                        "`" + import.name.parts.back().name +
+                                            "` is imported twice, from `" +
+                                            other->name.ToString() + "` and from `" + name + "`");
+            d.notes.push_back({"first imported here", other->name.span});
+            d.help = "import one of them and refer to the other by its qualified name";
+          }
+        }
+        singles_by_name.push_back(&import);
+      }
+    }
+    imports_.push_back(state);
+  }
+}
+
+std::string FileScope::Suggest(std::string_view name) const {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 4) + 1;
+  for (std::string_view candidate : symbols_.AllModelNames()) {
+    // Compare simple names for simple queries, qualified for qualified ones.
+    std::string_view compared = candidate;
+    if (name.find('.') == std::string_view::npos) {
+      const auto dot = candidate.rfind('.');
+      if (dot != std::string_view::npos) compared = candidate.substr(dot + 1);
+    }
+    const std::size_t distance = EditDistance(name, compared);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = std::string(candidate);
+    }
+  }
+  return best;
+}
+
+std::vector<FileScope::Candidate> FileScope::ModelCandidates(std::string_view simple_name) {
+  // Single imports first.
+  std::vector<Candidate> result;
+  for (ImportState& state : imports_) {
+    if (state.valid && !state.import->wildcard && state.model->name == simple_name) {
+      result.push_back({state.model, &state});
+    }
+  }
+  if (!result.empty()) return result;
+  const std::string own = package_.empty() ? std::string(simple_name)
+                                           : package_ + "." + std::string(simple_name);
+  if (const ModelSymbol* model = symbols_.FindModel(own)) return {{model, nullptr}};
+  for (ImportState& state : imports_) {
+    if (!state.valid || !state.import->wildcard) continue;
+    const std::string qualified = state.import->name.ToString() + "." + std::string(simple_name);
+    if (const ModelSymbol* model = symbols_.FindModel(qualified)) {
+      if (std::none_of(result.begin(), result.end(),
+                       [&](const Candidate& c) { return c.model == model; })) {
+        result.push_back({model, &state});
+      }
+    }
+  }
+  return result;
+}
+
+const ModelSymbol* FileScope::ResolveModel(const ast::QualifiedName& name, std::string_view what) {
+  if (name.parts.empty()) return nullptr;
+  const std::string text = name.ToString();
+  if (name.parts.size() > 1) {
+    if (const ModelSymbol* model = symbols_.FindModel(text)) return model;
+    // `screwing.Spin` is not relative to anything: qualified names are full.
+    Diagnostic& d = sink_.Report(Code::LR101, name.span,
+                                 "no " + std::string(what) + " `" + text +
+                                     "` on the model path");
+    if (std::string suggestion = Suggest(text); !suggestion.empty()) {
+      d.help = "did you mean `" + suggestion + "`?";
+    }
+    return nullptr;
+  }
+  std::vector<Candidate> candidates = ModelCandidates(text);
+  if (candidates.size() == 1) {
+    if (candidates[0].via) candidates[0].via->used = true;
+    return candidates[0].model;
+  }
+  if (candidates.size() > 1) {
+    Diagnostic& d = sink_.Report(Code::LR103, name.span,
+                                 "`" + text + "` is ambiguous: " +
+                                     std::to_string(candidates.size()) +
+                                     " imports provide a model of that name");
+    for (const Candidate& c : candidates) {
+      c.via->used = true;
+      d.notes.push_back({"`" + c.model->qualified_name + "` comes from this import",
+                         c.via->import->span});
+    }
+    d.help = "write the qualified name, e.g. `" + candidates[0].model->qualified_name + "`";
+    return nullptr;
+  }
+  Diagnostic& d = sink_.Report(Code::LR101, name.span,
+                               "cannot find " + std::string(what) + " `" + text +
+                                   "` in package `" + (package_.empty() ? "(root)" : package_) +
+                                   "` or the imports");
+  if (std::string suggestion = Suggest(text); !suggestion.empty()) {
+    const auto dot = suggestion.rfind('.');
+    const std::string package = dot == std::string::npos ? "" : suggestion.substr(0, dot);
+    if (dot != std::string::npos && suggestion.substr(dot + 1) == text) {
+      d.help = "`" + suggestion + "` exists; add `import " + suggestion + ";`";
+    } else {
+      d.help = "did you mean `" + suggestion + "`?";
+    }
+  }
+  return nullptr;
+}
+
+std::vector<const InterfaceSymbol*> FileScope::InterfaceCandidates(
+    std::string_view simple_name, std::vector<ImportState*>& via) {
+  std::vector<const InterfaceSymbol*> result;
+  std::set<const ModelSymbol*> diagrams_seen;
+  auto consider = [&](const ModelSymbol* diagram, ImportState* state) {
+    if (diagram == nullptr || diagram->kind != ast::ModelKind::kClassDiagram) return;
+    const std::string qualified = diagram->qualified_name + "." + std::string(simple_name);
+    const InterfaceSymbol* found = symbols_.FindInterface(qualified);
+    if (found == nullptr) return;
+    if (!diagrams_seen.insert(diagram).second) {
+      if (state) state->used = true;
+      return;
+    }
+    result.push_back(found);
+    via.push_back(state);
+  };
+  // A class diagram sees its own interfaces first.
+  if (self_ && self_->kind == ast::ModelKind::kClassDiagram) {
+    consider(self_, nullptr);
+    if (!result.empty()) return result;
+  }
+  for (ImportState& state : imports_) {
+    if (state.valid && !state.import->wildcard) consider(state.model, &state);
+  }
+  if (!result.empty()) return result;
+  for (const ModelSymbol* model : symbols_.ModelsInPackage(package_)) consider(model, nullptr);
+  if (!result.empty()) return result;
+  for (ImportState& state : imports_) {
+    if (!state.valid || !state.import->wildcard) continue;
+    for (const ModelSymbol* model : symbols_.ModelsInPackage(state.import->name.ToString())) {
+      consider(model, &state);
+    }
+  }
+  return result;
+}
+
+const InterfaceSymbol* FileScope::FindInterface(const ast::QualifiedName& name) {
+  if (name.parts.empty()) return nullptr;
+  if (name.parts.size() == 1) {
+    std::vector<ImportState*> via;
+    auto candidates = InterfaceCandidates(name.parts[0].name, via);
+    if (candidates.size() != 1) return nullptr;
+    if (via[0]) via[0]->used = true;
+    return candidates[0];
+  }
+  if (const InterfaceSymbol* full = symbols_.FindInterface(name.ToString())) return full;
+  // `LBR.Arm`: the diagram by its visible simple name.
+  if (name.parts.size() == 2) {
+    std::vector<Candidate> diagrams = ModelCandidates(name.parts[0].name);
+    if (diagrams.size() == 1) {
+      const InterfaceSymbol* found =
+          symbols_.FindInterface(diagrams[0].model->qualified_name + "." + name.parts[1].name);
+      if (found && diagrams[0].via) diagrams[0].via->used = true;
+      return found;
+    }
+  }
+  return nullptr;
+}
+
+const InterfaceSymbol* FileScope::ResolveInterface(const ast::QualifiedName& name) {
+  if (name.parts.empty()) return nullptr;
+  if (name.parts.size() == 1) {
+    std::vector<ImportState*> via;
+    auto candidates = InterfaceCandidates(name.parts[0].name, via);
+    if (candidates.size() == 1) {
+      if (via[0]) via[0]->used = true;
+      return candidates[0];
+    }
+    if (candidates.size() > 1) {
+      Diagnostic& d = sink_.Report(Code::LR103, name.span,
+                                   "`" + name.parts[0].name + "` is ambiguous: " +
+                                       std::to_string(candidates.size()) +
+                                       " class diagrams in scope declare an interface of that "
+                                       "name");
+      for (std::size_t i = 0; i < candidates.size(); ++i) {
+        if (via[i]) via[i]->used = true;
+        d.notes.push_back({"`" + candidates[i]->qualified_name + "` is declared here",
+                           candidates[i]->decl->name.span});
+      }
+      d.help = "write the qualified name, e.g. `" + candidates[0]->qualified_name + "`";
+      return nullptr;
+    }
+  } else if (const InterfaceSymbol* found = FindInterface(name)) {
+    return found;
+  }
+  Diagnostic& d = sink_.Report(Code::LR101, name.span,
+                               "cannot find type `" + name.ToString() + "`");
+  // Suggest an interface of that name elsewhere, with the import to add.
+  for (const ModelSymbol& model : symbols_.models()) {
+    if (model.kind != ast::ModelKind::kClassDiagram) continue;
+    if (symbols_.FindInterface(model.qualified_name + "." + name.parts.back().name)) {
+      d.help = "interface `" + name.parts.back().name + "` is declared in class diagram `" +
+               model.qualified_name + "`; add `import " + model.qualified_name + ";`";
+      break;
+    }
+  }
+  if (!d.help) {
+    for (const QuantityType& q : AllQuantityTypes()) {
+      if (EditDistance(q.name, name.ToString()) <= 2) {
+        d.help = "did you mean the quantity type `" + std::string(q.name) + "`?";
+        break;
+      }
+    }
+  }
+  return nullptr;
+}
+
+void FileScope::ReportUnusedImports() {
+  for (const ImportState& state : imports_) {
+    if (!state.valid || state.used) continue;
+    Diagnostic& d = sink_.Report(
+        Code::LR108, state.import->span,
+        "import `" + state.import->name.ToString() + (state.import->wildcard ? ".*" : "") +
+            "` is never used");
+    d.help = "remove the import";
+    d.fix = Fix{state.import->span, ""};
+  }
+}
+
+}  // namespace lr

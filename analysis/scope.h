@@ -1,0 +1,61 @@
+#pragma once
+/// Name lookup from inside one file: the models of its own package, its single imports and its
+/// wildcard imports (LANGUAGE.md §2), and the interfaces of the class diagrams visible through
+/// them. Like Java: a single import shadows the own package, which shadows wildcard imports;
+/// two wildcard imports providing one name make it ambiguous (LR103). Tracks which imports are
+/// used, for LR108.
+
+#include <string>
+#include <vector>
+
+#include "frontend/ast.h"
+#include "frontend/diagnostic.h"
+#include "frontend/symbol_table.h"
+
+namespace lr {
+
+class FileScope {
+ public:
+  /// Resolves the imports of `file` (LR107 for missing ones, LR103 for two single imports of one
+  /// simple name).
+  FileScope(const SymbolTable& symbols, const ast::ModelFile& file, const ModelSymbol* self,
+            DiagnosticSink& sink);
+
+  /// A model by simple or qualified name. Reports LR101 (unresolved, with a suggestion) or
+  /// LR103 (ambiguous) at `name` and returns nullptr then.
+  const ModelSymbol* ResolveModel(const ast::QualifiedName& name, std::string_view what);
+  /// An interface by simple name (`Arm`), by diagram-qualified name (`LBR.Arm`) or fully
+  /// qualified (`lbr.LBR.Arm`). Reports LR101/LR103 and returns nullptr when not found.
+  const InterfaceSymbol* ResolveInterface(const ast::QualifiedName& name);
+  /// Looks up without reporting.
+  const InterfaceSymbol* FindInterface(const ast::QualifiedName& name);
+
+  /// LR108 for every import nothing resolved through.
+  void ReportUnusedImports();
+
+  const SymbolTable& symbols() const { return symbols_; }
+
+ private:
+  struct ImportState {
+    const ast::Import* import;
+    bool valid = false;
+    bool used = false;
+    const ModelSymbol* model = nullptr;  // single import
+  };
+  struct Candidate {
+    const ModelSymbol* model;
+    ImportState* via;  // nullptr: own package or qualified
+  };
+  std::vector<Candidate> ModelCandidates(std::string_view simple_name);
+  std::vector<const InterfaceSymbol*> InterfaceCandidates(std::string_view simple_name,
+                                                          std::vector<ImportState*>& via);
+  std::string Suggest(std::string_view name) const;
+
+  const SymbolTable& symbols_;
+  DiagnosticSink& sink_;
+  std::string package_;
+  const ModelSymbol* self_ = nullptr;
+  std::vector<ImportState> imports_;
+};
+
+}  // namespace lr

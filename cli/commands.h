@@ -1,0 +1,34 @@
+#pragma once
+/// The sub-commands behind `lightrocks`, callable in-process (tests use them directly).
+/// Each returns the process exit code: 0 no errors, 1 errors found, 2 usage or I/O error.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "cli/driver.h"
+
+namespace lr {
+
+enum class OutputFormat { kText, kJson };
+
+struct CheckCommandOptions {
+  CheckOptions check;
+  OutputFormat format = OutputFormat::kText;
+  bool color = false;
+};
+
+int RunCheckCommand(const CheckCommandOptions& options, std::ostream& out, std::ostream& err);
+
+struct FmtCommandOptions {
+  std::vector<std::string> paths;
+  bool check = false;  // report files whose layout differs; change nothing
+  bool write = false;  // rewrite files in place
+};
+
+int RunFmtCommand(const FmtCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// `code` empty with `all` set: every explanation as one Markdown document (docs/diagnostics.md).
+int RunExplainCommand(const std::string& code, bool all, std::ostream& out, std::ostream& err);
+
+}  // namespace lr

@@ -1,0 +1,86 @@
+// `lightrocks`: the command line. Parses arguments and hands over to the sub-commands.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.h"
+
+namespace {
+
+constexpr const char* kDescription =
+    "lightrocks — checks LightRocks robot assembly models (processes, tasks, skills, actions,\n"
+    "class diagrams, workcells) before they reach a robot.\n\n"
+    "Exit codes: 0 no errors, 1 errors found, 2 usage or I/O error.";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{kDescription, "lightrocks"};
+  app.set_version_flag("--version", std::string("lightrocks ") + LR_VERSION);
+  app.require_subcommand(1);
+
+  lr::CheckCommandOptions check;
+  std::string check_format = "text";
+  std::string color = "auto";
+  CLI::App* check_cmd = app.add_subcommand("check", "parse, resolve and check models");
+  check_cmd->add_option("paths", check.check.paths, "model files or folders (default: .)");
+  check_cmd->add_option("-I,--include", check.check.roots,
+                        "model-path root (repeatable; default: the given folders)");
+  check_cmd->add_option("--format", check_format, "output format")
+      ->check(CLI::IsMember({"text", "json"}));
+  check_cmd->add_option("--workcell", check.check.workcell,
+                        "workcell whose taught poses `@name` must exist (LR109)");
+  check_cmd->add_option("--error-limit", check.check.error_limit,
+                        "errors shown per file before the rest are summarised");
+  check_cmd->add_option("--color", color, "colour the text output")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
+
+  lr::FmtCommandOptions fmt;
+  CLI::App* fmt_cmd = app.add_subcommand("fmt", "print models in the canonical layout");
+  fmt_cmd->add_option("paths", fmt.paths, "model files or folders")->required();
+  fmt_cmd->add_flag("--check", fmt.check, "list files not in canonical layout (exit 1); write nothing");
+  fmt_cmd->add_flag("--write", fmt.write, "rewrite files in place");
+
+  std::string code;
+  bool all = false;
+  CLI::App* explain_cmd = app.add_subcommand("explain", "explain a diagnostic code");
+  explain_cmd->add_option("code", code, "a code such as LR404");
+  explain_cmd->add_flag("--all", all, "every explanation as one Markdown document");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "lightrocks: error: " << e.what() << " (see `lightrocks --help`)\n";
+    return 2;
+  }
+
+  if (check_cmd->parsed()) {
+    if (check.check.paths.empty()) check.check.paths.push_back(".");
+    check.format = check_format == "json" ? lr::OutputFormat::kJson : lr::OutputFormat::kText;
+    check.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO) != 0 &&
+                                        check.format == lr::OutputFormat::kText);
+    return lr::RunCheckCommand(check, std::cout, std::cerr);
+  }
+  if (fmt_cmd->parsed()) {
+    if (fmt.check && fmt.write) {
+      std::cerr << "lightrocks: error: `--check` and `--write` exclude each other\n";
+      return 2;
+    }
+    return lr::RunFmtCommand(fmt, std::cout, std::cerr);
+  }
+  if (explain_cmd->parsed()) {
+    if (code.empty() && !all) {
+      std::cerr << "lightrocks: error: `explain` needs a code such as LR404, or `--all`\n";
+      return 2;
+    }
+    return lr::RunExplainCommand(code, all, std::cout, std::cerr);
+  }
+  return 2;
+}

@@ -1,0 +1,19 @@
+add_library(lr_frontend
+  ast.cc
+  ast_dump.cc
+  diagnostic.cc
+  lexer.cc
+  loader.cc
+  parse_action.cc
+  parse_class_diagram.cc
+  parse_expression.cc
+  parse_net.cc
+  parse_workcell.cc
+  parser.cc
+  printer.cc
+  source.cc
+  symbol_table.cc
+  token.cc
+  units.cc
+)
+target_include_directories(lr_frontend PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,92 @@
+#pragma once
+/// The one representation of a finding. Every phase emits `Diagnostic`s into a `DiagnosticSink`;
+/// only `reports/` renders them.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "frontend/source.h"
+
+namespace lr {
+
+enum class Severity : std::uint8_t { kNote, kWarning, kError };
+std::string_view SeverityName(Severity severity);  // "note", "warning", "error"
+
+enum class Code : std::uint16_t {
+#define LR_DIAGNOSTIC(code, severity, summary) code,
+#include "frontend/diagnostic_codes.def"
+#undef LR_DIAGNOSTIC
+};
+
+struct CodeInfo {
+  Code code;
+  std::string_view name;  // "LR404"
+  Severity default_severity;
+  std::string_view summary;
+};
+
+/// All codes in registry order.
+std::span<const CodeInfo> AllCodes();
+const CodeInfo& Info(Code code);
+/// Looks up "LR404" (case-insensitive); nullopt if no such code.
+std::optional<Code> ParseCode(std::string_view name);
+
+struct DiagnosticNote {
+  std::string message;
+  Span span;  // may be invalid: a note without a location
+};
+
+/// A suggested edit: replace `span` by `replacement`.
+struct Fix {
+  Span span;
+  std::string replacement;
+};
+
+/// One step of a witness path (`node:outcome`), with the span of the transition or node.
+struct WitnessStep {
+  std::string label;
+  Span span;
+};
+
+struct Diagnostic {
+  Code code;
+  Severity severity;
+  std::string message;
+  Span span;
+  std::vector<DiagnosticNote> notes;
+  std::optional<std::string> help;
+  std::optional<Fix> fix;
+  std::vector<WitnessStep> witness;
+};
+
+/// Collects findings. Phases never stop at the first error; the sink counts errors per file so
+/// that a file of garbage cannot flood a run (`error_limit` errors, then one note).
+class DiagnosticSink {
+ public:
+  explicit DiagnosticSink(std::uint32_t error_limit_per_file = 100);
+
+  /// Records a diagnostic with the code's default severity; returns it for notes and help.
+  Diagnostic& Report(Code code, Span span, std::string message);
+  /// True when `file` reached the error limit: callers may stop emitting syntax errors for it.
+  bool Saturated(FileId file) const;
+
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+  std::vector<Diagnostic> Take() { return std::move(diagnostics_); }
+  std::size_t ErrorCount() const;
+
+ private:
+  std::uint32_t error_limit_;
+  std::vector<Diagnostic> diagnostics_;
+  std::vector<std::uint32_t> errors_per_file_;
+  Diagnostic discarded_;  // target of reports past the limit
+};
+
+/// Sorts findings by file path, position, code and message, so that output is byte-for-byte
+/// deterministic whatever order the phases ran in. Removes exact duplicates.
+void SortDiagnostics(std::vector<Diagnostic>& diagnostics, const SourceManager& sources);
+
+}  // namespace lr

@@ -1,0 +1,370 @@
+#include "frontend/loader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <system_error>
+
+#include "frontend/parser.h"
+
+namespace lr {
+namespace fs = std::filesystem;
+namespace {
+
+struct FoundFile {
+  fs::path display;   // what we show
+  fs::path absolute;  // lexically normal absolute path, the identity of the file
+};
+
+fs::path AbsoluteNormal(const fs::path& path) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(path, ec);
+  if (ec) absolute = path;
+  return absolute.lexically_normal();
+}
+
+std::string DisplayString(const fs::path& path) {
+  std::string text = path.lexically_normal().generic_string();
+  if (text.size() > 1 && text.back() == '/') text.pop_back();
+  return text.empty() ? "." : text;
+}
+
+bool IsUnder(const fs::path& file, const fs::path& folder) {
+  auto f = file.begin();
+  for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
+    if (d->empty()) continue;  // trailing separator
+    if (f == file.end() || *f != *d) return false;
+  }
+  return true;
+}
+
+bool IsIdentifier(std::string_view text) {
+  if (text.empty()) return false;
+  auto start = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (!start(text[0])) return false;
+  return std::all_of(text.begin(), text.end(),
+                     [&](char c) { return start(c) || (c >= '0' && c <= '9'); });
+}
+
+// Walks `folder` without recursion, following symbolic links to folders but never into a folder
+// it has already entered (by its canonical path), so a symlink loop ends.
+void Discover(const fs::path& display_root, std::vector<FoundFile>& found,
+              std::vector<IoProblem>& problems) {
+  std::set<fs::path> entered;
+  std::vector<fs::path> stack{display_root};
+  while (!stack.empty()) {
+    const fs::path folder = stack.back();
+    stack.pop_back();
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(folder, ec);
+    if (ec) {
+      problems.push_back({"cannot read folder `" + DisplayString(folder) + "`: " + ec.message(),
+                          true});
+      continue;
+    }
+    if (!entered.insert(canonical).second) {
+      problems.push_back({"folder `" + DisplayString(folder) +
+                              "` leads back to a folder already searched (symbolic link loop); "
+                              "not followed",
+                          false});
+      continue;
+    }
+    fs::directory_iterator it(folder, ec);
+    if (ec) {
+      problems.push_back({"cannot read folder `" + DisplayString(folder) + "`: " + ec.message(),
+                          true});
+      continue;
+    }
+    std::vector<fs::path> files;
+    std::vector<fs::path> folders;
+    for (; it != fs::directory_iterator(); it.increment(ec)) {
+      if (ec) break;
+      const fs::path& path = it->path();
+      std::error_code status_ec;
+      const auto status = fs::status(path, status_ec);  // follows symlinks
+      if (status_ec) {
+        if (IsModelFileName(path.filename().string())) {
+          problems.push_back({"cannot read `" + DisplayString(path) + "`: " +
+                                  status_ec.message(),
+                              false});
+        }
+        continue;
+      }
+      if (fs::is_directory(status)) {
+        folders.push_back(path);
+      } else if (fs::is_regular_file(status) && IsModelFileName(path.filename().string())) {
+        files.push_back(path);
+      }
+    }
+    if (ec) {
+      problems.push_back({"cannot read folder `" + DisplayString(folder) + "`: " + ec.message(),
+                          true});
+    }
+    std::sort(files.begin(), files.end());
+    std::sort(folders.begin(), folders.end(), std::greater<>());  // stack: pop in name order
+    for (const fs::path& file : files) found.push_back({file, AbsoluteNormal(file)});
+    for (const fs::path& sub : folders) stack.push_back(sub);
+  }
+}
+
+bool ReadFile(const fs::path& path, std::size_t max_bytes, std::string& text,
+              std::string& error) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    error = "is " + std::to_string(size >> 20) + " MiB; model files are limited to " +
+            std::to_string(max_bytes >> 20) + " MiB";
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot be opened";
+    return false;
+  }
+  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) {
+    error = "cannot be read";
+    return false;
+  }
+  if (text.size() > max_bytes) {
+    error = "is larger than " + std::to_string(max_bytes >> 20) + " MiB";
+    return false;
+  }
+  return true;
+}
+
+// The root a lone file implies: the ancestor folder that makes its folder match its package.
+fs::path InferRoot(const fs::path& file, const ast::ModelFile& parsed) {
+  fs::path folder = file.parent_path();
+  if (!parsed.package) return folder;
+  fs::path candidate = folder;
+  const auto& parts = parsed.package->parts;
+  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+    if (candidate.filename() != it->name) return folder;
+    candidate = candidate.parent_path();
+  }
+  return candidate;
+}
+
+void CheckFileLayout(LoadedFile& loaded, DiagnosticSink& sink) {
+  const ast::ModelFile& file = loaded.ast;
+  const fs::path path(loaded.display_path);
+  // LR006: package against folder.
+  const std::string declared = file.package ? file.package->ToString() : std::string();
+  if (declared != loaded.folder_package) {
+    auto as_folder = [](std::string package) {
+      std::replace(package.begin(), package.end(), '.', '/');
+      return package;
+    };
+    const std::string where =
+        loaded.folder_package.empty()
+            ? "the model root `" + loaded.root + "`"
+            : "folder `" + as_folder(loaded.folder_package) + "` of the model root `" +
+                  loaded.root + "`";
+    Span span = Span{loaded.id, 0, 0};
+    if (file.package) span = file.package->span;
+    else if (file.has_model()) span = file.model_name()->span;
+    Diagnostic& d = sink.Report(
+        Code::LR006, span,
+        file.package ? "package `" + declared + "` does not match the file's place: it lies in " +
+                           where
+                     : "file declares no package but lies in " + where);
+    bool valid_package = true;
+    std::size_t part_begin = 0;
+    while (!loaded.folder_package.empty() && part_begin <= loaded.folder_package.size()) {
+      std::size_t dot = loaded.folder_package.find('.', part_begin);
+      if (dot == std::string::npos) dot = loaded.folder_package.size();
+      valid_package = valid_package && IsIdentifier(std::string_view(loaded.folder_package)
+                                                        .substr(part_begin, dot - part_begin));
+      part_begin = dot + 1;
+    }
+    if (!valid_package) {
+      d.notes.push_back({"a package is formed from the folder names, and `" +
+                             as_folder(loaded.folder_package) + "` has a name that is not an "
+                             "identifier",
+                         Span{}});
+    } else if (loaded.folder_package.empty()) {
+      d.help = "remove the `package` line, or move the file into the folder `" +
+               as_folder(declared) + "` under the root";
+    } else if (file.package) {
+      d.help = "write `package " + loaded.folder_package + ";`";
+      d.fix = Fix{file.package->span, loaded.folder_package};
+    } else {
+      d.help = "add `package " + loaded.folder_package + ";` as the first line";
+      d.fix = Fix{Span{loaded.id, 0, 0}, "package " + loaded.folder_package + ";\n"};
+    }
+  }
+  // LR005: model name and kind against the file name.
+  if (!file.has_model()) return;
+  const ast::Identifier& name = *file.model_name();
+  if (name.name.empty()) return;  // a syntax error already said what is missing
+  const std::string stem = path.stem().string();
+  const std::string extension = path.extension().string();
+  const ast::ModelKind kind = *file.kind();
+  if (stem != name.name) {
+    Diagnostic& d = sink.Report(
+        Code::LR005, name.span,
+        std::string(Spelling(kind)) + " `" + name.name + "` is in file `" +
+            path.filename().string() + "`; a model's file is named after the model");
+    d.help = "rename the file to `" + name.name + std::string(FileExtension(kind)) +
+             "` or the model to `" + stem + "`";
+  } else if (extension != FileExtension(kind)) {
+    Diagnostic& d = sink.Report(Code::LR005, name.span,
+                                "file `" + path.filename().string() + "` holds " +
+                                    (kind == ast::ModelKind::kAction ? "an " : "a ") +
+                                    std::string(Spelling(kind)) + "; its file name ends in `" +
+                                    std::string(FileExtension(kind)) + "`");
+    d.help = "rename the file to `" + name.name + std::string(FileExtension(kind)) + "`";
+  }
+}
+
+}  // namespace
+
+bool IsModelFileName(std::string_view filename) {
+  const auto dot = filename.rfind('.');
+  if (dot == std::string_view::npos || dot == 0) return false;
+  return ast::ModelKindForExtension(filename.substr(dot)).has_value();
+}
+
+const LoadedFile* ModelSet::FindByPath(std::string_view display_path) const {
+  for (const LoadedFile& file : files) {
+    if (file.display_path == display_path) return &file;
+  }
+  return nullptr;
+}
+
+auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
+  ModelSet set;
+  struct Request {
+    fs::path display;
+    fs::path absolute;
+    bool is_folder;
+  };
+  std::vector<Request> requests;
+  for (const std::string& path : options.paths) {
+    std::error_code ec;
+    const auto status = fs::status(path, ec);
+    if (ec || !fs::exists(status)) {
+      set.io_problems.push_back({"`" + path + "` does not exist", true});
+      continue;
+    }
+    requests.push_back({fs::path(path), AbsoluteNormal(path), fs::is_directory(status)});
+    if (!fs::is_directory(status) && !IsModelFileName(fs::path(path).filename().string())) {
+      set.io_problems.push_back({"`" + path +
+                                     "` is not a model file (expected one of .cd, .action, "
+                                     ".skill, .task, .process, .workcell)",
+                                 true});
+      requests.pop_back();
+    }
+  }
+
+  // Roots: given, else the requested folders (lone files get theirs after parsing).
+  struct Root {
+    fs::path display;
+    fs::path absolute;
+  };
+  std::vector<Root> roots;
+  for (const std::string& root : options.roots) {
+    std::error_code ec;
+    if (!fs::is_directory(root, ec)) {
+      set.io_problems.push_back({"model root `" + root + "` is not a folder", true});
+      continue;
+    }
+    roots.push_back({fs::path(root), AbsoluteNormal(root)});
+  }
+  if (options.roots.empty()) {
+    for (const Request& request : requests) {
+      if (request.is_folder) roots.push_back({request.display, request.absolute});
+    }
+  }
+
+  // Every file under a root or a request, once.
+  std::vector<FoundFile> found;
+  for (const Root& root : roots) Discover(root.display, found, set.io_problems);
+  for (const Request& request : requests) {
+    if (request.is_folder) {
+      Discover(request.display, found, set.io_problems);
+    } else {
+      found.push_back({request.display, request.absolute});
+    }
+  }
+  for (const std::string& extra : options.extra_files) {
+    std::error_code ec;
+    if (!fs::is_regular_file(extra, ec)) {
+      set.io_problems.push_back({"`" + extra + "` does not exist", true});
+      continue;
+    }
+    found.push_back({fs::path(extra), AbsoluteNormal(extra)});
+  }
+  std::set<fs::path> seen;
+  std::vector<FoundFile> unique;
+  for (FoundFile& file : found) {
+    if (seen.insert(file.absolute).second) unique.push_back(std::move(file));
+  }
+
+  for (FoundFile& file : unique) {
+    std::string text;
+    std::string error;
+    const bool ok = ReadFile(file.display, options.max_file_bytes, text, error);
+    LoadedFile loaded;
+    loaded.display_path = DisplayString(file.display);
+    loaded.id = set.sources.Add(loaded.display_path, ok ? std::move(text) : std::string());
+    loaded.requested = std::any_of(requests.begin(), requests.end(), [&](const Request& r) {
+      return r.is_folder ? IsUnder(file.absolute, r.absolute) : r.absolute == file.absolute;
+    });
+    if (!ok) {
+      if (error.find("limited") != std::string::npos || error.find("larger") != std::string::npos) {
+        sink.Report(Code::LR001, Span{loaded.id, 0, 0},
+                    "file `" + loaded.display_path + "` " + error + "; it was not read");
+      } else {
+        set.io_problems.push_back({"`" + loaded.display_path + "` " + error, true});
+      }
+      loaded.ast.file = loaded.id;
+      set.files.push_back(std::move(loaded));
+      continue;
+    }
+    loaded.ast = Parse(set.sources.file(loaded.id), loaded.id, sink);
+
+    // The root this file lies under: the deepest one containing it.
+    const Root* best = nullptr;
+    for (const Root& root : roots) {
+      if (IsUnder(file.absolute, root.absolute) &&
+          (best == nullptr ||
+           std::distance(root.absolute.begin(), root.absolute.end()) >
+               std::distance(best->absolute.begin(), best->absolute.end()))) {
+        best = &root;
+      }
+    }
+    fs::path root_display;
+    fs::path root_absolute;
+    if (best != nullptr) {
+      root_display = best->display;
+      root_absolute = best->absolute;
+    } else {
+      const fs::path inferred = InferRoot(file.absolute, loaded.ast);
+      root_absolute = inferred;
+      root_display = inferred.lexically_relative(AbsoluteNormal(".")) ;
+      if (root_display.empty() || root_display.begin()->string() == "..") root_display = inferred;
+      roots.push_back({root_display, root_absolute});
+    }
+    loaded.root = DisplayString(root_display);
+    const fs::path relative_folder =
+        file.absolute.parent_path().lexically_relative(root_absolute);
+    std::string package;
+    for (const fs::path& part : relative_folder) {
+      const std::string piece = part.string();
+      if (piece.empty() || piece == ".") continue;
+      if (!package.empty()) package += '.';
+      package += piece;
+    }
+    loaded.folder_package = package;
+    CheckFileLayout(loaded, sink);
+    set.files.push_back(std::move(loaded));
+  }
+  for (const Root& root : roots) set.roots.push_back(DisplayString(root.display));
+  return set;
+}
+
+}  // namespace lr

@@ -1,0 +1,57 @@
+#pragma once
+/// Loader: finds the model files under the given paths and model-path roots, reads and parses
+/// each once, and checks that packages match folders (LR006) and model names match file names
+/// (LR005). A file that fails to parse never stops the others from loading.
+
+#include <string>
+#include <vector>
+
+#include "frontend/ast.h"
+#include "frontend/diagnostic.h"
+#include "frontend/source.h"
+
+namespace lr {
+
+struct LoadOptions {
+  /// Files or folders to check. Folders are searched recursively for model files.
+  std::vector<std::string> paths;
+  /// Model-path roots (`-I`). Empty: each given folder is a root, and a given file's root is the
+  /// folder its package declaration implies.
+  std::vector<std::string> roots;
+  /// Larger files are not read (bounded memory on hostile input).
+  std::size_t max_file_bytes = 64u << 20;
+  /// Extra model files to load as context, not as requested (e.g. the `--workcell` file).
+  std::vector<std::string> extra_files;
+};
+
+struct LoadedFile {
+  FileId id = kNoFile;
+  std::string display_path;  // as found: root or user path joined with the relative path
+  std::string root;          // display form of the root it lies under
+  std::string folder_package;  // the package its folder implies ("" at the root)
+  bool requested = false;      // under one of the given paths: its findings are reported
+  ast::ModelFile ast;
+};
+
+/// A problem with the file system rather than with a model. `fatal` ones end the run with
+/// exit code 2 (a missing path or unreadable folder); the rest are reported and skipped.
+struct IoProblem {
+  std::string message;
+  bool fatal = true;
+};
+
+struct ModelSet {
+  SourceManager sources;
+  std::vector<LoadedFile> files;
+  std::vector<IoProblem> io_problems;
+  std::vector<std::string> roots;  // display form, in order
+
+  const LoadedFile* FindByPath(std::string_view display_path) const;
+};
+
+auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet;
+
+/// Model-file extensions (`.cd`, `.action`, …).
+bool IsModelFileName(std::string_view filename);
+
+}  // namespace lr

@@ -1,0 +1,143 @@
+// Actions, LANGUAGE.md §6. Sections are accepted in any order so that one misplaced section
+// gives one precise LR003 instead of a cascade; the order of the grammar is then enforced.
+#include "frontend/internal/parser_impl.h"
+
+namespace lr::internal {
+namespace {
+
+enum class Section { kParameters = 0, kExecution, kEntry, kExit, kDuration };
+
+std::string_view SectionName(Section section) {
+  switch (section) {
+    case Section::kParameters: return "parameters";
+    case Section::kExecution: return "execution";
+    case Section::kEntry: return "entry";
+    case Section::kExit: return "exit";
+    case Section::kDuration: return "duration";
+  }
+  return "";
+}
+
+}  // namespace
+
+ast::Action Parser::ParseAction() {
+  ast::Action action;
+  const std::uint32_t begin = current_.span.begin;
+  Advance();  // `action`
+  if (auto name = ParseIdentifier("as the action name")) action.name = std::move(*name);
+  if (!Expect(TokenKind::kLeftBrace, "to open the action")) {
+    Recover();
+    if (!Accept(TokenKind::kLeftBrace)) {
+      action.span = SpanFrom(begin);
+      return action;
+    }
+  }
+  int last_section = -1;
+  bool has_execution = false;
+  auto order_check = [&](Section section, Span span) {
+    const int index = static_cast<int>(section);
+    const bool repeatable = section == Section::kEntry || section == Section::kExit;
+    if (index < last_section || (index == last_section && !repeatable)) {
+      Diagnostic& d = sink_.Report(
+          Code::LR003, span,
+          "expected the sections of an action in the order `parameters`, `execution`, `entry`, "
+          "`exit`, `duration`, found `" + std::string(SectionName(section)) + "` after `" +
+              std::string(SectionName(static_cast<Section>(last_section))) + "`");
+      if (index == last_section) d.message = "expected one `" + std::string(SectionName(section)) +
+                                             "` section, found a second one";
+    }
+    last_section = std::max(last_section, index);
+  };
+  ParseBlockItems([&]() {
+    const Span span = current_.span;
+    switch (current_.kind) {
+      case TokenKind::kParameters:
+        order_check(Section::kParameters, span);
+        action.parameters = ParseParameterBlock();
+        return !panic_;
+      case TokenKind::kExecution: {
+        order_check(Section::kExecution, span);
+        has_execution = true;
+        const std::uint32_t block_begin = current_.span.begin;
+        Advance();
+        if (!Expect(TokenKind::kLeftBrace, "after `execution`")) return false;
+        ParseBlockItems([&]() {
+          const std::uint32_t statement_begin = current_.span.begin;
+          ast::ExprPtr expr = ParseExpression();
+          if (panic_ || !Expect(TokenKind::kSemicolon, "after the call")) return false;
+          action.execution.push_back(ast::Statement{std::move(expr), SpanFrom(statement_begin)});
+          return true;
+        });
+        if (!Expect(TokenKind::kRightBrace, "to close `execution`")) return false;
+        action.execution_span = SpanFrom(block_begin);
+        return true;
+      }
+      case TokenKind::kEntry: {
+        order_check(Section::kEntry, span);
+        const std::uint32_t rule_begin = current_.span.begin;
+        Advance();
+        if (!Expect(TokenKind::kColon, "after `entry`")) return false;
+        ast::ExprPtr condition = ParseExpression();
+        if (panic_ || !Expect(TokenKind::kSemicolon, "after the entry rule")) return false;
+        action.entries.push_back(ast::EntryRule{std::move(condition), SpanFrom(rule_begin)});
+        return true;
+      }
+      case TokenKind::kExit: {
+        order_check(Section::kExit, span);
+        const std::uint32_t rule_begin = current_.span.begin;
+        Advance();
+        ast::ExitRule rule;
+        auto outcome = ParseIdentifier("as the outcome name");
+        if (!outcome) return false;
+        rule.outcome = std::move(*outcome);
+        if (Accept(TokenKind::kLeftParen)) {
+          const std::uint32_t p_begin = previous_end() - 1;
+          if (!ExpectWord("p", "in an outcome likelihood `(p = …)`")) return false;
+          if (!Expect(TokenKind::kAssign, "after `p`")) return false;
+          if (!At(TokenKind::kIntLiteral) && !At(TokenKind::kDoubleLiteral)) {
+            ErrorExpected("number", "as the likelihood");
+            return false;
+          }
+          Token number = Advance();
+          rule.likelihood = number.number;
+          rule.likelihood_spelling = std::string(number.text);
+          if (!Expect(TokenKind::kRightParen, "to close the likelihood")) return false;
+          rule.likelihood_span = SpanFrom(p_begin);
+        }
+        if (!Expect(TokenKind::kColon, "after the outcome")) return false;
+        rule.condition = ParseExpression();
+        if (panic_ || !Expect(TokenKind::kSemicolon, "after the exit rule")) return false;
+        rule.span = SpanFrom(rule_begin);
+        action.exits.push_back(std::move(rule));
+        return true;
+      }
+      case TokenKind::kDuration: {
+        order_check(Section::kDuration, span);
+        const std::uint32_t rule_begin = current_.span.begin;
+        Advance();
+        action.duration = ParseExpression();
+        if (panic_ || !Expect(TokenKind::kSemicolon, "after the duration")) return false;
+        action.duration_span = SpanFrom(rule_begin);
+        return true;
+      }
+      default:
+        ErrorExpected("`parameters`, `execution`, `entry`, `exit` or `duration`",
+                      "in an action");
+        return false;
+    }
+  });
+  const Span close = current_.span;
+  Expect(TokenKind::kRightBrace, "to close the action");
+  action.span = SpanFrom(begin);
+  if (!has_execution) {
+    sink_.Report(Code::LR003, Span{id_, close.begin, close.begin},
+                 "expected an `execution` block in action `" + action.name.name + "`");
+  } else if (action.exits.empty()) {
+    sink_.Report(Code::LR003, Span{id_, close.begin, close.begin},
+                 "expected at least one `exit` rule in action `" + action.name.name +
+                     "`; the exit rules are the action's outcomes");
+  }
+  return action;
+}
+
+}  // namespace lr::internal

@@ -1,0 +1,134 @@
+#include "frontend/symbol_table.h"
+
+#include <algorithm>
+
+#include "frontend/units.h"
+
+namespace lr {
+
+bool IsBuiltinTypeName(std::string_view name) {
+  return name == "Pose" || FindQuantityType(name) != nullptr;
+}
+
+SymbolTable SymbolTable::Build(const ModelSet& models, DiagnosticSink& sink) {
+  SymbolTable table;
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  table.model_of_file_.assign(models.files.size(), kNone);
+  table.models_.reserve(models.files.size());
+  for (std::size_t i = 0; i < models.files.size(); ++i) {
+    const LoadedFile& loaded = models.files[i];
+    const ast::ModelFile& file = loaded.ast;
+    if (!file.has_model()) continue;
+    const ast::Identifier& name = *file.model_name();
+    if (name.name.empty()) continue;
+    ModelSymbol symbol;
+    symbol.package = file.package ? file.package->ToString() : std::string();
+    symbol.name = name.name;
+    symbol.qualified_name = symbol.package.empty() ? name.name : symbol.package + "." + name.name;
+    symbol.kind = *file.kind();
+    symbol.file_index = i;
+    symbol.file = &file;
+    if (IsBuiltinTypeName(name.name)) {
+      sink.Report(Code::LR102, name.span,
+                  "`" + name.name + "` is a built-in type and cannot be defined again");
+    }
+    auto [it, inserted] = table.model_index_.try_emplace(symbol.qualified_name,
+                                                         table.models_.size());
+    if (!inserted) {
+      const ModelSymbol& first = table.models_[it->second];
+      Diagnostic& d = sink.Report(Code::LR102, name.span,
+                                  "model `" + symbol.qualified_name + "` is defined twice");
+      d.notes.push_back({"first defined here", first.file->model_name()->span});
+      continue;
+    }
+    table.model_of_file_[i] = table.models_.size();
+    table.models_.push_back(std::move(symbol));
+  }
+  for (std::size_t m = 0; m < table.models_.size(); ++m) {
+    const ModelSymbol& symbol = table.models_[m];
+    table.packages_[symbol.package].push_back(m);
+    // Parent packages exist too, so `import a.*` on a folder of folders is not "missing".
+    std::string parent = symbol.package;
+    while (!parent.empty()) {
+      const auto dot = parent.rfind('.');
+      parent = dot == std::string::npos ? std::string() : parent.substr(0, dot);
+      table.packages_.try_emplace(parent);
+    }
+    const auto* diagram = std::get_if<ast::ClassDiagram>(&symbol.file->model);
+    if (diagram == nullptr) continue;
+    for (const ast::Interface& interface : diagram->interfaces) {
+      if (interface.name.name.empty()) continue;
+      if (IsBuiltinTypeName(interface.name.name)) {
+        sink.Report(Code::LR102, interface.name.span,
+                    "`" + interface.name.name +
+                        "` is a built-in type and cannot be declared as an interface");
+      }
+      InterfaceSymbol is;
+      is.qualified_name = symbol.qualified_name + "." + interface.name.name;
+      is.decl = &interface;
+      is.diagram = &table.models_[m];
+      is.robot_api = diagram->IsRobotApi();
+      auto [it, inserted] =
+          table.interface_index_.try_emplace(is.qualified_name, table.interfaces_.size());
+      if (!inserted) {
+        Diagnostic& d = sink.Report(Code::LR102, interface.name.span,
+                                    "interface `" + interface.name.name +
+                                        "` is declared twice in class diagram `" +
+                                        symbol.name + "`");
+        d.notes.push_back({"first declared here", table.interfaces_[it->second].decl->name.span});
+        continue;
+      }
+      table.interfaces_.push_back(std::move(is));
+    }
+  }
+  for (auto& [package, members] : table.packages_) {
+    std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
+      return table.models_[a].name < table.models_[b].name;
+    });
+  }
+  return table;
+}
+
+const ModelSymbol* SymbolTable::FindModel(std::string_view qualified_name) const {
+  auto it = model_index_.find(qualified_name);
+  return it == model_index_.end() ? nullptr : &models_[it->second];
+}
+
+std::vector<const ModelSymbol*> SymbolTable::ModelsInPackage(std::string_view package) const {
+  std::vector<const ModelSymbol*> result;
+  auto it = packages_.find(package);
+  if (it == packages_.end()) return result;
+  for (std::size_t index : it->second) result.push_back(&models_[index]);
+  return result;
+}
+
+bool SymbolTable::PackageExists(std::string_view package) const {
+  return packages_.find(package) != packages_.end();
+}
+
+const InterfaceSymbol* SymbolTable::FindInterface(std::string_view qualified_name) const {
+  auto it = interface_index_.find(qualified_name);
+  return it == interface_index_.end() ? nullptr : &interfaces_[it->second];
+}
+
+std::vector<const InterfaceSymbol*> SymbolTable::InterfacesOf(const ModelSymbol& diagram) const {
+  std::vector<const InterfaceSymbol*> result;
+  for (const InterfaceSymbol& is : interfaces_) {
+    if (is.diagram == &diagram) result.push_back(&is);
+  }
+  return result;
+}
+
+const ModelSymbol* SymbolTable::ModelOfFile(std::size_t file_index) const {
+  if (file_index >= model_of_file_.size()) return nullptr;
+  const std::size_t m = model_of_file_[file_index];
+  return m == static_cast<std::size_t>(-1) ? nullptr : &models_[m];
+}
+
+std::vector<std::string_view> SymbolTable::AllModelNames() const {
+  std::vector<std::string_view> names;
+  for (const auto& [name, index] : model_index_) names.push_back(name);
+  return names;
+}
+
+}  // namespace lr

@@ -1,0 +1,114 @@
+#include "frontend/units.h"
+
+#include <numbers>
+
+namespace lr {
+namespace {
+
+constexpr Dimension kLength = Dimension::Of(1, 0, 0, 0);
+constexpr Dimension kAngle = Dimension::Of(0, 0, 0, 1);
+constexpr Dimension kForce = Dimension::Of(1, 1, -2, 0);
+constexpr Dimension kTorque = Dimension::Of(2, 1, -2, 0);
+constexpr Dimension kDuration = Dimension::Of(0, 0, 1, 0);
+constexpr Dimension kMass = Dimension::Of(0, 1, 0, 0);
+constexpr Dimension kVelocity = Dimension::Of(1, 0, -1, 0);
+constexpr Dimension kAngularVelocity = Dimension::Of(0, 0, -1, 1);
+constexpr Dimension kStiffness = Dimension::Of(0, 1, -2, 0);
+constexpr Dimension kRotationalStiffness = Dimension::Of(2, 1, -2, -1);
+
+constexpr std::array kQuantityTypes = {
+    QuantityType{"Length", kLength, "m"},
+    QuantityType{"Angle", kAngle, "rad"},
+    QuantityType{"Force", kForce, "N"},
+    QuantityType{"Torque", kTorque, "N·m"},
+    QuantityType{"Duration", kDuration, "s"},
+    QuantityType{"Mass", kMass, "kg"},
+    QuantityType{"Velocity", kVelocity, "m/s"},
+    QuantityType{"AngularVelocity", kAngularVelocity, "rad/s"},
+    QuantityType{"Stiffness", kStiffness, "N/m"},
+    QuantityType{"RotationalStiffness", kRotationalStiffness, "N·m/rad"},
+};
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+constexpr std::array kUnits = {
+    Unit{"m", kLength, 1.0},
+    Unit{"cm", kLength, 0.01},
+    Unit{"mm", kLength, 0.001},
+    Unit{"rad", kAngle, 1.0},
+    Unit{"deg", kAngle, kDegree},
+    Unit{"N", kForce, 1.0},
+    Unit{"Nm", kTorque, 1.0},
+    Unit{"s", kDuration, 1.0},
+    Unit{"ms", kDuration, 0.001},
+    Unit{"kg", kMass, 1.0},
+    Unit{"g", kMass, 0.001},
+    Unit{"m/s", kVelocity, 1.0},
+    Unit{"mm/s", kVelocity, 0.001},
+    Unit{"rad/s", kAngularVelocity, 1.0},
+    Unit{"deg/s", kAngularVelocity, kDegree},
+    Unit{"N/m", kStiffness, 1.0},
+    Unit{"Nm/rad", kRotationalStiffness, 1.0},
+};
+
+}  // namespace
+
+Dimension Dimension::operator*(Dimension other) const {
+  Dimension result;
+  for (std::size_t i = 0; i < exponents.size(); ++i) {
+    result.exponents[i] = static_cast<std::int8_t>(exponents[i] + other.exponents[i]);
+  }
+  return result;
+}
+
+Dimension Dimension::operator/(Dimension other) const {
+  Dimension result;
+  for (std::size_t i = 0; i < exponents.size(); ++i) {
+    result.exponents[i] = static_cast<std::int8_t>(exponents[i] - other.exponents[i]);
+  }
+  return result;
+}
+
+std::string DimensionString(Dimension dimension) {
+  static constexpr std::array<std::string_view, 4> kBase = {"m", "kg", "s", "rad"};
+  std::string numerator;
+  std::string denominator;
+  for (std::size_t i = 0; i < kBase.size(); ++i) {
+    const int e = dimension.exponents[i];
+    if (e == 0) continue;
+    std::string& part = e > 0 ? numerator : denominator;
+    if (!part.empty()) part += "·";
+    part += kBase[i];
+    const int magnitude = e > 0 ? e : -e;
+    if (magnitude != 1) part += "^" + std::to_string(magnitude);
+  }
+  if (numerator.empty()) numerator = "1";
+  return denominator.empty() ? numerator : numerator + "/" + denominator;
+}
+
+const QuantityType* FindQuantityType(std::string_view name) {
+  for (const QuantityType& type : kQuantityTypes) {
+    if (type.name == name) return &type;
+  }
+  return nullptr;
+}
+
+const QuantityType* QuantityTypeOf(Dimension dimension) {
+  for (const QuantityType& type : kQuantityTypes) {
+    if (type.dimension == dimension) return &type;
+  }
+  return nullptr;
+}
+
+std::span<const QuantityType> AllQuantityTypes() { return kQuantityTypes; }
+
+const Unit* FindUnit(std::string_view spelling) {
+  for (const Unit& unit : kUnits) {
+    if (unit.spelling == spelling) return &unit;
+  }
+  return nullptr;
+}
+
+std::span<const Unit> AllUnits() { return kUnits; }
+
+}  // namespace lr

@@ -1,0 +1,7 @@
+add_library(lr_reports
+  json_report.cc
+  location.cc
+  text_report.cc
+)
+target_link_libraries(lr_reports PUBLIC lr_frontend PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(lr_reports PRIVATE LR_VERSION="${PROJECT_VERSION}")
