@@ -53,8 +53,9 @@ void CheckActionBody(ResolveContext& context, const ModelSymbol& model) {
 
   // Execution: exactly one robot API call (LR205).
   env.calls = &info.execution_calls;
+  bool execution_unreadable = false;  // an error inside already explains a missing call
   for (const ast::Statement& statement : action.execution) {
-    context.checker.Check(*statement.expr, env);
+    execution_unreadable |= context.checker.Check(*statement.expr, env).is_error();
     const auto* member = std::get_if<ast::MemberExpr>(&statement.expr->node);
     if (member == nullptr || !member->is_call) {
       if (!std::holds_alternative<ast::ErrorExpr>(statement.expr->node)) {
@@ -68,8 +69,8 @@ void CheckActionBody(ResolveContext& context, const ModelSymbol& model) {
   for (const CallSite& call : info.execution_calls) {
     if (call.robot_api) robot_calls.push_back(&call);
   }
-  if (robot_calls.empty() && !action.execution_span.valid()) {
-    // No execution block at all: the parser reported it.
+  if (robot_calls.empty() && (!action.execution_span.valid() || execution_unreadable)) {
+    // No readable execution block: the parser or the checker already said why.
   } else if (robot_calls.empty()) {
     Diagnostic& d = context.sink.Report(
         Code::LR205, action.execution_span,

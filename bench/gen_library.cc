@@ -938,6 +938,13 @@ NetPlan PlanNet(Rng& rng, const std::vector<Model>& models, std::vector<int> nod
         if (!seen) node_params.push_back(p);
       }
     }
+    // A net parameter name is declared once, whether it propagates or is an alias.
+    auto taken = [&](std::string_view name) {
+      return std::any_of(plan.params.begin(), plan.params.end(),
+                         [&](const NetParam& np) { return np.param.name == name; }) ||
+             std::any_of(node_params.begin(), node_params.end(),
+                         [&](const Param& q) { return q.name == name; });
+    };
     for (const Param& p : node_params) {
       if (static_cast<int>(plan.params.size()) >= kMaxNetParams) break;
       if (!p.HasDefault()) {
@@ -951,7 +958,8 @@ NetPlan PlanNet(Rng& rng, const std::vector<Model>& models, std::vector<int> nod
       } else if (roll < 22) {
         bool base = false;
         for (const QuantityName& q : kQuantityNames) base = base || q.name == p.name;
-        if (base && !LookUpQuantity(p.name).alias.empty()) {
+        if (base && !LookUpQuantity(p.name).alias.empty() &&
+            !taken(LookUpQuantity(p.name).alias)) {
           const std::string alias(LookUpQuantity(p.name).alias);
           plan.params.push_back({Param{p.type, alias, Literal(rng, p.type), false}, p.name, true});
         }

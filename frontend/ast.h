@@ -45,9 +45,9 @@ using ExprPtr = std::unique_ptr<Expr>;
 
 struct IntLiteral { std::int64_t value = 0; std::string spelling; };
 struct DoubleLiteral { double value = 0; std::string spelling; };
-/// `90 deg`: `si_value` is in SI units; `unit` is nullptr when the unit was unknown (LR004).
+/// `90 deg`: `value_in_si` is in SI units; `unit` is nullptr when the unit was unknown (LR004).
 struct QuantityLiteral {
-  double si_value = 0;
+  double value_in_si = 0;
   std::string number_spelling;
   std::string unit_spelling;
   const Unit* unit = nullptr;

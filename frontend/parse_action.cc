@@ -64,7 +64,12 @@ ast::Action Parser::ParseAction() {
         ParseBlockItems([&]() {
           const std::uint32_t statement_begin = current_.span.begin;
           ast::ExprPtr expr = ParseExpression();
-          if (panic_ || !Expect(TokenKind::kSemicolon, "after the call")) return false;
+          if (panic_ || !Expect(TokenKind::kSemicolon, "after the call")) {
+            // Keep a placeholder so that later checks know the block was not empty.
+            action.execution.push_back(ast::Statement{MakeError(SpanFrom(statement_begin)),
+                                                      SpanFrom(statement_begin)});
+            return false;
+          }
           action.execution.push_back(ast::Statement{std::move(expr), SpanFrom(statement_begin)});
           return true;
         });

@@ -183,7 +183,7 @@ ast::ExprPtr Parser::ParsePrimary() {
       }
       literal.unit_spelling = std::string(token.unit_text);
       literal.unit = token.unit;
-      literal.si_value = token.number * (token.unit != nullptr ? token.unit->to_si : 1.0);
+      literal.value_in_si = token.number * (token.unit != nullptr ? token.unit->to_si : 1.0);
       expr->node = std::move(literal);
       return expr;
     }

@@ -61,10 +61,9 @@ ast::Net Parser::ParseNet() {
         (lookahead().kind == TokenKind::kIdentifier || lookahead().kind == TokenKind::kDot);
     if (is_node) {
       if (seen_transition) {
-        sink_.Report(Code::LR003, current_.span,
-                     "expected a transition, found the node declaration `" +
-                         std::string(current_.text) +
-                         " …`; declare nodes before the first transition");
+        // Reported and skipped: a misplaced node would only cause findings about itself.
+        ErrorExpected("a transition", "(nodes are declared before the first transition)");
+        return false;
       }
       return ParseNetNode(net);
     }

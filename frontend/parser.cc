@@ -85,6 +85,17 @@ void Parser::ErrorExpected(std::string_view expected, std::string_view context) 
 
 bool Parser::Expect(TokenKind kind, std::string_view context) {
   if (Accept(kind)) return true;
+  // A `;` forgotten at the end of a line is reported and assumed, so the next line parses
+  // normally instead of being skipped by recovery.
+  const bool line_break_follows =
+      previous_end_ <= current_.span.begin &&
+      file_.text().substr(previous_end_, current_.span.begin - previous_end_).find('\n') !=
+          std::string_view::npos;
+  if (kind == TokenKind::kSemicolon && line_break_follows && !panic_) {
+    ErrorExpected(Quote(Describe(kind)), context);
+    panic_ = false;
+    return true;
+  }
   ErrorExpected(Quote(Describe(kind)), context);
   return false;
 }

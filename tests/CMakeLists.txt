@@ -1,0 +1,36 @@
+include(GoogleTest)
+
+# Frontend and analysis: the tests CI also runs under AddressSanitizer and UBSan.
+add_executable(lr_frontend_tests
+  frontend/lexer_test.cc
+  frontend/parser_test.cc
+  frontend/loader_test.cc
+  frontend/printer_test.cc
+  frontend/hostile_input_test.cc
+)
+target_link_libraries(lr_frontend_tests PRIVATE lr_driver lr_frontend GTest::gtest_main)
+target_compile_definitions(lr_frontend_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_frontend_tests PROPERTIES LABELS "frontend;sanitize" DISCOVERY_TIMEOUT 60)
+
+add_executable(lr_analysis_tests
+  analysis/golden_test.cc
+  analysis/explanation_test.cc
+  analysis/resolve_test.cc
+)
+target_link_libraries(lr_analysis_tests PRIVATE lr_driver lr_analysis GTest::gtest_main)
+target_compile_definitions(lr_analysis_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_analysis_tests PROPERTIES LABELS "analysis;sanitize" DISCOVERY_TIMEOUT 60)
+
+add_executable(lr_cli_tests cli/cli_test.cc)
+target_link_libraries(lr_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(lr_cli_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LR_BINARY="$<TARGET_FILE:lightrocks>")
+add_dependencies(lr_cli_tests lightrocks)
+gtest_discover_tests(lr_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+
+if(LR_FUZZ)
+  add_executable(lr_fuzz_frontend fuzz/fuzz_frontend.cc)
+  target_link_libraries(lr_fuzz_frontend PRIVATE lr_driver)
+  target_compile_options(lr_fuzz_frontend PRIVATE -fsanitize=fuzzer)
+  target_link_options(lr_fuzz_frontend PRIVATE -fsanitize=fuzzer)
+endif()

@@ -1,0 +1,138 @@
+// Every code of LANGUAGE.md §9 has a long explanation, and its erroneous example produces
+// exactly that code (rustc's `compile_fail,E0382`), while its fixed example has no errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/driver.h"
+#include "cli/explanations.h"
+
+namespace lr {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Codes found by phases this build does not run from `check`; their examples are run by the
+// tests of those phases when they exist.
+const std::set<std::string> kNotFromCheck = {
+    "LR401", "LR402", "LR403", "LR404", "LR405", "LR406", "LR407", "LR409",
+    "LR502", "LR503", "LR601", "LR602", "LR603", "LR604", "LR605", "LR606",
+    "LR607", "LR608", "LR610", "LR611"};
+
+struct ExampleFile {
+  std::string path;
+  std::string text;
+  bool workcell = false;
+};
+
+std::string Section(std::string_view markdown, std::string_view heading) {
+  const auto begin = markdown.find(heading);
+  if (begin == std::string_view::npos) return {};
+  const auto body = begin + heading.size();
+  const auto end = markdown.find("\n## ", body);
+  return std::string(markdown.substr(body, end == std::string_view::npos ? end : end - body));
+}
+
+std::vector<ExampleFile> Blocks(const std::string& section) {
+  std::vector<ExampleFile> files;
+  static const std::regex kFence(R"(```(\w+) file=(\S+)( workcell)?\n([\s\S]*?)```)");
+  for (std::sregex_iterator it(section.begin(), section.end(), kFence), end; it != end; ++it) {
+    files.push_back({(*it)[2].str(), (*it)[4].str(), (*it)[3].matched});
+  }
+  return files;
+}
+
+std::vector<Diagnostic> RunExample(const std::vector<ExampleFile>& files, const fs::path& dir) {
+  std::string workcell;
+  for (const ExampleFile& file : files) {
+    fs::create_directories((dir / file.path).parent_path());
+    std::ofstream(dir / file.path, std::ios::binary) << file.text;
+    if (file.workcell) workcell = (dir / file.path).string();
+  }
+  auto run = RunCheck({{dir.string()}, {dir.string()}, workcell, 100});
+  return run->diagnostics;
+}
+
+class ExplanationTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(ExplanationTest, HasExplanationWithExamples) {
+  const std::string code = GetParam();
+  const Explanation* found = nullptr;
+  for (const Explanation& e : AllExplanations()) {
+    if (e.code == code) found = &e;
+  }
+  ASSERT_NE(found, nullptr) << code << " has no docs/explanations/" << code << ".md";
+  EXPECT_EQ(found->markdown.rfind("# " + code + ":", 0), 0u);
+  const std::string markdown(found->markdown);
+  EXPECT_FALSE(Blocks(Section(markdown, "## Erroneous example")).empty()) << code;
+}
+
+TEST_P(ExplanationTest, ErroneousExampleProducesItsCode) {
+  const std::string code = GetParam();
+  if (kNotFromCheck.contains(code)) GTEST_SKIP() << code << " is not found by `check`";
+  std::string markdown;
+  for (const Explanation& e : AllExplanations()) {
+    if (e.code == code) markdown = std::string(e.markdown);
+  }
+  ASSERT_FALSE(markdown.empty());
+  const fs::path dir = fs::temp_directory_path() / ("lr-explain-" + code);
+  fs::remove_all(dir);
+  const auto erroneous = Blocks(Section(markdown, "## Erroneous example"));
+  const auto diagnostics = RunExample(erroneous, dir);
+  bool has_code = false;
+  for (const Diagnostic& d : diagnostics) {
+    const std::string name(Info(d.code).name);
+    if (name == code) has_code = true;
+    if (name != code) {
+      EXPECT_NE(d.severity, Severity::kError) << code << " example also gives " << name << ": "
+                                              << d.message;
+    }
+  }
+  EXPECT_TRUE(has_code) << "the erroneous example of " << code << " does not produce it";
+
+  // The fixed example replaces the files it names and has no errors.
+  const auto fixed = Blocks(Section(markdown, "## Fixed example"));
+  if (!fixed.empty()) {
+    for (const auto& d : RunExample(fixed, dir)) {
+      EXPECT_NE(d.severity, Severity::kError)
+          << "fixed example of " << code << " gives " << Info(d.code).name << ": " << d.message;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+std::vector<std::string> AllCodeNames() {
+  std::vector<std::string> names;
+  for (const CodeInfo& info : AllCodes()) names.emplace_back(info.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Codes, ExplanationTest, testing::ValuesIn(AllCodeNames()),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
+
+TEST(Explanations, NoExplanationForAnUnknownCode) {
+  std::set<std::string> codes(AllCodeNames().begin(), AllCodeNames().end());
+  for (const Explanation& e : AllExplanations()) {
+    EXPECT_TRUE(codes.contains(std::string(e.code))) << e.code;
+  }
+}
+
+TEST(Explanations, DiagnosticsReferenceIsUpToDate) {
+  std::ostringstream out, err;
+  ASSERT_EQ(RunExplainCommand("", true, out, err), 0);
+  std::ifstream in(fs::path(LR_SOURCE_DIR) / "docs/diagnostics.md", std::ios::binary);
+  std::stringstream committed;
+  committed << in.rdbuf();
+  EXPECT_EQ(committed.str(), out.str())
+      << "regenerate with `build/cli/lightrocks explain --all > docs/diagnostics.md`";
+}
+
+}  // namespace
+}  // namespace lr

@@ -1,0 +1,213 @@
+#include <gtest/gtest.h>
+
+#include "frontend/ast_dump.h"
+#include "tests/frontend/test_util.h"
+
+namespace lr {
+namespace {
+
+using testing_util::ParseText;
+
+TEST(Parser, ClassDiagram) {
+  auto p = ParseText(R"(package lbr;
+<<robot>> classdiagram LBR {
+  interface Arm extends Device, other.Base {
+    <<ptp>> void moveTo(Pose target, Velocity speed);
+    <<sensor>> Torque torque();
+  }
+  interface Device;
+}
+)");
+  EXPECT_TRUE(p->codes.empty()) << ::testing::PrintToString(p->codes);
+  const auto& cd = std::get<ast::ClassDiagram>(p->file.model);
+  EXPECT_TRUE(cd.IsRobotApi());
+  ASSERT_EQ(cd.interfaces.size(), 2u);
+  EXPECT_EQ(cd.interfaces[0].extends[1].ToString(), "other.Base");
+  ASSERT_EQ(cd.interfaces[0].methods.size(), 2u);
+  EXPECT_TRUE(cd.interfaces[0].methods[0].stereotypes.Has("ptp"));
+  EXPECT_EQ(cd.interfaces[0].methods[0].params[1].type.ToString(), "Velocity");
+  EXPECT_FALSE(cd.interfaces[1].has_body);
+}
+
+TEST(Parser, ActionWithRulesLikelihoodsAndDuration) {
+  auto p = ParseText(R"(package a;
+import lbr.*;
+action Spin {
+  parameters {
+    Arm arm;
+    Angle angle = 360 deg;
+  }
+  execution {
+    arm.spin(angle, 2 Nm, 300 Nm/rad);
+  }
+  entry: arm.externalForce() < 20 N;
+  exit tightened (p = 0.7): arm.torque() >= 2 Nm;
+  exit other (p = 0.3): !(arm.rotated() >= angle) || arm.torque() < 2 Nm;
+  duration 2 s;
+}
+)");
+  EXPECT_TRUE(p->codes.empty()) << ::testing::PrintToString(p->codes);
+  const auto& action = std::get<ast::Action>(p->file.model);
+  EXPECT_EQ(action.parameters.parameters.size(), 2u);
+  EXPECT_EQ(action.exits.size(), 2u);
+  EXPECT_DOUBLE_EQ(*action.exits[0].likelihood, 0.7);
+  ASSERT_TRUE(action.duration != nullptr);
+  EXPECT_EQ(DumpExpr(*action.exits[1].condition),
+            "(|| (! (>= (. arm rotated ( )) angle)) (< (. arm torque ( )) qty:2_Nm))");
+  EXPECT_EQ(DumpExpr(*action.execution[0].expr),
+            "(. arm spin ( angle qty:2_Nm qty:300_Nm/rad))");
+}
+
+TEST(Parser, NetWithShorthandSourcesAndAssignments) {
+  auto p = ParseText(R"(package s;
+skill Screwing {
+  parameters { Torque torque = 2 Nm; }
+  outcomes fixed, failed;
+  Spin spin;
+  a.b.Open release;
+  start -> spin (maxTorque = torque, angle = 90 deg);
+  spin:tightened -> fixed;
+  spin:pushed, spin:pulled -> failed;
+  release -> spin;
+}
+)");
+  EXPECT_TRUE(p->codes.empty()) << ::testing::PrintToString(p->codes);
+  const auto& net = std::get<ast::Net>(p->file.model);
+  EXPECT_EQ(net.kind, ast::NetKind::kSkill);
+  ASSERT_EQ(net.nodes.size(), 2u);
+  EXPECT_EQ(net.nodes[1].model.ToString(), "a.b.Open");
+  ASSERT_EQ(net.transitions.size(), 4u);
+  EXPECT_TRUE(net.transitions[0].from_start);
+  EXPECT_EQ(net.transitions[0].assignments.size(), 2u);
+  EXPECT_EQ(net.transitions[2].sources.size(), 2u);
+  EXPECT_FALSE(net.transitions[3].sources[0].outcome.has_value());
+}
+
+TEST(Parser, Workcell) {
+  auto p = ParseText(R"(package cells;
+workcell ScrewCell {
+  robot lbr urdf "../robots/iiwa14.urdf" base (0 m, 0 m, 0.9 m) rpy (0 deg, 0 deg, 0 deg);
+  tool gripper urdf "../robots/g.urdf" mount iiwa_link_ee tcp (0 m, 0 m, 0.16 m);
+  box table size (1.2 m, 0.8 m, 0.04 m) at (0.6 m, 0 m, 0.88 m);
+  cylinder post radius 30 mm length 0.3 m at (0.5 m, -0.3 m, 1.05 m);
+  object cylinder screw radius 4 mm length 25 mm at (0.55 m, 0.25 m, 0.9125 m);
+  mesh fixture file "f.stl" scale 0.001 at (0 m, 0 m, 0 m) rpy (0 deg, 0 deg, 90 deg);
+  contact screw with post;
+  pose home joints (0 deg, 30 deg, 0 deg, -60 deg, 0 deg, 90 deg, 0 deg);
+  pose aboveScrew at (0.55 m, 0.25 m, 1.1 m) rpy (180 deg, 0 deg, 0 deg);
+  bind Arm -> lbr;
+}
+)");
+  EXPECT_TRUE(p->codes.empty()) << ::testing::PrintToString(p->codes);
+  const auto& cell = std::get<ast::Workcell>(p->file.model);
+  ASSERT_EQ(cell.items.size(), 10u);
+  const auto& screw = std::get<ast::ShapeItem>(cell.items[4].item);
+  EXPECT_TRUE(screw.movable);
+  EXPECT_EQ(screw.kind, ast::ShapeKind::kCylinder);
+  const auto& home = std::get<ast::PoseItem>(cell.items[7].item);
+  EXPECT_TRUE(home.is_joint_pose);
+  EXPECT_EQ(home.joints.size(), 7u);
+}
+
+TEST(Parser, ReportsEveryErrorOfAFile) {
+  auto p = ParseText(R"(package s;
+skill Bad {
+  outcomes ok;
+  Spin spin
+  Open open;
+  start -> spin (x = );
+  spin:done ok;
+  open -> ok;
+  -> ok;
+}
+)");
+  const std::vector<std::string> expected = {"LR003@4:12", "LR003@6:22", "LR003@7:13",
+                                             "LR003@9:3"};
+  EXPECT_EQ(p->codes, expected);
+  // Recovery kept the good items.
+  const auto& net = std::get<ast::Net>(p->file.model);
+  EXPECT_EQ(net.nodes.size(), 2u);
+  EXPECT_EQ(net.transitions.size(), 1u);
+}
+
+TEST(Parser, MissingSemicolonAtLineEndIsAssumed) {
+  auto p = ParseText("package a;\nskill S {\n  outcomes ok\n  A a;\n  start -> a;\n  a -> ok;\n}\n");
+  EXPECT_EQ(p->codes, std::vector<std::string>{"LR003@3:14"});
+  EXPECT_EQ(std::get<ast::Net>(p->file.model).nodes.size(), 1u);
+}
+
+TEST(Parser, ExpectedFoundMessage) {
+  auto p = ParseText("package a;\nskill S {\n  outcomes ok;\n  start => a;\n}\n");
+  ASSERT_FALSE(p->diagnostics.empty());
+  EXPECT_EQ(p->diagnostics[0].message, "expected `->` in the transition, found `=`");
+}
+
+std::string Nested(std::size_t depth) {
+  return "package a;\naction A {\n  execution {\n    arm.spin(" + std::string(depth, '(') + "1" +
+         std::string(depth, ')') + ");\n  }\n  exit done: true;\n}\n";
+}
+
+TEST(Parser, DeepNestingIsACleanLR003) {
+  auto p = ParseText(Nested(100000));
+  ASSERT_EQ(p->diagnostics.size(), 1u) << ::testing::PrintToString(p->codes);
+  EXPECT_EQ(p->diagnostics[0].code, Code::LR003);
+  EXPECT_NE(p->diagnostics[0].message.find("nesting too deep"), std::string::npos);
+  // The rest of the action still parsed.
+  EXPECT_EQ(std::get<ast::Action>(p->file.model).exits.size(), 1u);
+}
+
+TEST(Parser, NestingWithinTheLimitParses) {
+  auto p = ParseText(Nested(100));
+  EXPECT_TRUE(p->codes.empty()) << ::testing::PrintToString(p->codes);
+}
+
+TEST(Parser, LongOperatorChainsAndUnaryRunsAreBounded) {
+  std::string sum = "1";
+  for (int i = 0; i < 100000; ++i) sum += " + 1";
+  auto p = ParseText("package a;\nskill S {\n  outcomes ok;\n  A a;\n  start -> a (x = " + sum +
+                     ");\n  a -> ok;\n}\n");
+  ASSERT_FALSE(p->diagnostics.empty());
+  EXPECT_EQ(p->diagnostics[0].code, Code::LR003);
+  auto q = ParseText("package a;\naction A {\n  execution { a.b(); }\n  exit x: " +
+                     std::string(100000, '!') + "true;\n}\n");
+  ASSERT_EQ(q->diagnostics.size(), 1u);
+  EXPECT_EQ(q->diagnostics[0].code, Code::LR003);
+}
+
+TEST(Parser, ComparisonsDoNotChain) {
+  auto p = ParseText("package a;\naction A {\n  execution { a.b(); }\n  exit x: 1 < 2 < 3;\n}\n");
+  ASSERT_EQ(p->diagnostics.size(), 1u);
+  EXPECT_EQ(p->diagnostics[0].code, Code::LR003);
+  ASSERT_TRUE(p->diagnostics[0].help.has_value());
+}
+
+TEST(Parser, ActionSectionOrderIsEnforced) {
+  auto p = ParseText(
+      "package a;\naction A {\n  exit x: true;\n  execution { a.b(); }\n}\n");
+  EXPECT_EQ(p->codes, std::vector<std::string>{"LR003@4:3"});
+}
+
+TEST(Parser, TrailingContentAfterTheModel) {
+  auto p = ParseText("package a;\nskill S {\n  outcomes ok;\n}\nskill T {}\n");
+  EXPECT_EQ(p->codes, std::vector<std::string>{"LR003@5:1"});
+}
+
+TEST(Parser, EmptyFileIsOneError) {
+  auto p = ParseText("");
+  ASSERT_EQ(p->diagnostics.size(), 1u);
+  EXPECT_EQ(p->diagnostics[0].code, Code::LR003);
+  EXPECT_FALSE(p->file.has_model());
+}
+
+TEST(Parser, SpansCoverTheirNodes) {
+  const std::string text = "package a;\nskill S {\n  outcomes ok;\n  A a;\n  start -> a;\n  a -> ok;\n}\n";
+  auto p = ParseText(text);
+  const auto& net = std::get<ast::Net>(p->file.model);
+  const Span node = net.nodes[0].span;
+  EXPECT_EQ(text.substr(node.begin, node.end - node.begin), "A a;");
+  const Span t = net.transitions[1].span;
+  EXPECT_EQ(text.substr(t.begin, t.end - t.begin), "a -> ok;");
+}
+
+}  // namespace
+}  // namespace lr
