@@ -282,10 +282,15 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
 
   // Every file under a root or a request, once.
   std::vector<FoundFile> found;
-  for (const Root& root : roots) Discover(root.display, found, set.io_problems);
+  std::set<fs::path> searched;
+  for (const Root& root : roots) {
+    if (searched.insert(root.absolute).second) Discover(root.display, found, set.io_problems);
+  }
   for (const Request& request : requests) {
     if (request.is_folder) {
-      Discover(request.display, found, set.io_problems);
+      if (searched.insert(request.absolute).second) {
+        Discover(request.display, found, set.io_problems);
+      }
     } else {
       found.push_back({request.display, request.absolute});
     }

@@ -32,6 +32,7 @@ ast::Action Parser::ParseAction() {
       return action;
     }
   }
+  const std::size_t findings_before = sink_.diagnostics().size();
   int last_section = -1;
   bool has_execution = false;
   auto order_check = [&](Section section, Span span) {
@@ -134,10 +135,12 @@ ast::Action Parser::ParseAction() {
   const Span close = current_.span;
   Expect(TokenKind::kRightBrace, "to close the action");
   action.span = SpanFrom(begin);
-  if (!has_execution) {
+  // A missing section is only news when the body had no syntax error that could explain it.
+  const bool body_clean = sink_.diagnostics().size() == findings_before;
+  if (body_clean && !has_execution) {
     sink_.Report(Code::LR003, Span{id_, close.begin, close.begin},
                  "expected an `execution` block in action `" + action.name.name + "`");
-  } else if (action.exits.empty()) {
+  } else if (body_clean && action.exits.empty()) {
     sink_.Report(Code::LR003, Span{id_, close.begin, close.begin},
                  "expected at least one `exit` rule in action `" + action.name.name +
                      "`; the exit rules are the action's outcomes");

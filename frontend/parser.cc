@@ -64,7 +64,8 @@ bool Parser::Accept(TokenKind kind) {
   return true;
 }
 
-void Parser::ErrorExpected(std::string_view expected, std::string_view context) {
+void Parser::ErrorExpected(std::string_view expected, std::string_view context,
+                           bool after_previous) {
   if (panic_) return;
   panic_ = true;
   if (sink_.Saturated(id_)) return;
@@ -75,7 +76,7 @@ void Parser::ErrorExpected(std::string_view expected, std::string_view context) 
   // later line (where rustc points too).
   Span span = current_.span;
   const std::string_view text = file_.text();
-  if (previous_end_ > 0 && previous_end_ <= current_.span.begin &&
+  if (after_previous && previous_end_ > 0 && previous_end_ <= current_.span.begin &&
       text.substr(previous_end_, current_.span.begin - previous_end_).find('\n') !=
           std::string_view::npos) {
     span = Span{id_, previous_end_, previous_end_};
@@ -92,11 +93,11 @@ bool Parser::Expect(TokenKind kind, std::string_view context) {
       file_.text().substr(previous_end_, current_.span.begin - previous_end_).find('\n') !=
           std::string_view::npos;
   if (kind == TokenKind::kSemicolon && line_break_follows && !panic_) {
-    ErrorExpected(Quote(Describe(kind)), context);
+    ErrorExpected(Quote(Describe(kind)), context, true);
     panic_ = false;
     return true;
   }
-  ErrorExpected(Quote(Describe(kind)), context);
+  ErrorExpected(Quote(Describe(kind)), context, kind == TokenKind::kSemicolon);
   return false;
 }
 

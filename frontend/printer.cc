@@ -85,14 +85,13 @@ class Printer {
       Begin(file_.package_span);
       out_ += "package " + file_.package->ToString() + ";";
       End(file_.package_span);
-      force_blank_ = true;
     }
     for (const ast::Import& import : file_.imports) {
       Begin(import.span);
       out_ += "import " + import.name.ToString() + (import.wildcard ? ".*" : "") + ";";
       End(import.span);
     }
-    if (!file_.imports.empty()) force_blank_ = true;
+    if (file_.package || !file_.imports.empty()) force_blank_ = true;
     std::visit(Overloaded{[](const std::monostate&) {}, [&](const auto& m) { Model(m); }},
                file_.model);
     FlushComments(static_cast<std::uint32_t>(text_.size()));

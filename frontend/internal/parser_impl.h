@@ -30,7 +30,10 @@ class Parser {
   /// Consumes `kind` or reports LR003 "expected `what`, found …" and returns false.
   bool Expect(TokenKind kind, std::string_view context = {});
   bool ExpectWord(std::string_view word, std::string_view context = {});
-  void ErrorExpected(std::string_view expected, std::string_view context = {});
+  /// `after_previous`: a missing terminator, shown right after the previous token when the
+  /// current one is on a later line.
+  void ErrorExpected(std::string_view expected, std::string_view context = {},
+                     bool after_previous = false);
   /// Skips to just after the next `;` or to the `}` that closes the current block (not
   /// consumed), stepping over nested braces. Ends panic mode.
   void Recover();

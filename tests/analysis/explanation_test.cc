@@ -118,7 +118,8 @@ INSTANTIATE_TEST_SUITE_P(Codes, ExplanationTest, testing::ValuesIn(AllCodeNames(
                          });
 
 TEST(Explanations, NoExplanationForAnUnknownCode) {
-  std::set<std::string> codes(AllCodeNames().begin(), AllCodeNames().end());
+  const std::vector<std::string> names = AllCodeNames();
+  const std::set<std::string> codes(names.begin(), names.end());
   for (const Explanation& e : AllExplanations()) {
     EXPECT_TRUE(codes.contains(std::string(e.code))) << e.code;
   }

@@ -75,7 +75,7 @@ TEST(Cli, ErrorsAreExitCode1AndRendered) {
   EXPECT_NE(r.out.find("error[LR104]: `grip` (action `Grip`) has no outcome `slipped`"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("   |   grip:slipped -> missed;\n      |        ^~~~~~~"), std::string::npos)
+  EXPECT_NE(r.out.find("   14 |   grip:slipped -> missed;\n      |        ^~~~~~~"), std::string::npos)
       << r.out;
 }
 

@@ -53,7 +53,7 @@ action Spin {
   EXPECT_DOUBLE_EQ(*action.exits[0].likelihood, 0.7);
   ASSERT_TRUE(action.duration != nullptr);
   EXPECT_EQ(DumpExpr(*action.exits[1].condition),
-            "(|| (! (>= (. arm rotated ( )) angle)) (< (. arm torque ( )) qty:2_Nm))");
+            "(|| (! (>= (. arm rotated ()) angle)) (< (. arm torque ()) qty:2_Nm))");
   EXPECT_EQ(DumpExpr(*action.execution[0].expr),
             "(. arm spin ( angle qty:2_Nm qty:300_Nm/rad))");
 }

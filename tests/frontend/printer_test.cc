@@ -68,7 +68,7 @@ TEST(Printer, CanonicalSpacingAndParentheses) {
       "package  a ;import b.*;\naction   A{parameters{Angle x=90deg;}execution{arm . spin((x),2 Nm);}"
       "exit done(p=1):!(arm.t()>=1 Nm)&&(true||false);}";
   const std::string expected =
-      "package a;\n\nimport b.*;\n\naction A {\n  parameters {\n    Angle x = 90 deg;\n  }\n"
+      "package a;\nimport b.*;\n\naction A {\n  parameters {\n    Angle x = 90 deg;\n  }\n"
       "  execution {\n    arm.spin(x, 2 Nm);\n  }\n  exit done (p = 1): !(arm.t() >= 1 Nm) && "
       "(true || false);\n}\n";
   EXPECT_EQ(Format(messy), expected);
@@ -77,7 +77,7 @@ TEST(Printer, CanonicalSpacingAndParentheses) {
 
 TEST(Printer, KeepsParenthesesThatChangeMeaning) {
   const std::string text =
-      "package a;\n\naction A {\n  execution {\n    a.b((1 - 2) - 3, 1 - (2 - 3), (1 + 2) * 3, -(1 + 2));\n"
+      "package a;\n\naction A {\n  execution {\n    a.b(1 - 2 - 3, 1 - (2 - 3), (1 + 2) * 3, -(1 + 2));\n"
       "  }\n  exit x: (a.c() == 1) == true;\n}\n";
   EXPECT_EQ(Format(text), text);
 }
