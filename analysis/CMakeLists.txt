@@ -1,5 +1,6 @@
 add_library(lr_analysis
   internal/expr_checker.cc
+  net_analysis.cc
   program.cc
   resolve.cc
   resolve_action.cc

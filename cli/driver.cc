@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "analysis/net_analysis.h"
 #include "analysis/resolve.h"
 #include "frontend/symbol_table.h"
 
@@ -45,7 +46,8 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
       }
     }
   }
-  Resolve(run->models, symbols, resolve, sink);
+  const Program program = Resolve(run->models, symbols, resolve, sink);
+  AnalyzeNets(program, sink);
 
   std::vector<bool> requested(run->models.sources.size(), false);
   for (const LoadedFile& file : run->models.files) {

@@ -10,7 +10,7 @@ add_executable(lr_frontend_tests
 )
 target_link_libraries(lr_frontend_tests PRIVATE lr_driver lr_frontend GTest::gtest_main)
 target_compile_definitions(lr_frontend_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(lr_frontend_tests PROPERTIES LABELS "frontend;sanitize" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(lr_frontend_tests PROPERTIES LABELS sanitize DISCOVERY_TIMEOUT 60)
 
 add_executable(lr_analysis_tests
   analysis/golden_test.cc
@@ -19,7 +19,7 @@ add_executable(lr_analysis_tests
 )
 target_link_libraries(lr_analysis_tests PRIVATE lr_driver lr_analysis GTest::gtest_main)
 target_compile_definitions(lr_analysis_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(lr_analysis_tests PROPERTIES LABELS "analysis;sanitize" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(lr_analysis_tests PROPERTIES LABELS sanitize DISCOVERY_TIMEOUT 60)
 
 add_executable(lr_cli_tests cli/cli_test.cc)
 target_link_libraries(lr_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)

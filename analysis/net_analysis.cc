@@ -1,0 +1,467 @@
+// The net analyses. One net is a graph: nodes, and for each node one edge per outcome its model
+// can finish with. Everything here is iterative (no recursion), so a net of 100,000 nodes and
+// 1,000,000 transitions needs no deep stack.
+#include "analysis/net_analysis.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace lr {
+namespace {
+
+constexpr int kNone = -1;
+
+struct Edge {
+  int transition = kNone;  // index into ast::Net::transitions
+  Span source_span;
+};
+
+// Where a transition leads.
+struct Target {
+  int node = kNone;
+  int outcome = kNone;
+};
+
+class NetAnalyzer {
+ public:
+  NetAnalyzer(const Program& program, const ModelSymbol& model, NetAnalysis& analysis,
+              DiagnosticSink& sink)
+      : program_(program),
+        model_(model),
+        net_(std::get<ast::Net>(model.file->model)),
+        info_(program.info(&model)),
+        analysis_(analysis),
+        sink_(sink) {}
+
+  OutcomeSummary Run();
+
+ private:
+  const std::vector<std::string>& Declared(int node) const {
+    return program_.info(info_.node_models[node]).outcomes;
+  }
+  const OutcomeSummary& Possible(int node) const {
+    return analysis_.summaries[SummaryIndex(info_.node_models[node])];
+  }
+  std::size_t SummaryIndex(const ModelSymbol* symbol) const {
+    return static_cast<std::size_t>(symbol - program_.symbols().models().data());
+  }
+  static int IndexOf(const std::vector<std::string>& names, std::string_view name) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return static_cast<int>(i);
+    }
+    return kNone;
+  }
+  std::string NodeName(int node) const { return net_.nodes[node].name.name; }
+  std::string Where() const {
+    return std::string(Spelling(model_.kind)) + " `" + model_.name + "`";
+  }
+  bool BuildEdges();
+  void Explore();
+  std::vector<WitnessStep> PathTo(int node) const;
+  void CoReachability();
+  void ReportFindings();
+  void ReportCycles();
+
+  const Program& program_;
+  const ModelSymbol& model_;
+  const ast::Net& net_;
+  const ModelInfo& info_;
+  NetAnalysis& analysis_;
+  DiagnosticSink& sink_;
+
+  bool complete_ = true;  // every node resolved
+  std::vector<std::vector<Edge>> edges_;  // [node][declared outcome of its model]
+  std::vector<Target> targets_;           // per transition
+  std::vector<int> starts_;
+  int start_node_ = kNone;
+  // Exploration.
+  std::vector<int> distance_;
+  std::vector<int> parent_;            // node before, kNone for the start node
+  std::vector<std::string> via_;       // outcome of the parent that led here
+  std::vector<Span> via_span_;
+  std::vector<int> order_;             // nodes in BFS order
+  std::vector<bool> outcome_reached_;
+  std::vector<bool> co_reachable_;
+};
+
+bool NetAnalyzer::BuildEdges() {
+  const int node_count = static_cast<int>(net_.nodes.size());
+  std::unordered_map<std::string_view, int> node_index;
+  node_index.reserve(net_.nodes.size());
+  for (int i = 0; i < node_count; ++i) node_index.try_emplace(net_.nodes[i].name.name, i);
+  edges_.assign(net_.nodes.size(), {});
+  for (int i = 0; i < node_count; ++i) {
+    if (info_.node_models[i] == nullptr) {
+      complete_ = false;
+      continue;
+    }
+    edges_[i].assign(Declared(i).size(), Edge{});
+  }
+  targets_.assign(net_.transitions.size(), Target{});
+  for (std::size_t t = 0; t < net_.transitions.size(); ++t) {
+    const ast::Transition& transition = net_.transitions[t];
+    if (auto it = node_index.find(transition.target.name); it != node_index.end()) {
+      targets_[t].node = it->second;
+    } else {
+      targets_[t].outcome = IndexOf(info_.outcomes, transition.target.name);
+    }
+    if (transition.from_start) {
+      starts_.push_back(static_cast<int>(t));
+      continue;
+    }
+    for (const ast::TransitionSource& source : transition.sources) {
+      auto it = node_index.find(source.node.name);
+      if (it == node_index.end() || info_.node_models[it->second] == nullptr) continue;
+      const int node = it->second;
+      const auto& declared = Declared(node);
+      int outcome = kNone;
+      if (source.outcome) {
+        outcome = IndexOf(declared, source.outcome->name);
+      } else if (declared.size() == 1) {
+        outcome = 0;
+      }
+      if (outcome == kNone) continue;  // LR104 or LR408, reported by resolution
+      Edge& edge = edges_[node][outcome];
+      if (edge.transition != kNone) {
+        Diagnostic& d = sink_.Report(
+            Code::LR405, source.span,
+            "second transition for `" + source.node.name + ":" + declared[outcome] + "` in " +
+                Where() + "; execution could take either");
+        d.notes.push_back({"the first is here", edge.source_span});
+        d.help = "keep one transition per node and outcome";
+        continue;
+      }
+      edge = Edge{static_cast<int>(t), source.span};
+    }
+  }
+  if (starts_.empty()) {
+    Diagnostic& d = sink_.Report(Code::LR406, net_.name.span,
+                                 Where() + " has no `start` transition");
+    if (!net_.nodes.empty()) {
+      d.help = "add `start -> " + net_.nodes[0].name.name + ";`";
+    }
+    return false;
+  }
+  for (std::size_t k = 1; k < starts_.size(); ++k) {
+    Diagnostic& d = sink_.Report(Code::LR406, net_.transitions[starts_[k]].span,
+                                 Where() + " has " + std::to_string(starts_.size()) +
+                                     " `start` transitions; a net starts at exactly one node");
+    d.notes.push_back({"the first is here", net_.transitions[starts_[0]].span});
+  }
+  start_node_ = targets_[starts_[0]].node;
+  return start_node_ != kNone;
+}
+
+void NetAnalyzer::Explore() {
+  const std::size_t n = net_.nodes.size();
+  distance_.assign(n, kNone);
+  parent_.assign(n, kNone);
+  via_.assign(n, {});
+  via_span_.assign(n, {});
+  outcome_reached_.assign(info_.outcomes.size(), false);
+  distance_[start_node_] = 0;
+  order_.push_back(start_node_);
+  for (std::size_t head = 0; head < order_.size(); ++head) {
+    const int u = order_[head];
+    const auto& declared = Declared(u);
+    for (const std::string& outcome : Possible(u).outcomes) {
+      const int index = IndexOf(declared, outcome);
+      if (index == kNone) continue;
+      const Edge& edge = edges_[u][index];
+      if (edge.transition == kNone) continue;
+      const Target& target = targets_[edge.transition];
+      if (target.outcome != kNone) outcome_reached_[target.outcome] = true;
+      if (target.node != kNone && distance_[target.node] == kNone) {
+        distance_[target.node] = distance_[u] + 1;
+        parent_[target.node] = u;
+        via_[target.node] = outcome;
+        via_span_[target.node] = edge.source_span;
+        order_.push_back(target.node);
+      }
+    }
+  }
+}
+
+std::vector<WitnessStep> NetAnalyzer::PathTo(int node) const {
+  std::vector<WitnessStep> steps;
+  for (int v = node; parent_[v] != kNone; v = parent_[v]) {
+    steps.push_back({NodeName(parent_[v]) + ":" + via_[v], via_span_[v]});
+  }
+  std::reverse(steps.begin(), steps.end());
+  return steps;
+}
+
+void NetAnalyzer::CoReachability() {
+  // Backwards from the nodes that end the net's execution: a live edge to an outcome, or an
+  // unhandled outcome (stuck: LR404 reports it, so it does not also count as a livelock).
+  const std::size_t n = net_.nodes.size();
+  std::vector<std::vector<int>> predecessors(n);
+  co_reachable_.assign(n, false);
+  std::vector<int> stack;
+  for (int u : order_) {
+    const auto& declared = Declared(u);
+    bool ends = false;
+    for (const std::string& outcome : Possible(u).outcomes) {
+      const int index = IndexOf(declared, outcome);
+      if (index == kNone) continue;
+      const Edge& edge = edges_[u][index];
+      if (edge.transition == kNone) {
+        ends = true;
+        continue;
+      }
+      const Target& target = targets_[edge.transition];
+      if (target.outcome != kNone) ends = true;
+      if (target.node != kNone) predecessors[target.node].push_back(u);
+    }
+    if (ends) {
+      co_reachable_[u] = true;
+      stack.push_back(u);
+    }
+  }
+  while (!stack.empty()) {
+    const int v = stack.back();
+    stack.pop_back();
+    for (int u : predecessors[v]) {
+      if (!co_reachable_[u]) {
+        co_reachable_[u] = true;
+        stack.push_back(u);
+      }
+    }
+  }
+}
+
+void NetAnalyzer::ReportFindings() {
+  const std::size_t n = net_.nodes.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (distance_[i] != kNone || info_.node_models[i] == nullptr) continue;
+    Diagnostic& d = sink_.Report(Code::LR403, net_.nodes[i].span,
+                                 "node `" + net_.nodes[i].name.name + "` of " + Where() +
+                                     " can never be reached from `start`");
+    d.help = "connect it with a transition from a reachable node, or remove it";
+  }
+  for (int u : order_) {
+    const auto& declared = Declared(u);
+    const OutcomeSummary& possible = Possible(u);
+    const ModelSymbol* node_model = info_.node_models[u];
+    for (std::size_t k = 0; k < declared.size(); ++k) {
+      const bool can = IndexOf(possible.outcomes, declared[k]) != kNone;
+      const Edge& edge = edges_[u][k];
+      if (!can && edge.transition != kNone) {
+        Diagnostic& d = sink_.Report(
+            Code::LR402, edge.source_span,
+            "dead transition: `" + NodeName(u) + "` (" + std::string(Spelling(node_model->kind)) +
+                " `" + node_model->name + "`) can never finish with `" + declared[k] + "`");
+        std::string list;
+        for (const std::string& o : possible.outcomes) list += (list.empty() ? "`" : ", `") + o + "`";
+        d.notes.push_back({"`" + node_model->name + "` can finish with " +
+                               (list.empty() ? std::string("no outcome") : list),
+                           node_model->file->model_name()->span});
+      }
+      if (can && edge.transition == kNone) {
+        Diagnostic& d = sink_.Report(
+            Code::LR404, net_.nodes[u].span,
+            "outcome `" + declared[k] + "` of `" + NodeName(u) + "` is not handled");
+        std::string list;
+        for (std::size_t j = 0; j < possible.outcomes.size(); ++j) {
+          if (j > 0) list += j + 1 == possible.outcomes.size() ? " or " : ", ";
+          list += "`" + possible.outcomes[j] + "`";
+        }
+        d.notes.push_back({"`" + node_model->name + "` can finish with " + list,
+                           node_model->file->model_name()->span});
+        std::string fallback = info_.outcomes.empty() ? "…" : info_.outcomes.back();
+        for (const std::string& o : info_.outcomes) {
+          if (o.find("fail") != std::string::npos) fallback = o;
+        }
+        d.help = "add a transition such as `" + NodeName(u) + ":" + declared[k] + " -> " +
+                 fallback + ";`";
+        d.witness = PathTo(u);
+        d.witness.push_back({NodeName(u) + ":" + declared[k], net_.nodes[u].span});
+      }
+    }
+  }
+  for (std::size_t k = 0; k < info_.outcomes.size(); ++k) {
+    if (outcome_reached_[k]) continue;
+    Span span = net_.outcomes_span;
+    for (const ast::Identifier& outcome : net_.outcomes) {
+      if (outcome.name == info_.outcomes[k]) span = outcome.span;
+    }
+    Diagnostic& d = sink_.Report(Code::LR401, span,
+                                 "outcome `" + info_.outcomes[k] + "` of " + Where() +
+                                     " can never be reached");
+    d.help = "add a transition to `" + info_.outcomes[k] +
+             "` from a reachable node, or remove the outcome";
+  }
+  // LR407 at the entry of each region from which no outcome is reachable.
+  auto report_livelock = [&](int v, std::vector<WitnessStep> path) {
+    Diagnostic& d = sink_.Report(Code::LR407, net_.nodes[v].span,
+                                 "livelock: from `" + NodeName(v) + "` no outcome of " + Where() +
+                                     " can be reached");
+    // The cycle it is caught in: follow the first possible outcome until a node repeats.
+    std::vector<bool> seen(net_.nodes.size(), false);
+    int u = v;
+    while (u != kNone && !seen[u]) {
+      seen[u] = true;
+      int next = kNone;
+      for (const std::string& outcome : Possible(u).outcomes) {
+        const int index = IndexOf(Declared(u), outcome);
+        if (index == kNone || edges_[u][index].transition == kNone) continue;
+        path.push_back({NodeName(u) + ":" + outcome, edges_[u][index].source_span});
+        next = targets_[edges_[u][index].transition].node;
+        break;
+      }
+      u = next;
+    }
+    d.witness = std::move(path);
+    d.help = "give the cycle a transition to one of the net's outcomes";
+  };
+  if (!co_reachable_[start_node_]) {
+    report_livelock(start_node_, {});
+  }
+  std::vector<bool> reported(net_.nodes.size(), false);
+  for (int u : order_) {
+    if (!co_reachable_[u]) continue;
+    for (std::size_t k = 0; k < edges_[u].size(); ++k) {
+      const Edge& edge = edges_[u][k];
+      if (edge.transition == kNone) continue;
+      const int v = targets_[edge.transition].node;
+      if (v == kNone || co_reachable_[v] || reported[v] || v == start_node_) continue;
+      if (IndexOf(Possible(u).outcomes, Declared(u)[k]) == kNone) continue;
+      reported[v] = true;
+      report_livelock(v, PathTo(v));
+    }
+  }
+}
+
+void NetAnalyzer::ReportCycles() {
+  // Strongly connected components of the live graph over co-reachable nodes (iterative Tarjan).
+  const int n = static_cast<int>(net_.nodes.size());
+  std::vector<std::vector<int>> successors(n);
+  for (int u : order_) {
+    if (!co_reachable_[u]) continue;
+    for (const std::string& outcome : Possible(u).outcomes) {
+      const int index = IndexOf(Declared(u), outcome);
+      if (index == kNone || edges_[u][index].transition == kNone) continue;
+      const int v = targets_[edges_[u][index].transition].node;
+      if (v != kNone && co_reachable_[v]) successors[u].push_back(v);
+    }
+  }
+  std::vector<int> index(n, kNone), low(n, 0), component(n, kNone);
+  std::vector<bool> on_stack(n, false);
+  std::vector<int> stack;
+  std::vector<std::pair<int, std::size_t>> call;  // node, next successor
+  int counter = 0;
+  int components = 0;
+  for (int root : order_) {
+    if (!co_reachable_[root] || index[root] != kNone) continue;
+    call.push_back({root, 0});
+    index[root] = low[root] = counter++;
+    stack.push_back(root);
+    on_stack[root] = true;
+    while (!call.empty()) {
+      auto& [u, next] = call.back();
+      if (next < successors[u].size()) {
+        const int v = successors[u][next++];
+        if (index[v] == kNone) {
+          index[v] = low[v] = counter++;
+          stack.push_back(v);
+          on_stack[v] = true;
+          call.push_back({v, 0});
+        } else if (on_stack[v]) {
+          low[u] = std::min(low[u], index[v]);
+        }
+        continue;
+      }
+      if (low[u] == index[u]) {
+        int w;
+        do {
+          w = stack.back();
+          stack.pop_back();
+          on_stack[w] = false;
+          component[w] = components;
+        } while (w != u);
+        ++components;
+      }
+      const int finished = u;
+      call.pop_back();
+      if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[finished]);
+    }
+  }
+  // One note per cycle, at the transition that closes it: the edge back to the component's
+  // node nearest to `start`.
+  std::vector<int> entry(components, kNone);
+  std::vector<int> size(components, 0);
+  for (int u : order_) {
+    if (component[u] == kNone) continue;
+    ++size[component[u]];
+    if (entry[component[u]] == kNone) entry[component[u]] = u;  // BFS order: nearest first
+  }
+  std::vector<bool> done(components, false);
+  for (int u : order_) {
+    const int c = component[u];
+    if (c == kNone || done[c]) continue;
+    for (const std::string& outcome : Possible(u).outcomes) {
+      const int k = IndexOf(Declared(u), outcome);
+      if (k == kNone || edges_[u][k].transition == kNone) continue;
+      const int v = targets_[edges_[u][k].transition].node;
+      if (v != entry[c] || component[v] != c || (size[c] == 1 && u != v)) continue;
+      done[c] = true;
+      // The cycle: from the entry along the BFS tree to u, then back.
+      std::vector<int> chain;
+      for (int w = u; w != entry[c] && w != kNone; w = parent_[w]) chain.push_back(w);
+      std::string members = "`" + NodeName(entry[c]) + "`";
+      for (auto it = chain.rbegin(); it != chain.rend(); ++it) members += ", `" + NodeName(*it) + "`";
+      Diagnostic& d = sink_.Report(Code::LR409, edges_[u][k].source_span,
+                                   "the cycle through " + members + " in " + Where() +
+                                       " can repeat without bound");
+      d.witness = PathTo(u);
+      d.witness.push_back({NodeName(u) + ":" + outcome, edges_[u][k].source_span});
+      d.help = "if the retries must end, unroll the loop a fixed number of times or give it a "
+               "transition that gives up";
+      break;
+    }
+  }
+}
+
+OutcomeSummary NetAnalyzer::Run() {
+  const bool started = BuildEdges();
+  bool children_known = true;
+  for (std::size_t i = 0; i < net_.nodes.size(); ++i) {
+    if (info_.node_models[i] != nullptr && !Possible(static_cast<int>(i)).known) {
+      children_known = false;
+    }
+  }
+  if (!started || !complete_) return OutcomeSummary{info_.outcomes, false};
+  Explore();
+  CoReachability();
+  ReportFindings();
+  ReportCycles();
+  OutcomeSummary summary;
+  summary.known = children_known;
+  for (std::size_t k = 0; k < info_.outcomes.size(); ++k) {
+    if (outcome_reached_[k]) summary.outcomes.push_back(info_.outcomes[k]);
+  }
+  return summary;
+}
+
+}  // namespace
+
+auto AnalyzeNets(const Program& program, DiagnosticSink& sink) -> NetAnalysis {
+  NetAnalysis analysis;
+  analysis.summaries.resize(program.infos().size());
+  const auto& models = program.symbols().models();
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    if (models[i].kind == ast::ModelKind::kAction) {
+      analysis.summaries[i] = OutcomeSummary{program.infos()[i].outcomes, true};
+    }
+  }
+  for (ast::ModelKind kind : {ast::ModelKind::kSkill, ast::ModelKind::kTask,
+                              ast::ModelKind::kProcess}) {
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      if (models[i].kind != kind) continue;
+      analysis.summaries[i] = NetAnalyzer(program, models[i], analysis, sink).Run();
+    }
+  }
+  return analysis;
+}
+
+}  // namespace lr
