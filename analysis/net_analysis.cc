@@ -98,6 +98,12 @@ bool NetAnalyzer::BuildEdges() {
     edges_[i].assign(Declared(i).size(), Edge{});
   }
   targets_.assign(net_.transitions.size(), Target{});
+  struct Omitted {
+    int node;
+    int transition;
+    Span span;
+  };
+  std::vector<Omitted> omitted;
   for (std::size_t t = 0; t < net_.transitions.size(); ++t) {
     const ast::Transition& transition = net_.transitions[t];
     if (auto it = node_index.find(transition.target.name); it != node_index.end()) {
@@ -119,8 +125,13 @@ bool NetAnalyzer::BuildEdges() {
         outcome = IndexOf(declared, source.outcome->name);
       } else if (declared.size() == 1) {
         outcome = 0;
+      } else {
+        // LR408 (reported by resolution): the user meant some outcome. Let the transition stand
+        // for every outcome not otherwise handled, so the omission causes no LR404 or LR401.
+        omitted.push_back({node, static_cast<int>(t), source.span});
+        continue;
       }
-      if (outcome == kNone) continue;  // LR104 or LR408, reported by resolution
+      if (outcome == kNone) continue;  // LR104, reported by resolution
       Edge& edge = edges_[node][outcome];
       if (edge.transition != kNone) {
         Diagnostic& d = sink_.Report(
@@ -132,6 +143,11 @@ bool NetAnalyzer::BuildEdges() {
         continue;
       }
       edge = Edge{static_cast<int>(t), source.span};
+    }
+  }
+  for (const Omitted& o : omitted) {
+    for (Edge& edge : edges_[o.node]) {
+      if (edge.transition == kNone) edge = Edge{o.transition, o.span};
     }
   }
   if (starts_.empty()) {

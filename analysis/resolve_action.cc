@@ -58,6 +58,7 @@ void CheckActionBody(ResolveContext& context, const ModelSymbol& model) {
     execution_unreadable |= context.checker.Check(*statement.expr, env).is_error();
     const auto* member = std::get_if<ast::MemberExpr>(&statement.expr->node);
     if (member == nullptr || !member->is_call) {
+      execution_unreadable = true;
       if (!std::holds_alternative<ast::ErrorExpr>(statement.expr->node)) {
         context.sink.Report(Code::LR205, statement.expr->span,
                             "the execution of " + Where(model) +

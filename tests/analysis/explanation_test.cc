@@ -20,7 +20,6 @@ namespace fs = std::filesystem;
 // Codes found by phases this build does not run from `check`; their examples are run by the
 // tests of those phases when they exist.
 const std::set<std::string> kNotFromCheck = {
-    "LR401", "LR402", "LR403", "LR404", "LR405", "LR406", "LR407", "LR409",
     "LR502", "LR503", "LR601", "LR602", "LR603", "LR604", "LR605", "LR606",
     "LR607", "LR608", "LR610", "LR611"};
 

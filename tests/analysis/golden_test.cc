@@ -44,7 +44,12 @@ std::string Findings(const fs::path& case_dir) {
     std::string location = FormatLocation(run->models.sources, d.span);
     if (location.rfind(prefix, 0) == 0) location = location.substr(prefix.size());
     out += location + ": " + std::string(SeverityName(d.severity)) + "[" +
-           std::string(Info(d.code).name) + "]\n";
+           std::string(Info(d.code).name) + "]";
+    if (!d.witness.empty()) {
+      out += " witness: start";
+      for (const WitnessStep& step : d.witness) out += " -> " + step.label;
+    }
+    out += "\n";
   }
   return out;
 }
@@ -88,7 +93,7 @@ TEST(GoldenCoverage, EveryFrontendCodeHasACase) {
   const std::vector<std::string> names = CaseNames();
   for (const CodeInfo& info : AllCodes()) {
     const std::string code(info.name);
-    if (code > "LR109") continue;
+    if (code > "LR409") continue;
     std::string lower = code;
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     bool found = false;

@@ -51,7 +51,7 @@ TEST(Cli, VersionAndHelp) {
 TEST(Cli, ShippedModelsCheckClean) {
   Result r = Lightrocks("check models");
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find(": no findings"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(": 0 errors, 0 warnings"), std::string::npos) << r.out;
 }
 
 TEST(Cli, MissingPathIsExitCode2WithOneLine) {
