@@ -32,6 +32,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
+find_package(tomlplusplus REQUIRED)
 
 enable_testing()
 

@@ -12,10 +12,12 @@ add_library(lr_driver
   explain_command.cc
   fmt_command.cc
   check_command.cc
+  config.cc
   "${LR_EXPLANATIONS_CC}"
 )
 target_include_directories(lr_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lr_driver PUBLIC lr_analysis lr_reports lr_frontend)
+target_link_libraries(lr_driver PUBLIC lr_analysis lr_reports lr_frontend
+                      PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(lr_driver PUBLIC LR_VERSION="${PROJECT_VERSION}")
 
 add_executable(lightrocks main.cc)

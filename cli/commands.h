@@ -10,12 +10,16 @@
 
 namespace lr {
 
-enum class OutputFormat { kText, kJson };
+enum class OutputFormat { kText, kJson, kSarif, kJunit };
 
 struct CheckCommandOptions {
   CheckOptions check;
   OutputFormat format = OutputFormat::kText;
   bool color = false;
+  std::string output;          // write the report here instead of stdout
+  bool werror = false;         // warnings fail the run too
+  std::string baseline;        // report only findings not in this baseline
+  std::string write_baseline;  // record the current findings' fingerprints here
 };
 
 int RunCheckCommand(const CheckCommandOptions& options, std::ostream& out, std::ostream& err);

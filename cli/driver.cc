@@ -9,6 +9,15 @@
 
 namespace lr {
 
+CheckOptions CheckOptionsFor(std::vector<std::string> paths, std::vector<std::string> roots,
+                             std::string workcell) {
+  CheckOptions options;
+  options.paths = std::move(paths);
+  options.roots = std::move(roots);
+  options.workcell = std::move(workcell);
+  return options;
+}
+
 bool CheckRun::has_fatal_io_problem() const {
   return std::any_of(io_problems.begin(), io_problems.end(),
                      [](const IoProblem& p) { return p.fatal; });
@@ -26,6 +35,7 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   LoadOptions load;
   load.paths = options.paths;
   load.roots = options.roots;
+  load.exclude = options.exclude;
   if (!options.workcell.empty()) load.extra_files.push_back(options.workcell);
   run->models = LoadModels(load, sink);
   run->io_problems = run->models.io_problems;
@@ -57,7 +67,12 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
     }
   }
   for (Diagnostic& d : sink.Take()) {
-    if (!d.span.valid() || requested[d.span.file]) run->diagnostics.push_back(std::move(d));
+    if (d.span.valid() && !requested[d.span.file]) continue;
+    if (auto it = options.severity.find(d.code); it != options.severity.end()) {
+      if (!it->second) continue;  // turned off
+      d.severity = *it->second;
+    }
+    run->diagnostics.push_back(std::move(d));
   }
   SortDiagnostics(run->diagnostics, run->models.sources);
   return run;

@@ -2,7 +2,9 @@
 /// The `check` pipeline as a function, so the CLI and the tests run the same code:
 /// load → symbol table → resolve → findings of the requested files, sorted.
 
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +18,14 @@ struct CheckOptions {
   std::vector<std::string> roots;
   std::string workcell;  // `--workcell FILE`: taught poses checked (LR109)
   std::uint32_t error_limit = 100;
+  std::vector<std::string> exclude;  // glob patterns, see LoadOptions::exclude
+  /// Severity per code (lightrocks.toml `[severity]`); nullopt turns a code off.
+  std::map<Code, std::optional<Severity>> severity;
 };
+
+/// Options for checking `paths` against `roots`, everything else at its default.
+CheckOptions CheckOptionsFor(std::vector<std::string> paths, std::vector<std::string> roots = {},
+                             std::string workcell = {});
 
 struct CheckRun {
   ModelSet models;

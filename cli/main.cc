@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/config.h"
 
 namespace {
 
@@ -28,7 +29,16 @@ int main(int argc, char** argv) {
   check_cmd->add_option("-I,--include", check.check.roots,
                         "model-path root (repeatable; default: the given folders)");
   check_cmd->add_option("--format", check_format, "output format")
-      ->check(CLI::IsMember({"text", "json"}));
+      ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
+  check_cmd->add_option("-o,--output", check.output, "write the report to FILE");
+  check_cmd->add_flag("--werror", check.werror, "warnings make the run fail (exit 1)");
+  check_cmd->add_option("--baseline", check.baseline,
+                        "report only findings whose fingerprint is not in FILE");
+  check_cmd->add_option("--write-baseline", check.write_baseline,
+                        "record the fingerprints of the current findings in FILE");
+  std::string config_path;
+  check_cmd->add_option("--config", config_path,
+                        "configuration file (default: lightrocks.toml here or above)");
   check_cmd->add_option("--workcell", check.check.workcell,
                         "workcell whose taught poses `@name` must exist (LR109)");
   check_cmd->add_option("--error-limit", check.check.error_limit,
@@ -62,8 +72,20 @@ int main(int argc, char** argv) {
   }
 
   if (check_cmd->parsed()) {
+    std::string error;
+    const std::optional<lr::Config> config = lr::LoadConfig(config_path, error);
+    if (!config) {
+      std::cerr << "lightrocks: error: " << error << "\n";
+      return 2;
+    }
+    for (const std::string& root : config->roots) check.check.roots.push_back(root);
+    check.check.exclude = config->exclude;
+    check.check.severity = config->severity;
     if (check.check.paths.empty()) check.check.paths.push_back(".");
-    check.format = check_format == "json" ? lr::OutputFormat::kJson : lr::OutputFormat::kText;
+    check.format = check_format == "json"    ? lr::OutputFormat::kJson
+                   : check_format == "sarif" ? lr::OutputFormat::kSarif
+                   : check_format == "junit" ? lr::OutputFormat::kJunit
+                                             : lr::OutputFormat::kText;
     check.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO) != 0 &&
                                         check.format == lr::OutputFormat::kText);
     return lr::RunCheckCommand(check, std::cout, std::cerr);

@@ -48,10 +48,27 @@ bool IsIdentifier(std::string_view text) {
                      [&](char c) { return start(c) || (c >= '0' && c <= '9'); });
 }
 
+// True if `file`, found while searching `start`, is excluded.
+bool Excluded(const std::vector<std::string>& patterns, const fs::path& start,
+              const fs::path& file) {
+  const std::string path = file.generic_string();
+  for (const std::string& pattern : patterns) {
+    if (!GlobMatch(pattern, path)) continue;
+    // `dir/**` does not exclude what the user pointed at inside `dir`.
+    if (pattern.size() > 3 && pattern.ends_with("/**") &&
+        IsUnder(start, fs::path(pattern.substr(0, pattern.size() - 3)))) {
+      continue;
+    }
+    return true;
+  }
+  return false;
+}
+
 // Walks `folder` without recursion, following symbolic links to folders but never into a folder
 // it has already entered (by its canonical path), so a symlink loop ends.
-void Discover(const fs::path& display_root, std::vector<FoundFile>& found,
-              std::vector<IoProblem>& problems) {
+void Discover(const fs::path& display_root, const std::vector<std::string>& exclude,
+              std::vector<FoundFile>& found, std::vector<IoProblem>& problems) {
+  const fs::path start = AbsoluteNormal(display_root);
   std::set<fs::path> entered;
   std::vector<fs::path> stack{display_root};
   while (!stack.empty()) {
@@ -104,7 +121,10 @@ void Discover(const fs::path& display_root, std::vector<FoundFile>& found,
     }
     std::sort(files.begin(), files.end());
     std::sort(folders.begin(), folders.end(), std::greater<>());  // stack: pop in name order
-    for (const fs::path& file : files) found.push_back({file, AbsoluteNormal(file)});
+    for (const fs::path& file : files) {
+      const fs::path absolute = AbsoluteNormal(file);
+      if (!Excluded(exclude, start, absolute)) found.push_back({file, absolute});
+    }
     for (const fs::path& sub : folders) stack.push_back(sub);
   }
 }
@@ -222,6 +242,43 @@ void CheckFileLayout(LoadedFile& loaded, DiagnosticSink& sink) {
 
 }  // namespace
 
+bool GlobMatch(std::string_view pattern, std::string_view path) {
+  // Iterative matcher with backtracking points for `*` (within a part) and `**` (across parts).
+  std::size_t p = 0, s = 0;
+  std::size_t star_p = std::string_view::npos, star_s = 0;
+  bool star_crosses = false;
+  while (s < path.size()) {
+    if (p + 1 < pattern.size() && pattern[p] == '*' && pattern[p + 1] == '*') {
+      p += 2;
+      if (p < pattern.size() && pattern[p] == '/') ++p;
+      star_p = p;
+      star_s = s;
+      star_crosses = true;
+      continue;
+    }
+    if (p < pattern.size() && pattern[p] == '*') {
+      ++p;
+      star_p = p;
+      star_s = s;
+      star_crosses = false;
+      continue;
+    }
+    if (p < pattern.size() && (pattern[p] == path[s] || (pattern[p] == '?' && path[s] != '/'))) {
+      ++p;
+      ++s;
+      continue;
+    }
+    if (star_p != std::string_view::npos && (star_crosses || path[star_s] != '/')) {
+      p = star_p;
+      s = ++star_s;
+      continue;
+    }
+    return false;
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
 bool IsModelFileName(std::string_view filename) {
   const auto dot = filename.rfind('.');
   if (dot == std::string_view::npos || dot == 0) return false;
@@ -280,16 +337,20 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
     }
   }
 
+  std::vector<std::string> exclude;
+  for (const std::string& pattern : options.exclude) {
+    exclude.push_back(AbsoluteNormal(pattern).generic_string());
+  }
   // Every file under a root or a request, once.
   std::vector<FoundFile> found;
   std::set<fs::path> searched;
   for (const Root& root : roots) {
-    if (searched.insert(root.absolute).second) Discover(root.display, found, set.io_problems);
+    if (searched.insert(root.absolute).second) Discover(root.display, exclude, found, set.io_problems);
   }
   for (const Request& request : requests) {
     if (request.is_folder) {
       if (searched.insert(request.absolute).second) {
-        Discover(request.display, found, set.io_problems);
+        Discover(request.display, exclude, found, set.io_problems);
       }
     } else {
       found.push_back({request.display, request.absolute});

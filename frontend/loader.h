@@ -20,6 +20,9 @@ struct LoadOptions {
   std::vector<std::string> roots;
   /// Larger files are not read (bounded memory on hostile input).
   std::size_t max_file_bytes = 64u << 20;
+  /// Glob patterns (`*`, `?`, `**`) of files skipped when a folder is searched, matched against
+  /// the file's absolute path. A folder given explicitly inside an excluded `dir/**` is searched.
+  std::vector<std::string> exclude;
   /// Extra model files to load as context, not as requested (e.g. the `--workcell` file).
   std::vector<std::string> extra_files;
 };
@@ -50,6 +53,10 @@ struct ModelSet {
 };
 
 auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet;
+
+/// Shell-style glob match over `/`-separated paths: `*` and `?` stay within one path part,
+/// `**` spans any number of parts.
+bool GlobMatch(std::string_view pattern, std::string_view path);
 
 /// Model-file extensions (`.cd`, `.action`, …).
 bool IsModelFileName(std::string_view filename);

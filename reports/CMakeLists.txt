@@ -1,6 +1,9 @@
 add_library(lr_reports
+  fingerprint.cc
   json_report.cc
+  junit_report.cc
   location.cc
+  sarif_report.cc
   text_report.cc
 )
 target_link_libraries(lr_reports PUBLIC lr_frontend PRIVATE nlohmann_json::nlohmann_json)

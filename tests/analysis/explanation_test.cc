@@ -53,7 +53,7 @@ std::vector<Diagnostic> RunExample(const std::vector<ExampleFile>& files, const 
     std::ofstream(dir / file.path, std::ios::binary) << file.text;
     if (file.workcell) workcell = (dir / file.path).string();
   }
-  auto run = RunCheck({{dir.string()}, {dir.string()}, workcell, 100});
+  auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}, workcell));
   return run->diagnostics;
 }
 

@@ -20,7 +20,7 @@ std::vector<Diagnostic> Check(const std::string& name, const std::string& relati
   fs::remove_all(dir);
   fs::create_directories((dir / relative).parent_path());
   std::ofstream(dir / relative, std::ios::binary) << text;
-  auto run = RunCheck({{dir.string()}, {dir.string(), kLibrary.string()}, {}, 100});
+  auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string(), kLibrary.string()}, {}));
   fs::remove_all(dir);
   return run->diagnostics;
 }

@@ -51,7 +51,7 @@ TEST(HostileInput, FiftyMegabyteFileIsHandled) {
     for (int i = 0; i < 1000; ++i) chunk += "x -> y (a = 1 + 2); ";
     for (std::size_t written = 0; written < (50u << 20); written += chunk.size()) out << chunk;
   }
-  auto run = RunCheck({{dir.string()}, {}, {}, 100});
+  auto run = RunCheck(CheckOptionsFor({dir.string()}, {}, {}));
   EXPECT_LE(run->diagnostics.size(), 110u);
   EXPECT_GE(run->error_count(), 1u);
   fs::remove_all(dir);

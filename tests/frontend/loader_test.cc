@@ -41,7 +41,7 @@ const char* kOpen = "package demo;\naction Open {\n  execution { g.open(); }\n  
 TEST(Loader, PackageMustMatchFolder) {
   TempDir dir("package");
   dir.Write("demo/Open.action", std::string(kOpen).replace(8, 4, "wrong"));
-  auto run = RunCheck({{dir.path().string()}, {}, {}, 100});
+  auto run = RunCheck(CheckOptionsFor({dir.path().string()}, {}, {}));
   ASSERT_FALSE(run->diagnostics.empty());
   EXPECT_EQ(run->diagnostics[0].code, Code::LR006);
   ASSERT_TRUE(run->diagnostics[0].help.has_value());
@@ -100,7 +100,7 @@ TEST(Loader, OneBrokenFileDoesNotStopTheOthers) {
   dir.Write("demo/Broken.skill", "package demo;\nskill Broken {\n  outcomes ok\n  start -> ;\n");
   dir.Write("demo/Use.skill",
             "package demo;\nskill Use {\n  outcomes done;\n  Missing m;\n  start -> m;\n  m -> done;\n}\n");
-  auto run = RunCheck({{dir.path().string()}, {}, {}, 100});
+  auto run = RunCheck(CheckOptionsFor({dir.path().string()}, {}, {}));
   const auto codes = Codes(*run);
   EXPECT_NE(std::find(codes.begin(), codes.end(), "LR003"), codes.end());
   EXPECT_NE(std::find(codes.begin(), codes.end(), "LR101"), codes.end());
@@ -110,7 +110,7 @@ TEST(Loader, DuplicateQualifiedNamesAcrossRootsAreLR102) {
   TempDir dir("duplicate");
   dir.Write("one/demo/Open.action", kOpen);
   dir.Write("two/demo/Open.action", kOpen);
-  auto run = RunCheck({{(dir.path() / "one").string(), (dir.path() / "two").string()}, {}, {}, 100});
+  auto run = RunCheck(CheckOptionsFor({(dir.path() / "one").string(), (dir.path() / "two").string()}, {}, {}));
   const auto codes = Codes(*run);
   EXPECT_EQ(std::count(codes.begin(), codes.end(), "LR102"), 1);
 }
@@ -124,7 +124,7 @@ TEST(Loader, ManyFilesInOneFolder) {
     dir.Write("demo/" + name + ".action", text);
   }
   dir.Write("demo/notes.txt", "not a model");
-  auto run = RunCheck({{dir.path().string()}, {}, {}, 100});
+  auto run = RunCheck(CheckOptionsFor({dir.path().string()}, {}, {}));
   EXPECT_EQ(run->requested_files, 2000u);
 }
 

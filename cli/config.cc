@@ -1,0 +1,137 @@
+#include "cli/config.h"
+
+#include <filesystem>
+#include <toml++/toml.h>
+
+namespace lr {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::optional<Severity> ParseSeverity(std::string_view text, bool& ok) {
+  ok = true;
+  if (text == "error") return Severity::kError;
+  if (text == "warning") return Severity::kWarning;
+  if (text == "note") return Severity::kNote;
+  if (text != "off") ok = false;
+  return std::nullopt;
+}
+
+bool ReadThresholds(const toml::table& table, Thresholds& out, std::string& error) {
+  if (auto value = table["min_success_probability"]) {
+    auto number = value.value<double>();
+    if (!number || *number < 0 || *number > 1) {
+      error = "`min_success_probability` must be a number in [0, 1]";
+      return false;
+    }
+    out.min_success_probability = *number;
+  }
+  if (auto value = table["max_expected_cycle_time"]) {
+    auto text = value.value<std::string>();
+    if (!text) {
+      error = "`max_expected_cycle_time` must be a duration string such as \"10 s\"";
+      return false;
+    }
+    out.max_expected_cycle_time = *text;
+  }
+  if (const toml::array* list = table["success_outcomes"].as_array()) {
+    for (const auto& item : *list) {
+      auto text = item.value<std::string>();
+      if (!text) {
+        error = "`success_outcomes` must be a list of outcome names";
+        return false;
+      }
+      out.success_outcomes.push_back(*text);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<Config> LoadConfig(const std::string& explicit_path, std::string& error) {
+  fs::path file;
+  if (!explicit_path.empty()) {
+    file = explicit_path;
+    if (!fs::is_regular_file(file)) {
+      error = "configuration `" + explicit_path + "` does not exist";
+      return std::nullopt;
+    }
+  } else {
+    std::error_code ec;
+    for (fs::path dir = fs::current_path(ec); !dir.empty(); dir = dir.parent_path()) {
+      if (fs::is_regular_file(dir / "lightrocks.toml", ec)) {
+        file = dir / "lightrocks.toml";
+        break;
+      }
+      if (dir == dir.parent_path()) break;
+    }
+    if (file.empty()) return Config{};
+  }
+  Config config;
+  config.path = file.string();
+  toml::table table;
+  try {
+    table = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    error = "cannot read `" + file.string() + "`: " + std::string(e.description()) + " (line " +
+            std::to_string(e.source().begin.line) + ")";
+    return std::nullopt;
+  }
+  // Paths are written relative to the configuration file; keep them short when it is in the
+  // working directory.
+  const fs::path base = file.parent_path();
+  auto resolve = [&](const std::string& path) {
+    const fs::path joined = base.empty() ? fs::path(path) : base / path;
+    return joined.lexically_normal().generic_string();
+  };
+  auto read_list = [&](std::string_view key, std::vector<std::string>& out) {
+    if (!table.contains(key)) return true;
+    const toml::array* list = table[key].as_array();
+    if (list == nullptr) {
+      error = "`" + std::string(key) + "` in `" + file.string() + "` must be a list of paths";
+      return false;
+    }
+    for (const auto& item : *list) {
+      auto text = item.value<std::string>();
+      if (!text) {
+        error = "`" + std::string(key) + "` in `" + file.string() + "` must be a list of paths";
+        return false;
+      }
+      out.push_back(resolve(*text));
+    }
+    return true;
+  };
+  if (!read_list("roots", config.roots) || !read_list("exclude", config.exclude)) {
+    return std::nullopt;
+  }
+  if (const toml::table* severity = table["severity"].as_table()) {
+    for (const auto& [key, value] : *severity) {
+      const auto code = ParseCode(key.str());
+      auto text = value.value<std::string>();
+      bool ok = false;
+      std::optional<Severity> level;
+      if (text) level = ParseSeverity(*text, ok);
+      if (!code || !ok) {
+        error = "`[severity] " + std::string(key.str()) + "` in `" + file.string() +
+                "`: expected a code such as LR409 and one of \"error\", \"warning\", \"note\", "
+                "\"off\"";
+        return std::nullopt;
+      }
+      config.severity[*code] = level;
+    }
+  }
+  if (const toml::table* thresholds = table["thresholds"].as_table()) {
+    if (!ReadThresholds(*thresholds, config.thresholds, error)) return std::nullopt;
+    for (const auto& [key, value] : *thresholds) {
+      if (const toml::table* process = value.as_table()) {
+        Thresholds specific;
+        if (!ReadThresholds(*process, specific, error)) return std::nullopt;
+        config.process_thresholds[std::string(key.str())] = specific;
+      }
+    }
+  }
+  return config;
+}
+
+}  // namespace lr
