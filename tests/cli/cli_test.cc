@@ -151,3 +151,116 @@ TEST(Cli, ExplainPrintsTheLongExplanation) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string TempFile(const std::string& name) {
+  return (fs::temp_directory_path() / ("lr-cli-" + name)).string();
+}
+
+TEST(CliReports, SarifValidatesAgainstTheSchema) {
+  const std::string out = TempFile("faulty.sarif");
+  Result r = Lightrocks("check models/examples/faulty --format sarif -o " + out);
+  EXPECT_EQ(r.status, 1);
+  const std::string validate =
+      "/usr/bin/python3 -c \"import json, jsonschema, sys; "
+      "jsonschema.validate(json.load(open(sys.argv[1])), json.load(open(sys.argv[2])))\" " + out +
+      " '" LR_SOURCE_DIR "/tests/schemas/sarif-schema-2.1.0.json' 2>&1";
+  EXPECT_EQ(std::system(validate.c_str()), 0) << "SARIF does not validate";
+  const auto sarif = nlohmann::json::parse(Read(out));
+  const auto& run = sarif["runs"][0];
+  EXPECT_EQ(run["tool"]["driver"]["name"], "lightrocks");
+  const auto& rules = run["tool"]["driver"]["rules"];
+  EXPECT_EQ(rules.size(), 55u);
+  for (const auto& rule : rules) {
+    EXPECT_FALSE(rule["fullDescription"]["text"].get<std::string>().empty()) << rule["id"];
+    EXPECT_NE(rule["help"]["text"].get<std::string>().find("## Erroneous example"),
+              std::string::npos)
+        << rule["id"];
+  }
+  bool saw_flow = false, saw_related = false;
+  for (const auto& result : run["results"]) {
+    const auto& region = result["locations"][0]["physicalLocation"]["region"];
+    EXPECT_GE(region["startLine"].get<int>(), 1);
+    EXPECT_EQ(result["locations"][0]["physicalLocation"]["artifactLocation"]["uri"]
+                  .get<std::string>()
+                  .rfind("models/examples/faulty/", 0),
+              0u);
+    EXPECT_EQ(result["partialFingerprints"]["lightrocks/v1"].get<std::string>().size(), 16u);
+    if (result["ruleId"] == "LR404") saw_flow = result.contains("codeFlows");
+    if (result.contains("relatedLocations")) saw_related = true;
+  }
+  EXPECT_TRUE(saw_flow) << "LR404's witness is not a codeFlow";
+  EXPECT_TRUE(saw_related);
+}
+
+TEST(CliReports, JunitHasOneSuitePerFileAndAFailurePerError) {
+  Result r = Lightrocks("check models/examples/faulty --format junit");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites", 0), 0u);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = r.out.find(what); at != std::string::npos; at = r.out.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<testsuite "), 10u);
+  EXPECT_EQ(count("<testcase "), 10u);
+  EXPECT_EQ(count("<failure "), 15u);
+  EXPECT_NE(r.out.find("<failure type=\"LR404\""), std::string::npos);
+}
+
+TEST(CliReports, SeverityConfigurationAndWerror) {
+  const std::string config = TempFile("severity.toml");
+  std::ofstream(config) << "roots = [\"" LR_SOURCE_DIR "/models\"]\n[severity]\nLR409 = \"off\"\n"
+                           "LR402 = \"error\"\n";
+  Result r = Lightrocks("check models/examples/faulty --config " + config);
+  EXPECT_EQ(r.out.find("LR409"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("error[LR402]"), std::string::npos) << r.out;
+  // Warnings alone pass, unless --werror.
+  Result shipped = Lightrocks("check models/assembly/common/MoveTo.action");
+  EXPECT_EQ(shipped.status, 0);
+  Result warnings = Lightrocks("check models/examples/faulty/PlaceTwice.skill --format json");
+  const auto json = nlohmann::json::parse(warnings.out);
+  EXPECT_GT(json["summary"]["warnings"].get<int>(), 0);
+}
+
+TEST(CliReports, WerrorMakesWarningsFail) {
+  const std::string args =
+      "check tests/golden/cases/lr108_unused_import -I tests/golden/cases/lr108_unused_import "
+      "-I tests/golden/lib";
+  EXPECT_EQ(Lightrocks(args).status, 0);
+  EXPECT_EQ(Lightrocks(args + " --werror").status, 1);
+}
+
+TEST(CliReports, BaselineReportsOnlyNewFindings) {
+  const std::string baseline = TempFile("baseline.json");
+  Result first = Lightrocks("check models/examples/faulty --write-baseline " + baseline);
+  EXPECT_EQ(first.status, 1);
+  Result again = Lightrocks("check models/examples/faulty --baseline " + baseline);
+  EXPECT_EQ(again.status, 0) << again.out;
+  EXPECT_NE(again.out.find("no findings"), std::string::npos) << again.out;
+  // A finding the baseline does not know is reported.
+  Result other = Lightrocks("check tests/golden/cases/lr104_transition -I "
+                            "tests/golden/cases/lr104_transition -I tests/golden/lib --baseline " +
+                            baseline);
+  EXPECT_EQ(other.status, 1);
+  EXPECT_EQ(Lightrocks("check models --baseline /nonexistent.json").status, 2);
+}
+
+TEST(CliReports, ExcludedFolderIsSkippedUnlessNamed) {
+  Result all = Lightrocks("check models");
+  EXPECT_EQ(all.status, 0);
+  EXPECT_EQ(all.out.find("faulty"), std::string::npos);
+  Result named = Lightrocks("check models/examples/faulty");
+  EXPECT_EQ(named.status, 1);
+}
+
+TEST(CliReports, InvalidConfigurationIsAUsageError) {
+  const std::string config = TempFile("bad.toml");
+  std::ofstream(config) << "[severity]\nLR409 = \"loud\"\n";
+  Result r = Lightrocks("check models --config " + config, true);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("LR409"), std::string::npos);
+}
+
+}  // namespace
