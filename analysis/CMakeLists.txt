@@ -8,6 +8,7 @@ add_library(lr_analysis
   resolve_net.cc
   resolve_workcell.cc
   scope.cc
+  statechart.cc
   types.cc
 )
 target_link_libraries(lr_analysis PUBLIC lr_frontend)

@@ -13,6 +13,7 @@ add_library(lr_driver
   fmt_command.cc
   check_command.cc
   config.cc
+  statechart_command.cc
   "${LR_EXPLANATIONS_CC}"
 )
 target_include_directories(lr_driver PUBLIC ${PROJECT_SOURCE_DIR})

@@ -32,6 +32,15 @@ struct FmtCommandOptions {
 
 int RunFmtCommand(const FmtCommandOptions& options, std::ostream& out, std::ostream& err);
 
+struct StatechartCommandOptions {
+  std::string model;  // a model file, or a qualified name looked up in `roots`
+  std::vector<std::string> roots;
+  std::string format = "json";  // json | dot
+};
+
+int RunStatechartCommand(const StatechartCommandOptions& options, std::ostream& out,
+                         std::ostream& err);
+
 /// `code` empty with `all` set: every explanation as one Markdown document (docs/diagnostics.md).
 int RunExplainCommand(const std::string& code, bool all, std::ostream& out, std::ostream& err);
 

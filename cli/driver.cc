@@ -40,7 +40,8 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   run->models = LoadModels(load, sink);
   run->io_problems = run->models.io_problems;
 
-  const SymbolTable symbols = SymbolTable::Build(run->models, sink);
+  run->symbols = std::make_unique<SymbolTable>(SymbolTable::Build(run->models, sink));
+  const SymbolTable& symbols = *run->symbols;
   std::map<std::string, Span> poses;
   ResolveOptions resolve;
   if (!options.workcell.empty()) {
@@ -56,8 +57,9 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
       }
     }
   }
-  const Program program = Resolve(run->models, symbols, resolve, sink);
-  AnalyzeNets(program, sink);
+  run->program = std::make_unique<Program>(Resolve(run->models, symbols, resolve, sink));
+  run->program->poses = nullptr;  // `poses` lives only in this function
+  AnalyzeNets(*run->program, sink);
 
   std::vector<bool> requested(run->models.sources.size(), false);
   for (const LoadedFile& file : run->models.files) {

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "frontend/diagnostic.h"
+#include "analysis/program.h"
 #include "frontend/loader.h"
+#include "frontend/symbol_table.h"
 
 namespace lr {
 
@@ -29,6 +31,8 @@ CheckOptions CheckOptionsFor(std::vector<std::string> paths, std::vector<std::st
 
 struct CheckRun {
   ModelSet models;
+  std::unique_ptr<SymbolTable> symbols;
+  std::unique_ptr<Program> program;  // refers to `models` and `symbols`
   std::vector<Diagnostic> diagnostics;  // sorted, requested files only
   std::vector<IoProblem> io_problems;
   std::size_t requested_files = 0;

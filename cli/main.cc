@@ -52,6 +52,14 @@ int main(int argc, char** argv) {
   fmt_cmd->add_flag("--check", fmt.check, "list files not in canonical layout (exit 1); write nothing");
   fmt_cmd->add_flag("--write", fmt.write, "rewrite files in place");
 
+  lr::StatechartCommandOptions statechart;
+  CLI::App* statechart_cmd =
+      app.add_subcommand("statechart", "print the hierarchical statechart of a skill, task or process");
+  statechart_cmd->add_option("model", statechart.model, "model file or qualified name")->required();
+  statechart_cmd->add_option("-I,--include", statechart.roots, "model-path root (repeatable)");
+  statechart_cmd->add_option("--format", statechart.format, "output format")
+      ->check(CLI::IsMember({"json", "dot"}));
+
   std::string code;
   bool all = false;
   CLI::App* explain_cmd = app.add_subcommand("explain", "explain a diagnostic code");
@@ -96,6 +104,16 @@ int main(int argc, char** argv) {
       return 2;
     }
     return lr::RunFmtCommand(fmt, std::cout, std::cerr);
+  }
+  if (statechart_cmd->parsed()) {
+    std::string error;
+    const std::optional<lr::Config> config = lr::LoadConfig("", error);
+    if (!config) {
+      std::cerr << "lightrocks: error: " << error << "\n";
+      return 2;
+    }
+    for (const std::string& root : config->roots) statechart.roots.push_back(root);
+    return lr::RunStatechartCommand(statechart, std::cout, std::cerr);
   }
   if (explain_cmd->parsed()) {
     if (code.empty() && !all) {

@@ -16,6 +16,8 @@ add_executable(lr_analysis_tests
   analysis/golden_test.cc
   analysis/explanation_test.cc
   analysis/resolve_test.cc
+  analysis/net_property_test.cc
+  analysis/statechart_test.cc
 )
 target_link_libraries(lr_analysis_tests PRIVATE lr_driver lr_analysis GTest::gtest_main)
 target_compile_definitions(lr_analysis_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
