@@ -81,9 +81,15 @@ std::optional<Config> LoadConfig(const std::string& explicit_path, std::string& 
   // Paths are written relative to the configuration file; keep them short when it is in the
   // working directory.
   const fs::path base = file.parent_path();
+  std::error_code cwd_error;
+  const fs::path cwd = fs::current_path(cwd_error);
   auto resolve = [&](const std::string& path) {
-    const fs::path joined = base.empty() ? fs::path(path) : base / path;
-    return joined.lexically_normal().generic_string();
+    const fs::path joined = (base.empty() ? fs::path(path) : base / path).lexically_normal();
+    const fs::path relative = joined.lexically_relative(cwd);
+    if (joined.is_absolute() && !relative.empty() && relative.begin()->string() != "..") {
+      return relative.generic_string();
+    }
+    return joined.generic_string();
   };
   auto read_list = [&](std::string_view key, std::vector<std::string>& out) {
     if (!table.contains(key)) return true;

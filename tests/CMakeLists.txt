@@ -36,3 +36,9 @@ if(LR_FUZZ)
   target_compile_options(lr_fuzz_frontend PRIVATE -fsanitize=fuzzer)
   target_link_options(lr_fuzz_frontend PRIVATE -fsanitize=fuzzer)
 endif()
+
+# Scale tests: big inputs, run in the normal build only.
+add_executable(lr_scale_tests analysis/scale_test.cc)
+target_link_libraries(lr_scale_tests PRIVATE lr_driver GTest::gtest_main)
+target_compile_definitions(lr_scale_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_scale_tests PROPERTIES LABELS scale DISCOVERY_TIMEOUT 60)

@@ -71,9 +71,34 @@ TEST_P(ExplanationTest, HasExplanationWithExamples) {
   EXPECT_FALSE(Blocks(Section(markdown, "## Erroneous example")).empty()) << code;
 }
 
-TEST_P(ExplanationTest, ErroneousExampleProducesItsCode) {
+std::string MarkdownOf(const std::string& code) {
+  for (const Explanation& e : AllExplanations()) {
+    if (e.code == code) return std::string(e.markdown);
+  }
+  return {};
+}
+
+class CheckedExampleTest : public testing::TestWithParam<std::string> {};
+class LaterPhaseExampleTest : public testing::TestWithParam<std::string> {};
+
+// Codes of later phases: their examples are at least well-formed models (no syntax, name or
+// layout errors), so they stay runnable when those phases arrive.
+TEST_P(LaterPhaseExampleTest, ExampleIsWellFormed) {
   const std::string code = GetParam();
-  if (kNotFromCheck.contains(code)) GTEST_SKIP() << code << " is not found by `check`";
+  const std::string markdown = MarkdownOf(code);
+  ASSERT_FALSE(markdown.empty());
+  const fs::path dir = fs::temp_directory_path() / ("lr-explain-later-" + code);
+  fs::remove_all(dir);
+  const auto files = Blocks(Section(markdown, "## Erroneous example"));
+  ASSERT_FALSE(files.empty());
+  for (const Diagnostic& d : RunExample(files, dir)) {
+    EXPECT_GT(d.code, Code::LR006) << code << " example: " << Info(d.code).name << " " << d.message;
+  }
+  fs::remove_all(dir);
+}
+
+TEST_P(CheckedExampleTest, ErroneousExampleProducesItsCode) {
+  const std::string code = GetParam();
   std::string markdown;
   for (const Explanation& e : AllExplanations()) {
     if (e.code == code) markdown = std::string(e.markdown);
@@ -97,9 +122,12 @@ TEST_P(ExplanationTest, ErroneousExampleProducesItsCode) {
   // The fixed example replaces the files it names and has no errors.
   const auto fixed = Blocks(Section(markdown, "## Fixed example"));
   if (!fixed.empty()) {
+    // The fixed example is the near miss: it must not produce the code, nor any error.
     for (const auto& d : RunExample(fixed, dir)) {
       EXPECT_NE(d.severity, Severity::kError)
           << "fixed example of " << code << " gives " << Info(d.code).name << ": " << d.message;
+      EXPECT_NE(std::string(Info(d.code).name), code)
+          << "the fixed example of " << code << " still produces it: " << d.message;
     }
   }
   fs::remove_all(dir);
@@ -111,10 +139,19 @@ std::vector<std::string> AllCodeNames() {
   return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(Codes, ExplanationTest, testing::ValuesIn(AllCodeNames()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           return info.param;
-                         });
+std::vector<std::string> CodeNames(bool from_check) {
+  std::vector<std::string> names;
+  for (const std::string& name : AllCodeNames()) {
+    if (kNotFromCheck.contains(name) != from_check) names.push_back(name);
+  }
+  return names;
+}
+
+auto ParamName = [](const testing::TestParamInfo<std::string>& info) { return info.param; };
+INSTANTIATE_TEST_SUITE_P(Codes, ExplanationTest, testing::ValuesIn(AllCodeNames()), ParamName);
+INSTANTIATE_TEST_SUITE_P(Codes, CheckedExampleTest, testing::ValuesIn(CodeNames(true)), ParamName);
+INSTANTIATE_TEST_SUITE_P(Codes, LaterPhaseExampleTest, testing::ValuesIn(CodeNames(false)),
+                         ParamName);
 
 TEST(Explanations, NoExplanationForAnUnknownCode) {
   const std::vector<std::string> names = AllCodeNames();
