@@ -17,3 +17,5 @@ add_library(lr_frontend
   units.cc
 )
 target_include_directories(lr_frontend PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(lr_frontend PUBLIC Threads::Threads)

@@ -69,6 +69,16 @@ Diagnostic& DiagnosticSink::Report(Code code, Span span, std::string message) {
   return diagnostics_.back();
 }
 
+void DiagnosticSink::Adopt(std::vector<Diagnostic> diagnostics) {
+  for (Diagnostic& d : diagnostics) {
+    if (d.severity == Severity::kError && d.span.valid()) {
+      if (errors_per_file_.size() <= d.span.file) errors_per_file_.resize(d.span.file + 1, 0);
+      ++errors_per_file_[d.span.file];
+    }
+    diagnostics_.push_back(std::move(d));
+  }
+}
+
 bool DiagnosticSink::Saturated(FileId file) const {
   return file < errors_per_file_.size() && errors_per_file_[file] > error_limit_;
 }

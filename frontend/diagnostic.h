@@ -73,6 +73,9 @@ class DiagnosticSink {
   Diagnostic& Report(Code code, Span span, std::string message);
   /// True when `file` reached the error limit: callers may stop emitting syntax errors for it.
   bool Saturated(FileId file) const;
+  /// Takes over findings collected by another sink (e.g. one per parallel worker).
+  void Adopt(std::vector<Diagnostic> diagnostics);
+  std::uint32_t error_limit() const { return error_limit_; }
 
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
   std::vector<Diagnostic> Take() { return std::move(diagnostics_); }

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <system_error>
+#include <thread>
+#include <atomic>
 
 #include "frontend/parser.h"
 
@@ -138,13 +140,23 @@ bool ReadFile(const fs::path& path, std::size_t max_bytes, std::string& text,
             std::to_string(max_bytes >> 20) + " MiB";
     return false;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::FILE* in = std::fopen(path.c_str(), "rb");
+  if (in == nullptr) {
     error = "cannot be opened";
     return false;
   }
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) {
+  // Read in chunks: the size from `file_size` is a hint (the file may change or be a pipe).
+  text.clear();
+  if (!ec) text.reserve(size);
+  char buffer[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, in)) > 0) {
+    text.append(buffer, n);
+    if (text.size() > max_bytes) break;
+  }
+  const bool failed = std::ferror(in) != 0;
+  std::fclose(in);
+  if (failed) {
     error = "cannot be read";
     return false;
   }
@@ -370,17 +382,51 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
     if (seen.insert(file.absolute).second) unique.push_back(std::move(file));
   }
 
-  for (FoundFile& file : unique) {
-    std::string text;
+  // Read and parse in parallel: each file gets its own sink, merged in file order afterwards,
+  // so the result does not depend on the schedule.
+  struct Parsed {
+    bool ok = false;
     std::string error;
-    const bool ok = ReadFile(file.display, options.max_file_bytes, text, error);
+    ast::ModelFile ast;
+    std::vector<Diagnostic> diagnostics;
+  };
+  std::vector<Parsed> parsed(unique.size());
+  const FileId first_id = set.sources.Reserve(unique.size());
+  {
+    std::atomic<std::size_t> next{0};
+    auto work = [&]() {
+      for (std::size_t i = next++; i < unique.size(); i = next++) {
+        std::string text;
+        Parsed& result = parsed[i];
+        result.ok = ReadFile(unique[i].display, options.max_file_bytes, text, result.error);
+        const auto id = static_cast<FileId>(first_id + i);
+        set.sources.Fill(id, DisplayString(unique[i].display),
+                         result.ok ? std::move(text) : std::string());
+        if (!result.ok) continue;
+        DiagnosticSink file_sink(sink.error_limit());
+        result.ast = Parse(set.sources.file(id), id, file_sink);
+        result.diagnostics = file_sink.Take();
+      }
+    };
+    const unsigned workers =
+        std::clamp<unsigned>(std::thread::hardware_concurrency(), 1, 8);
+    std::vector<std::thread> threads;
+    for (unsigned w = 1; w < workers && w < unique.size(); ++w) threads.emplace_back(work);
+    work();
+    for (std::thread& thread : threads) thread.join();
+  }
+
+  for (std::size_t index = 0; index < unique.size(); ++index) {
+    const FoundFile& file = unique[index];
+    Parsed& result = parsed[index];
     LoadedFile loaded;
-    loaded.display_path = DisplayString(file.display);
-    loaded.id = set.sources.Add(loaded.display_path, ok ? std::move(text) : std::string());
+    loaded.id = static_cast<FileId>(first_id + index);
+    loaded.display_path = set.sources.file(loaded.id).path();
     loaded.requested = std::any_of(requests.begin(), requests.end(), [&](const Request& r) {
       return r.is_folder ? IsUnder(file.absolute, r.absolute) : r.absolute == file.absolute;
     });
-    if (!ok) {
+    if (!result.ok) {
+      const std::string& error = result.error;
       if (error.find("limited") != std::string::npos || error.find("larger") != std::string::npos) {
         sink.Report(Code::LR001, Span{loaded.id, 0, 0},
                     "file `" + loaded.display_path + "` " + error + "; it was not read");
@@ -391,7 +437,8 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
       set.files.push_back(std::move(loaded));
       continue;
     }
-    loaded.ast = Parse(set.sources.file(loaded.id), loaded.id, sink);
+    loaded.ast = std::move(result.ast);
+    sink.Adopt(std::move(result.diagnostics));
 
     // The root this file lies under: the deepest one containing it.
     const Root* best = nullptr;

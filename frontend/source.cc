@@ -36,6 +36,16 @@ std::string_view SourceFile::Line(std::uint32_t line) const {
   return std::string_view(text_.data() + start, end - start);
 }
 
+FileId SourceManager::Reserve(std::size_t count) {
+  const auto first = static_cast<FileId>(files_.size());
+  files_.resize(files_.size() + count);
+  return first;
+}
+
+void SourceManager::Fill(FileId id, std::string path, std::string text) {
+  files_[id] = std::make_unique<SourceFile>(std::move(path), std::move(text));
+}
+
 FileId SourceManager::Add(std::string path, std::string text) {
   files_.push_back(std::make_unique<SourceFile>(std::move(path), std::move(text)));
   return static_cast<FileId>(files_.size() - 1);

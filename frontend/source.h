@@ -56,6 +56,10 @@ class SourceFile {
 class SourceManager {
  public:
   FileId Add(std::string path, std::string text);
+  /// Reserves `count` ids for files filled in later with `Fill` (in any order, from any thread,
+  /// one thread per id), so that files can be read and parsed in parallel.
+  FileId Reserve(std::size_t count);
+  void Fill(FileId id, std::string path, std::string text);
   const SourceFile& file(FileId id) const { return *files_[id]; }
   std::size_t size() const { return files_.size(); }
 
