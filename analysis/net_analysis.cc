@@ -45,6 +45,19 @@ class NetAnalyzer {
   std::size_t SummaryIndex(const ModelSymbol* symbol) const {
     return static_cast<std::size_t>(symbol - program_.symbols().models().data());
   }
+  // Indices into Declared(node) of the outcomes the node's model can finish with, computed once
+  // per model (the hot loops compare ints, not strings).
+  const std::vector<int>& PossibleIndices(int node) {
+    const ModelSymbol* model = info_.node_models[node];
+    auto [it, inserted] = possible_cache_.try_emplace(model);
+    if (inserted) {
+      for (const std::string& outcome : Possible(node).outcomes) {
+        const int index = IndexOf(Declared(node), outcome);
+        if (index != kNone) it->second.push_back(index);
+      }
+    }
+    return it->second;
+  }
   static int IndexOf(const std::vector<std::string>& names, std::string_view name) {
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (names[i] == name) return static_cast<int>(i);
@@ -82,6 +95,7 @@ class NetAnalyzer {
   std::vector<int> order_;             // nodes in BFS order
   std::vector<bool> outcome_reached_;
   std::vector<bool> co_reachable_;
+  std::unordered_map<const ModelSymbol*, std::vector<int>> possible_cache_;
 };
 
 bool NetAnalyzer::BuildEdges() {
@@ -180,9 +194,8 @@ void NetAnalyzer::Explore() {
   for (std::size_t head = 0; head < order_.size(); ++head) {
     const int u = order_[head];
     const auto& declared = Declared(u);
-    for (const std::string& outcome : Possible(u).outcomes) {
-      const int index = IndexOf(declared, outcome);
-      if (index == kNone) continue;
+    for (int index : PossibleIndices(u)) {
+      const std::string& outcome = declared[index];
       const Edge& edge = edges_[u][index];
       if (edge.transition == kNone) continue;
       const Target& target = targets_[edge.transition];
@@ -215,11 +228,8 @@ void NetAnalyzer::CoReachability() {
   co_reachable_.assign(n, false);
   std::vector<int> stack;
   for (int u : order_) {
-    const auto& declared = Declared(u);
     bool ends = false;
-    for (const std::string& outcome : Possible(u).outcomes) {
-      const int index = IndexOf(declared, outcome);
-      if (index == kNone) continue;
+    for (int index : PossibleIndices(u)) {
       const Edge& edge = edges_[u][index];
       if (edge.transition == kNone) {
         ends = true;
@@ -259,8 +269,10 @@ void NetAnalyzer::ReportFindings() {
     const auto& declared = Declared(u);
     const OutcomeSummary& possible = Possible(u);
     const ModelSymbol* node_model = info_.node_models[u];
+    const auto& possible_indices = PossibleIndices(u);
     for (std::size_t k = 0; k < declared.size(); ++k) {
-      const bool can = IndexOf(possible.outcomes, declared[k]) != kNone;
+      const bool can = std::find(possible_indices.begin(), possible_indices.end(),
+                                 static_cast<int>(k)) != possible_indices.end();
       const Edge& edge = edges_[u][k];
       if (!can && edge.transition != kNone) {
         Diagnostic& d = sink_.Report(
@@ -318,10 +330,9 @@ void NetAnalyzer::ReportFindings() {
     while (u != kNone && !seen[u]) {
       seen[u] = true;
       int next = kNone;
-      for (const std::string& outcome : Possible(u).outcomes) {
-        const int index = IndexOf(Declared(u), outcome);
-        if (index == kNone || edges_[u][index].transition == kNone) continue;
-        path.push_back({NodeName(u) + ":" + outcome, edges_[u][index].source_span});
+      for (int index : PossibleIndices(u)) {
+        if (edges_[u][index].transition == kNone) continue;
+        path.push_back({NodeName(u) + ":" + Declared(u)[index], edges_[u][index].source_span});
         next = targets_[edges_[u][index].transition].node;
         break;
       }
@@ -341,7 +352,10 @@ void NetAnalyzer::ReportFindings() {
       if (edge.transition == kNone) continue;
       const int v = targets_[edge.transition].node;
       if (v == kNone || co_reachable_[v] || reported[v] || v == start_node_) continue;
-      if (IndexOf(Possible(u).outcomes, Declared(u)[k]) == kNone) continue;
+      const auto& possible = PossibleIndices(u);
+      if (std::find(possible.begin(), possible.end(), static_cast<int>(k)) == possible.end()) {
+        continue;
+      }
       reported[v] = true;
       report_livelock(v, PathTo(v));
     }
@@ -354,9 +368,8 @@ void NetAnalyzer::ReportCycles() {
   std::vector<std::vector<int>> successors(n);
   for (int u : order_) {
     if (!co_reachable_[u]) continue;
-    for (const std::string& outcome : Possible(u).outcomes) {
-      const int index = IndexOf(Declared(u), outcome);
-      if (index == kNone || edges_[u][index].transition == kNone) continue;
+    for (int index : PossibleIndices(u)) {
+      if (edges_[u][index].transition == kNone) continue;
       const int v = targets_[edges_[u][index].transition].node;
       if (v != kNone && co_reachable_[v]) successors[u].push_back(v);
     }
@@ -415,9 +428,9 @@ void NetAnalyzer::ReportCycles() {
   for (int u : order_) {
     const int c = component[u];
     if (c == kNone || done[c]) continue;
-    for (const std::string& outcome : Possible(u).outcomes) {
-      const int k = IndexOf(Declared(u), outcome);
-      if (k == kNone || edges_[u][k].transition == kNone) continue;
+    for (int k : PossibleIndices(u)) {
+      const std::string& outcome = Declared(u)[k];
+      if (edges_[u][k].transition == kNone) continue;
       const int v = targets_[edges_[u][k].transition].node;
       if (v != entry[c] || component[v] != c || (size[c] == 1 && u != v)) continue;
       done[c] = true;
