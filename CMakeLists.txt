@@ -38,6 +38,7 @@ enable_testing()
 
 add_subdirectory(frontend)
 add_subdirectory(analysis)
+add_subdirectory(verification)
 add_subdirectory(reports)
 add_subdirectory(cli)
 add_subdirectory(tests)

@@ -41,6 +41,12 @@ int RunCheckCommand(const CheckCommandOptions& options, std::ostream& out, std::
     err << "lightrocks: " << (problem.fatal ? "error: " : "warning: ") << problem.message << "\n";
   }
   if (run->has_fatal_io_problem()) return 2;
+  return EmitRun(*run, options, "", out, err);
+}
+
+int EmitRun(CheckRun& run_ref, const CheckCommandOptions& options, const std::string& tables,
+            std::ostream& out, std::ostream& err) {
+  CheckRun* run = &run_ref;
 
   if (!options.write_baseline.empty()) {
     std::set<std::string> fingerprints;
@@ -72,6 +78,7 @@ int RunCheckCommand(const CheckCommandOptions& options, std::ostream& out, std::
   switch (options.format) {
     case OutputFormat::kText:
       report << RenderText(run->diagnostics, run->models.sources, {options.color});
+      report << tables;
       report << "checked " << run->requested_files << " file"
              << (run->requested_files == 1 ? "" : "s") << ": " << SummaryLine(run->diagnostics)
              << "\n";

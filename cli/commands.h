@@ -23,6 +23,21 @@ struct CheckCommandOptions {
 };
 
 int RunCheckCommand(const CheckCommandOptions& options, std::ostream& out, std::ostream& err);
+/// Renders a finished run in the chosen format (with `tables` after the text findings) and
+/// returns the exit code.
+int EmitRun(CheckRun& run, const CheckCommandOptions& options, const std::string& tables,
+            std::ostream& out, std::ostream& err);
+
+struct VerifyCommandOptions {
+  CheckCommandOptions check;  // check.check.workcell is the workcell
+  double min_clearance = 0.010;
+  double joint_limit_margin_deg = 5;
+  double resolution = 0.002;
+  double plan_budget = 1.0;
+  std::vector<std::string> packages;  // NAME=DIR
+};
+
+int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err);
 
 struct FmtCommandOptions {
   std::vector<std::string> paths;

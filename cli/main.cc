@@ -52,6 +52,32 @@ int main(int argc, char** argv) {
   fmt_cmd->add_flag("--check", fmt.check, "list files not in canonical layout (exit 1); write nothing");
   fmt_cmd->add_flag("--write", fmt.write, "rewrite files in place");
 
+  lr::VerifyCommandOptions verify;
+  std::string verify_format = "text";
+  std::string verify_config;
+  CLI::App* verify_cmd = app.add_subcommand(
+      "verify", "check taught poses and motions in a workcell (IK, collisions, motion planning)");
+  verify_cmd->add_option("paths", verify.check.check.paths, "model files or folders");
+  verify_cmd->add_option("--workcell", verify.check.check.workcell, "the workcell")->required();
+  verify_cmd->add_option("-I,--include", verify.check.check.roots, "model-path root (repeatable)");
+  verify_cmd->add_option("--format", verify_format, "output format")
+      ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
+  verify_cmd->add_option("-o,--output", verify.check.output, "write the report to FILE");
+  verify_cmd->add_flag("--werror", verify.check.werror, "warnings make the run fail (exit 1)");
+  verify_cmd->add_option("--min-clearance-mm", verify.min_clearance,
+                         "minimum clearance in mm (LR607; default 10)")
+      ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
+  verify_cmd->add_option("--joint-margin-deg", verify.joint_limit_margin_deg,
+                         "joint-limit margin in degrees (LR608; default 5)");
+  verify_cmd->add_option("--resolution-mm", verify.resolution,
+                         "largest robot motion between collision checks in mm (default 2)")
+      ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
+  verify_cmd->add_option("--plan-budget", verify.plan_budget,
+                         "seconds of motion planning per colliding motion (default 1)");
+  verify_cmd->add_option("--package", verify.packages,
+                         "resolve package://NAME/… meshes in DIR (NAME=DIR, repeatable)");
+  verify_cmd->add_option("--config", verify_config, "configuration file");
+
   lr::StatechartCommandOptions statechart;
   CLI::App* statechart_cmd =
       app.add_subcommand("statechart", "print the hierarchical statechart of a skill, task or process");
@@ -104,6 +130,23 @@ int main(int argc, char** argv) {
       return 2;
     }
     return lr::RunFmtCommand(fmt, std::cout, std::cerr);
+  }
+  if (verify_cmd->parsed()) {
+    std::string error;
+    const std::optional<lr::Config> config = lr::LoadConfig(verify_config, error);
+    if (!config) {
+      std::cerr << "lightrocks: error: " << error << "\n";
+      return 2;
+    }
+    for (const std::string& root : config->roots) verify.check.check.roots.push_back(root);
+    verify.check.check.exclude = config->exclude;
+    verify.check.check.severity = config->severity;
+    if (verify.check.check.paths.empty()) verify.check.check.paths.push_back(".");
+    verify.check.format = verify_format == "json"    ? lr::OutputFormat::kJson
+                          : verify_format == "sarif" ? lr::OutputFormat::kSarif
+                          : verify_format == "junit" ? lr::OutputFormat::kJunit
+                                                     : lr::OutputFormat::kText;
+    return lr::RunVerifyCommand(verify, std::cout, std::cerr);
   }
   if (statechart_cmd->parsed()) {
     std::string error;

@@ -1,0 +1,22 @@
+# Heavy headers (Eigen, FCL, OMPL, urdfdom, assimp) stay inside this library's .cc files and
+# internal/ headers; verify.h is all that other libraries see.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(ompl REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(pugixml REQUIRED)
+
+add_library(lr_verification
+  collision_world.cc
+  kinematics.cc
+  motion.cc
+  robot_model.cc
+  verify.cc
+  workcell_world.cc
+)
+target_include_directories(lr_verification PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(lr_verification
+  PUBLIC lr_analysis
+  PRIVATE Eigen3::Eigen fcl ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES} assimp::assimp pugixml::pugixml)

@@ -1,0 +1,60 @@
+#pragma once
+// The collision world of a workcell: robot links, tool links, fixed obstacles, movable objects
+// and an attached object, with FCL behind a pimpl (FCL headers stay in the .cc).
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "verification/internal/robot_model.h"
+
+namespace lr::verification {
+
+/// A primitive placed in the world (obstacle or object).
+struct WorldBody {
+  std::string name;
+  CollisionShape shape;  // X_LG is the pose in the world
+  bool movable = false;
+};
+
+struct StateCheck {
+  bool in_collision = false;
+  std::string body_a, body_b;     // the colliding pair, when in collision
+  double clearance = 0;           // smallest distance between bodies that must stay apart (m)
+  std::string closest_a, closest_b;
+};
+
+class CollisionWorld {
+ public:
+  /// `robot`'s links are placed by configuration; `tool` (optional) is rigidly mounted on
+  /// `mount_link` of the robot. The static world is built once.
+  CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d& X_WB, const RobotModel* tool,
+                 int mount_link, std::vector<WorldBody> bodies);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  /// Pairs allowed to touch (during compliant motions): names of bodies or links.
+  void SetAllowedContacts(std::set<std::pair<std::string, std::string>> allowed);
+  /// Attaches the movable body `name` to the TCP at its current relative pose; empty detaches.
+  void Attach(const std::string& name, const Eigen::Isometry3d& X_TO);
+  /// Collision (and, when `with_clearance`, the smallest distance) at configuration `q`,
+  /// with the TCP at `X_WT` (for an attached object).
+  StateCheck Check(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT, bool with_clearance,
+                   bool allow_contacts = false) const;
+  /// True when `q` is collision-free (fast path for planners and samplers).
+  bool Free(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT) const;
+  std::size_t obstacle_count() const;
+  /// For each degree of freedom, a bound on how far any point of the robot, tool or attached
+  /// object moves per radian (or metre) of that joint: the motion-checking resolution bound.
+  std::vector<double> SweepRadii() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lr::verification

@@ -1,0 +1,75 @@
+#pragma once
+// Forward and inverse kinematics of a robot chain with its tool centre point, in the world frame
+// (Drake monogram notation: X_WT is the pose of the TCP frame T in the world W).
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <functional>
+#include <string>
+#include <variant>
+
+#include "verification/internal/robot_model.h"
+
+namespace lr::verification {
+
+struct Reachable {
+  Eigen::VectorXd q;
+};
+
+struct Unreachable {
+  enum class Reason { kBeyondReach, kJointLimits, kOrientation };
+  Reason reason;
+  std::string detail;  // with units: "0.93 m from the shoulder; the arm reaches 0.82 m"
+};
+
+using IkVerdict = std::variant<Reachable, Unreachable>;
+
+struct IkOptions {
+  double position_tolerance = 1e-4;                    // m (0.1 mm)
+  double orientation_tolerance = 0.01 * M_PI / 180.0;  // rad (0.01°)
+  int max_iterations = 150;
+  int restarts = 60;  // deterministic seeds after the start configuration
+};
+
+class Kinematics {
+ public:
+  /// `X_WB`: the robot base in the world; `X_ET`: the TCP in the chain's tip link.
+  Kinematics(const RobotModel& robot, const Eigen::Isometry3d& X_WB,
+             const Eigen::Isometry3d& X_ET);
+
+  const RobotModel& robot() const { return robot_; }
+  std::size_t dof() const { return robot_.dof(); }
+  Eigen::VectorXd lower() const { return lower_; }
+  Eigen::VectorXd upper() const { return upper_; }
+
+  Eigen::Isometry3d X_WT(const Eigen::VectorXd& q) const;
+  /// Geometric Jacobian of the TCP in the world frame: rows vx vy vz wx wy wz.
+  Eigen::MatrixXd Jacobian(const Eigen::VectorXd& q) const;
+  /// Poses of all robot links in the world.
+  std::vector<Eigen::Isometry3d> X_WL(const Eigen::VectorXd& q) const;
+
+  /// Inverse kinematics within joint limits, from `q_from` then from deterministic restarts.
+  /// For redundant arms the solution nearest `q_from` among those found is returned. `accept`
+  /// (e.g. "collision-free") filters solutions; a rejected one is returned only if no accepted
+  /// one is found, with `accepted` false.
+  IkVerdict Solve(const Eigen::Isometry3d& X_WT_target, const Eigen::VectorXd& q_from,
+                  const std::function<bool(const Eigen::VectorXd&)>& accept = {},
+                  bool* accepted = nullptr, const IkOptions& options = {}) const;
+  /// One damped-least-squares descent from `seed`; true when converged within tolerance.
+  bool Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& q, bool respect_limits,
+               const IkOptions& options) const;
+
+  /// Distance from the shoulder to `p_W`, and the arm's reach from the shoulder.
+  std::pair<double, double> ShoulderDistanceAndReach(const Eigen::Vector3d& p_W) const;
+
+ private:
+  const RobotModel& robot_;
+  Eigen::Isometry3d X_WB_;
+  Eigen::Isometry3d X_ET_;
+  Eigen::VectorXd lower_, upper_;
+};
+
+/// Roll-pitch-yaw, extrinsic X-Y-Z: R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Matrix3d RotationFromRpy(double roll, double pitch, double yaw);
+
+}  // namespace lr::verification

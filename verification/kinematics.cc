@@ -1,0 +1,209 @@
+#include "verification/internal/kinematics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lr::verification {
+namespace {
+
+// Orientation error as a rotation vector (axis * angle) taking R_actual to R_target.
+Eigen::Vector3d RotationError(const Eigen::Matrix3d& R_target, const Eigen::Matrix3d& R_actual) {
+  const Eigen::AngleAxisd error(R_target * R_actual.transpose());
+  return error.axis() * error.angle();
+}
+
+// Radical inverse in base `b`: the deterministic, well-spread Halton sequence used for restarts.
+double Halton(int index, int base) {
+  double f = 1, r = 0;
+  for (int i = index; i > 0; i /= base) {
+    f /= base;
+    r += f * (i % base);
+  }
+  return r;
+}
+
+constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
+
+}  // namespace
+
+Eigen::Matrix3d RotationFromRpy(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Kinematics::Kinematics(const RobotModel& robot, const Eigen::Isometry3d& X_WB,
+                       const Eigen::Isometry3d& X_ET)
+    : robot_(robot), X_WB_(X_WB), X_ET_(X_ET) {
+  lower_.resize(static_cast<Eigen::Index>(robot.dof()));
+  upper_.resize(static_cast<Eigen::Index>(robot.dof()));
+  for (std::size_t k = 0; k < robot.dof(); ++k) {
+    lower_[k] = robot.joints[robot.dof_joints[k]].lower;
+    upper_[k] = robot.joints[robot.dof_joints[k]].upper;
+  }
+}
+
+std::vector<Eigen::Isometry3d> Kinematics::X_WL(const Eigen::VectorXd& q) const {
+  std::vector<Eigen::Isometry3d> poses = robot_.LinkPoses(q);
+  for (Eigen::Isometry3d& X : poses) X = X_WB_ * X;
+  return poses;
+}
+
+Eigen::Isometry3d Kinematics::X_WT(const Eigen::VectorXd& q) const {
+  // Only the chain matters: walk it instead of the whole tree.
+  Eigen::Isometry3d X = X_WB_;
+  std::vector<int> path;
+  for (int j = robot_.links[robot_.tip_link].parent_joint; j >= 0;
+       j = robot_.links[robot_.joints[j].parent_link].parent_joint) {
+    path.push_back(j);
+  }
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    const Joint& joint = robot_.joints[*it];
+    X = X * joint.X_PJ;
+    const double value = joint.dof >= 0 ? q[joint.dof] : joint.fixed_value;
+    if (joint.type == Joint::Type::kPrismatic) {
+      X.translate(value * joint.axis);
+    } else if (joint.type != Joint::Type::kFixed) {
+      X.rotate(Eigen::AngleAxisd(value, joint.axis));
+    }
+  }
+  return X * X_ET_;
+}
+
+Eigen::MatrixXd Kinematics::Jacobian(const Eigen::VectorXd& q) const {
+  const std::vector<Eigen::Isometry3d> X = X_WL(q);
+  const Eigen::Vector3d p_WT = (X[robot_.tip_link] * X_ET_).translation();
+  Eigen::MatrixXd J(6, static_cast<Eigen::Index>(dof()));
+  for (std::size_t k = 0; k < dof(); ++k) {
+    const Joint& joint = robot_.joints[robot_.dof_joints[k]];
+    const Eigen::Isometry3d X_WJ = X[joint.parent_link] * joint.X_PJ;
+    const Eigen::Vector3d axis_W = X_WJ.linear() * joint.axis;
+    if (joint.type == Joint::Type::kPrismatic) {
+      J.block<3, 1>(0, k) = axis_W;
+      J.block<3, 1>(3, k).setZero();
+    } else {
+      J.block<3, 1>(0, k) = axis_W.cross(p_WT - X_WJ.translation());
+      J.block<3, 1>(3, k) = axis_W;
+    }
+  }
+  return J;
+}
+
+bool Kinematics::Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& q,
+                         bool respect_limits, const IkOptions& options) const {
+  double lambda = 1e-3;
+  double previous_error = std::numeric_limits<double>::infinity();
+  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    const Eigen::Isometry3d X = X_WT(q);
+    Eigen::Matrix<double, 6, 1> e;
+    e.head<3>() = X_WT_target.translation() - X.translation();
+    e.tail<3>() = RotationError(X_WT_target.linear(), X.linear());
+    if (e.head<3>().norm() <= options.position_tolerance &&
+        e.tail<3>().norm() <= options.orientation_tolerance) {
+      return true;
+    }
+    const double error = e.head<3>().norm() + 0.1 * e.tail<3>().norm();
+    // Levenberg–Marquardt style damping: less when the error falls, more when it grows.
+    lambda = error < previous_error ? std::max(lambda * 0.5, 1e-6) : std::min(lambda * 4, 1.0);
+    previous_error = error;
+    const Eigen::MatrixXd J = Jacobian(q);
+    const Eigen::Matrix<double, 6, 6> A =
+        J * J.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
+    Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e);
+    const double step = dq.cwiseAbs().maxCoeff();
+    if (step > 0.4) dq *= 0.4 / step;
+    q += dq;
+    if (respect_limits) q = q.cwiseMax(lower_).cwiseMin(upper_);
+  }
+  return false;
+}
+
+std::pair<double, double> Kinematics::ShoulderDistanceAndReach(const Eigen::Vector3d& p_W) const {
+  // The shoulder is the second moving joint's origin (where the first two axes meet on
+  // anthropomorphic arms); the reach sums the link offsets after it and the TCP offset.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dof()));
+  const std::vector<Eigen::Isometry3d> X = X_WL(zero);
+  const std::size_t shoulder_index = std::min<std::size_t>(1, dof() - 1);
+  const Joint& shoulder = robot_.joints[robot_.dof_joints[shoulder_index]];
+  const Eigen::Vector3d p_WS = (X[shoulder.parent_link] * shoulder.X_PJ).translation();
+  double reach = X_ET_.translation().norm();
+  bool after = false;
+  for (int j = robot_.links[robot_.tip_link].parent_joint; j >= 0;
+       j = robot_.links[robot_.joints[j].parent_link].parent_joint) {
+    if (j == robot_.dof_joints[shoulder_index]) after = true;
+    if (!after) reach += robot_.joints[j].X_PJ.translation().norm();
+  }
+  return {(p_W - p_WS).norm(), reach};
+}
+
+IkVerdict Kinematics::Solve(const Eigen::Isometry3d& X_WT_target, const Eigen::VectorXd& q_from,
+                            const std::function<bool(const Eigen::VectorXd&)>& accept,
+                            bool* accepted, const IkOptions& options) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(dof());
+  std::optional<Eigen::VectorXd> best_accepted, best_rejected;
+  // Nearest to where the robot comes from, but a solution that keeps every joint away from its
+  // limits wins over one that does not.
+  constexpr double kComfortableMargin = 5 * M_PI / 180;
+  auto key = [&](const Eigen::VectorXd& q) {
+    const double margin = std::min((q - lower_).minCoeff(), (upper_ - q).minCoeff());
+    return std::make_pair(margin < kComfortableMargin, (q - q_from).norm());
+  };
+  auto consider = [&](const Eigen::VectorXd& q) {
+    const bool ok = !accept || accept(q);
+    auto& slot = ok ? best_accepted : best_rejected;
+    if (!slot || key(q) < key(*slot)) slot = q;
+  };
+  auto comfortable = [&]() { return best_accepted && !key(*best_accepted).first; };
+  // First from where the robot comes from; a solution there is the nearest one in practice.
+  Eigen::VectorXd q = q_from.cwiseMax(lower_).cwiseMin(upper_);
+  if (Descend(X_WT_target, q, true, options)) consider(q);
+  int found = comfortable() ? 1 : 0;
+  for (int k = 1; k <= options.restarts && found < 3; ++k) {
+    if (comfortable() && k > options.restarts / 4) break;
+    Eigen::VectorXd seed(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      seed[j] = lower_[j] + Halton(k, kPrimes[j % 12]) * (upper_[j] - lower_[j]);
+    }
+    if (Descend(X_WT_target, seed, true, options)) {
+      consider(seed);
+      if (comfortable()) ++found;
+    }
+  }
+  if (accepted) *accepted = best_accepted.has_value();
+  if (best_accepted) return Reachable{*best_accepted};
+  if (best_rejected) return Reachable{*best_rejected};
+
+  // Why not: too far, only outside the joint limits, or the orientation.
+  const auto [distance_from_shoulder, reach] =
+      ShoulderDistanceAndReach(X_WT_target.translation());
+  char buffer[160];
+  if (distance_from_shoulder > reach) {
+    std::snprintf(buffer, sizeof buffer, "%.3f m from the shoulder; the arm reaches %.3f m",
+                  distance_from_shoulder, reach);
+    return Unreachable{Unreachable::Reason::kBeyondReach, buffer};
+  }
+  for (int k = 0; k <= options.restarts / 2; ++k) {
+    Eigen::VectorXd seed(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      seed[j] = k == 0 ? q_from[j] : lower_[j] + Halton(k, kPrimes[j % 12]) * (upper_[j] - lower_[j]);
+    }
+    if (Descend(X_WT_target, seed, false, options)) {
+      std::string joints;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (seed[j] < lower_[j] - 1e-9 || seed[j] > upper_[j] + 1e-9) {
+          std::snprintf(buffer, sizeof buffer, "%s`%s` would need %.1f° (limits %.0f° to %.0f°)",
+                        joints.empty() ? "" : ", ", robot_.joints[robot_.dof_joints[j]].name.c_str(),
+                        seed[j] * 180 / M_PI, lower_[j] * 180 / M_PI, upper_[j] * 180 / M_PI);
+          joints += buffer;
+        }
+      }
+      return Unreachable{Unreachable::Reason::kJointLimits,
+                         "solutions exist only outside the joint limits: " + joints};
+    }
+  }
+  return Unreachable{Unreachable::Reason::kOrientation,
+                     "the position is within reach, but no configuration attains the orientation"};
+}
+
+}  // namespace lr::verification

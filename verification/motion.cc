@@ -1,0 +1,169 @@
+#include "verification/internal/motion.h"
+
+#include <cmath>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+namespace lr::verification {
+namespace {
+
+// Number of steps so that no point moves more than `resolution` per step.
+std::size_t StepsFor(const std::vector<double>& radii, const Eigen::VectorXd& delta,
+                     double resolution) {
+  double bound = 0;
+  for (Eigen::Index j = 0; j < delta.size(); ++j) bound += std::abs(delta[j]) * radii[j];
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(bound / resolution)));
+}
+
+}  // namespace
+
+MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& kinematics,
+                     const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                     const MotionOptions& options) {
+  MotionCheck result;
+  result.q_end = q1;
+  const std::vector<double> radii = world.SweepRadii();
+  const std::size_t steps = StepsFor(radii, q1 - q0, options.resolution);
+  for (std::size_t s = 0; s <= steps; ++s) {
+    const double t = static_cast<double>(s) / static_cast<double>(steps);
+    const Eigen::VectorXd q = q0 + t * (q1 - q0);
+    result.path.push_back(q);
+    ++result.samples;
+    const StateCheck check = world.Check(q, kinematics.X_WT(q), false, options.allow_contacts);
+    if (check.in_collision) {
+      result.verdict = MotionCheck::Verdict::kCollides;
+      result.fraction = t;
+      result.body_a = check.body_a;
+      result.body_b = check.body_b;
+      return result;
+    }
+  }
+  return result;
+}
+
+MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
+                     const Eigen::VectorXd& q0, const Eigen::Isometry3d& X_WT_target,
+                     const MotionOptions& options) {
+  MotionCheck result;
+  const Eigen::Isometry3d X_WT_start = kinematics.X_WT(q0);
+  const Eigen::Quaterniond r0(X_WT_start.linear());
+  const Eigen::Quaterniond r1(X_WT_target.linear());
+  const double length = (X_WT_target.translation() - X_WT_start.translation()).norm();
+  const double angle = r0.angularDistance(r1);
+  // The TCP path is sampled at half the resolution, and every step is checked in joint space
+  // with the PTP bound between the IK solutions, so no gap is left.
+  const std::size_t steps =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(
+                                   std::max(length, angle * 0.3) / (0.5 * options.resolution))));
+  const std::vector<double> radii = world.SweepRadii();
+  Eigen::VectorXd q = q0;
+  IkOptions ik;
+  ik.max_iterations = 50;
+  result.path.push_back(q0);
+  for (std::size_t s = 1; s <= steps; ++s) {
+    const double t = static_cast<double>(s) / static_cast<double>(steps);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = X_WT_start.translation() + t * (X_WT_target.translation() - X_WT_start.translation());
+    X.linear() = r0.slerp(t, r1).toRotationMatrix();
+    Eigen::VectorXd next = q;
+    if (!kinematics.Descend(X, next, true, ik)) {
+      result.verdict = MotionCheck::Verdict::kLeavesWorkspace;
+      result.fraction = t;
+      char buffer[128];
+      std::snprintf(buffer, sizeof buffer,
+                    "no joint configuration within the limits follows the line at %.0f%% of it",
+                    100 * t);
+      result.detail = buffer;
+      return result;
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(kinematics.Jacobian(next));
+    const double sigma_min = svd.singularValues().minCoeff();
+    // A joint jump: the joints move much more than the TCP step needs.
+    const std::size_t joint_steps = StepsFor(radii, next - q, options.resolution);
+    if (sigma_min < options.min_singular_value || joint_steps > 8) {
+      result.verdict = MotionCheck::Verdict::kSingular;
+      result.fraction = t;
+      char buffer[160];
+      std::snprintf(buffer, sizeof buffer,
+                    "the arm passes a singularity at %.0f%% of the line (smallest singular value "
+                    "of the Jacobian %.2g, largest joint step %.1f°)",
+                    100 * t, sigma_min, (next - q).cwiseAbs().maxCoeff() * 180 / M_PI);
+      result.detail = buffer;
+      return result;
+    }
+    for (std::size_t k = 1; k <= joint_steps; ++k) {
+      const Eigen::VectorXd qs = q + (static_cast<double>(k) / joint_steps) * (next - q);
+      ++result.samples;
+      const StateCheck check = world.Check(qs, kinematics.X_WT(qs), false, options.allow_contacts);
+      if (check.in_collision) {
+        result.verdict = MotionCheck::Verdict::kCollides;
+        result.fraction = t;
+        result.body_a = check.body_a;
+        result.body_b = check.body_b;
+        return result;
+      }
+    }
+    q = next;
+    result.path.push_back(q);
+  }
+  result.q_end = q;
+  return result;
+}
+
+std::optional<std::vector<Eigen::VectorXd>> PlanDetour(const CollisionWorld& world,
+                                                       const Kinematics& kinematics,
+                                                       const Eigen::VectorXd& q0,
+                                                       const Eigen::VectorXd& q1,
+                                                       const PlanOptions& options) {
+  namespace ob = ompl::base;
+  namespace og = ompl::geometric;
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // library code does not write to the console
+  static const bool seeded = [&] {
+    ompl::RNG::setSeed(options.seed);
+    return true;
+  }();
+  (void)seeded;
+  const auto n = static_cast<unsigned>(kinematics.dof());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  for (unsigned j = 0; j < n; ++j) {
+    bounds.setLow(j, kinematics.lower()[j]);
+    bounds.setHigh(j, kinematics.upper()[j]);
+  }
+  space->setBounds(bounds);
+  og::SimpleSetup setup(space);
+  auto to_q = [n](const ob::State* state) {
+    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    Eigen::VectorXd q(n);
+    for (unsigned j = 0; j < n; ++j) q[j] = values[j];
+    return q;
+  };
+  setup.setStateValidityChecker([&](const ob::State* state) {
+    const Eigen::VectorXd q = to_q(state);
+    return world.Free(q, kinematics.X_WT(q));
+  });
+  // The same no-gap resolution as the direct check: the longest joint-space segment between
+  // checks is the resolution over the largest sweep radius, as a fraction of the space extent.
+  const std::vector<double> radii = world.SweepRadii();
+  const double max_radius = *std::max_element(radii.begin(), radii.end());
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(
+      std::max(1e-4, 0.002 / std::max(max_radius, 1e-3) / space->getMaximumExtent()));
+  ob::ScopedState<> start(space), goal(space);
+  for (unsigned j = 0; j < n; ++j) {
+    start[j] = q0[j];
+    goal[j] = q1[j];
+  }
+  setup.setStartAndGoalStates(start, goal);
+  setup.setPlanner(std::make_shared<og::RRTConnect>(setup.getSpaceInformation()));
+  const ob::PlannerStatus status = setup.solve(options.time_budget);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  setup.simplifySolution(0.25 * options.time_budget);
+  std::vector<Eigen::VectorXd> waypoints;
+  for (const ob::State* state : setup.getSolutionPath().getStates()) waypoints.push_back(to_q(state));
+  return waypoints;
+}
+
+}  // namespace lr::verification
