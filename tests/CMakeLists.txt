@@ -42,3 +42,14 @@ add_executable(lr_scale_tests analysis/scale_test.cc)
 target_link_libraries(lr_scale_tests PRIVATE lr_driver GTest::gtest_main)
 target_compile_definitions(lr_scale_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_scale_tests PROPERTIES LABELS scale DISCOVERY_TIMEOUT 60)
+
+add_executable(lr_verification_tests
+  verification/kinematics_test.cc
+  verification/collision_test.cc
+  verification/verify_test.cc
+)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+target_link_libraries(lr_verification_tests PRIVATE lr_driver lr_verification Eigen3::Eigen
+                      GTest::gtest_main)
+target_compile_definitions(lr_verification_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)

@@ -220,9 +220,15 @@ StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, const Eigen::Isometry
         if (attached != &f) candidates.objects.push_back(f.object.get());
       }
     } else {
-      w.world->collide(part->object.get(), &candidates,
-                       [](fcl::CollisionObjectd*, fcl::CollisionObjectd* o, void* data) {
-                         static_cast<Candidates*>(data)->objects.push_back(o);
+      struct Query {
+        const fcl::CollisionObjectd* self;
+        Candidates* out;
+      } query{part->object.get(), &candidates};
+      // The broad phase hands over both objects of a candidate pair, in either order.
+      w.world->collide(part->object.get(), &query,
+                       [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+                         auto* q = static_cast<Query*>(data);
+                         q->out->objects.push_back(a == q->self ? b : a);
                          return false;
                        });
     }

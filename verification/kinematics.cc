@@ -124,7 +124,17 @@ std::pair<double, double> Kinematics::ShoulderDistanceAndReach(const Eigen::Vect
   // anthropomorphic arms); the reach sums the link offsets after it and the TCP offset.
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dof()));
   const std::vector<Eigen::Isometry3d> X = X_WL(zero);
-  const std::size_t shoulder_index = std::min<std::size_t>(1, dof() - 1);
+  // The shoulder is the first moving joint, or the second when it lies on the first one's axis
+  // (anthropomorphic arms such as the iiwa, whose J1 and J2 axes meet).
+  std::size_t shoulder_index = 0;
+  if (dof() > 1) {
+    const Joint& first = robot_.joints[robot_.dof_joints[0]];
+    const Joint& second = robot_.joints[robot_.dof_joints[1]];
+    const Eigen::Isometry3d X_W1 = X[first.parent_link] * first.X_PJ;
+    const Eigen::Vector3d axis = X_W1.linear() * first.axis;
+    const Eigen::Vector3d offset = (X[second.parent_link] * second.X_PJ).translation() - X_W1.translation();
+    if ((offset - offset.dot(axis) * axis).norm() < 1e-9) shoulder_index = 1;
+  }
   const Joint& shoulder = robot_.joints[robot_.dof_joints[shoulder_index]];
   const Eigen::Vector3d p_WS = (X[shoulder.parent_link] * shoulder.X_PJ).translation();
   double reach = X_ET_.translation().norm();

@@ -152,9 +152,10 @@ std::optional<std::vector<Eigen::VectorXd>> PlanDetour(const CollisionWorld& wor
   setup.getSpaceInformation()->setStateValidityCheckingResolution(
       std::max(1e-4, 0.002 / std::max(max_radius, 1e-3) / space->getMaximumExtent()));
   ob::ScopedState<> start(space), goal(space);
+  // Ends that lie a rounding error outside the limits are moved onto them.
   for (unsigned j = 0; j < n; ++j) {
-    start[j] = q0[j];
-    goal[j] = q1[j];
+    start[j] = std::clamp(q0[j], kinematics.lower()[j], kinematics.upper()[j]);
+    goal[j] = std::clamp(q1[j], kinematics.lower()[j], kinematics.upper()[j]);
   }
   setup.setStartAndGoalStates(start, goal);
   setup.setPlanner(std::make_shared<og::RRTConnect>(setup.getSpaceInformation()));

@@ -88,14 +88,21 @@ std::optional<RobotModel> LoadUrdf(const std::string& path, const UrdfOptions& o
     d.help = "give the path of a URDF file, relative to the workcell";
     return std::nullopt;
   };
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return unreadable("cannot read robot description `" + path + "`");
+  const std::string normal = fs::path(path).lexically_normal().generic_string();
+  std::ifstream in(normal, std::ios::binary);
+  if (!in) return unreadable("cannot read robot description `" + normal + "`");
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  const FileId file = sources.Add(path, text);
+  const FileId file = sources.Add(normal, text);
   auto report = [&](std::uint32_t offset, std::string message) -> Diagnostic& {
-    Diagnostic& d = sink.Report(Code::LR610, Span{file, offset, offset + 1}, std::move(message));
+    // pugixml gives the offset of an element's name; the span starts at its `<`.
+    if (offset > 0 && offset <= text.size() && text[offset - 1] == '<') --offset;
+    std::uint32_t end = offset;
+    while (end < text.size() && text[end] != '>' && text[end] != '\n') ++end;
+    if (end < text.size() && text[end] == '>') ++end;
+    Diagnostic& d = sink.Report(Code::LR610, Span{file, offset, std::max(end, offset + 1)},
+                                std::move(message));
     if (referenced_at.valid()) d.notes.push_back({"the workcell uses this file here", referenced_at});
     return d;
   };

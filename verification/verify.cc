@@ -99,6 +99,7 @@ class Verifier {
   // The verdict of one taught pose, computed once: its configuration when reachable.
   struct PoseState {
     bool reachable = false;
+    bool collision_free = false;  // motions to or from a colliding pose are not checked again
     Eigen::VectorXd q;
   };
   const PoseState& Pose(const std::string& name, Span use);
@@ -207,6 +208,7 @@ const Verifier::PoseState& Verifier::Pose(const std::string& name, Span use) {
   const auto& kin = *cell_.kinematics;
   PoseRow row;
   row.pose = name;
+  row.clearance = std::numeric_limits<double>::quiet_NaN();
   if (taught.joints) {
     state.q = taught.q;
     for (Eigen::Index j = 0; j < state.q.size(); ++j) {
@@ -246,6 +248,7 @@ const Verifier::PoseState& Verifier::Pose(const std::string& name, Span use) {
   row.joints = Degrees(state.q);
   const std::size_t before = sink_.diagnostics().size();
   StateFindings(name, state.q, use, taught.span, row);
+  state.collision_free = row.verdict != "collides";
   if (sink_.diagnostics().size() != before && row.verdict == "ok") row.verdict = "warning";
   report_.poses.push_back(row);
   return state;
@@ -328,7 +331,9 @@ void Verifier::CheckMotions() {
           if (!from || from->pose.empty() || from->pose == to->pose) continue;
           if (!checked.insert({from->pose, to->pose, to->kind}).second) continue;
           const PoseState& a = Pose(from->pose, from->span);
-          if (!a.reachable) continue;
+          const PoseState& b = Pose(to->pose, to->span);
+          // A finding at either end is the root cause; the motion is not checked on top of it.
+          if (!a.reachable || !a.collision_free || !b.reachable || !b.collision_free) continue;
           MotionRow row{model.name, from->pose, to->pose, to->kind, "ok", 0, 0};
           MotionCheck check;
           Eigen::VectorXd q_target;

@@ -72,8 +72,8 @@
   </joint>
   <link name="iiwa_link_5">
     <collision>
-      <origin xyz="0 0 0.105" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.21"/></geometry>
+      <origin xyz="0 0 0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.16"/></geometry>
     </collision>
   </link>
   <joint name="iiwa_joint_5" type="revolute">

@@ -1,0 +1,78 @@
+// Golden findings of `lightrocks verify` on the faulty workcells in models/examples/faulty, and
+// the shipped screwing cell verifying clean.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "cli/commands.h"
+#include "reports/location.h"
+
+namespace lr {
+namespace {
+
+struct Outcome {
+  int status;
+  std::string findings;  // "path:line:col: severity[code]" lines
+  std::string text;
+};
+
+Outcome Verify(const std::string& workcell, const std::string& models) {
+  VerifyCommandOptions options;
+  options.check.check.paths = {std::string(LR_SOURCE_DIR) + "/" + models};
+  options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models"};
+  options.check.check.workcell = std::string(LR_SOURCE_DIR) + "/" + workcell;
+  options.check.format = OutputFormat::kJson;
+  std::ostringstream out, err;
+  Outcome outcome;
+  outcome.status = RunVerifyCommand(options, out, err);
+  outcome.text = out.str() + err.str();
+  // Pull code and place out of the JSON text without a JSON dependency here: the text format
+  // is easier to read in a failing test.
+  options.check.format = OutputFormat::kText;
+  std::ostringstream text;
+  RunVerifyCommand(options, text, err);
+  std::istringstream lines(text.str());
+  const std::string prefix = std::string(LR_SOURCE_DIR) + "/";
+  for (std::string line; std::getline(lines, line);) {
+    const auto bracket = line.find("]: ");
+    if (bracket == std::string::npos || line.rfind(prefix, 0) != 0) continue;
+    outcome.findings += line.substr(prefix.size(), bracket + 1 - prefix.size()) + "\n";
+  }
+  return outcome;
+}
+
+TEST(Verify, FaultyCellShowsEachPoseAndMotionFinding) {
+  const Outcome outcome =
+      Verify("models/examples/faulty/cells/FaultyCell.workcell", "models/examples/faulty/motions");
+  EXPECT_EQ(outcome.status, 1);
+  const std::string f = outcome.findings;
+  auto has = [&](const std::string& what) { return f.find(what) != std::string::npos; };
+  EXPECT_TRUE(has("models/assembly/sockets/ZeroForceSensor.action:8:5: error[LR609]")) << f;
+  EXPECT_TRUE(has("models/examples/faulty/motions/Sweep.skill:21:29: error[LR603]")) << f;
+  EXPECT_TRUE(has("models/examples/faulty/motions/Sweep.skill:22:27: error[LR601]")) << f;
+  EXPECT_TRUE(has("models/examples/faulty/motions/Sweep.skill:23:25: error[LR602]")) << f;
+  EXPECT_TRUE(has("models/examples/faulty/motions/Sweep.skill:24:25: warning[LR607]")) << f;
+  EXPECT_TRUE(has("models/examples/faulty/motions/Sweep.skill:25:25: warning[LR608]")) << f;
+  EXPECT_TRUE(has("models/examples/faulty/motions/Sweep.skill:27:28: error[LR605]")) << f;
+  // A motion is not checked again when one of its ends is already a finding.
+  EXPECT_FALSE(has("Sweep.skill:24:25: error[LR604]")) << f;
+}
+
+TEST(Verify, BrokenRobotDescriptionIsLR610AtTheUrdfLine) {
+  const Outcome outcome =
+      Verify("models/examples/faulty/cells/BrokenCell.workcell", "models/examples/faulty/cells");
+  EXPECT_EQ(outcome.status, 1);
+  EXPECT_NE(outcome.findings.find("models/examples/faulty/robots/capsule_arm.urdf:7:17: error[LR610]"),
+            std::string::npos)
+      << outcome.findings;
+}
+
+TEST(Verify, ScrewingCellVerifiesClean) {
+  const Outcome outcome = Verify("models/cells/ScrewCell.workcell", "models/assembly/screwing");
+  EXPECT_EQ(outcome.status, 0) << outcome.text;
+  EXPECT_EQ(outcome.findings.find("error["), std::string::npos) << outcome.findings;
+  EXPECT_EQ(outcome.findings.find("warning["), std::string::npos) << outcome.findings;
+}
+
+}  // namespace
+}  // namespace lr
