@@ -203,8 +203,8 @@ TEST(CliReports, JunitHasOneSuitePerFileAndAFailurePerError) {
     for (auto at = r.out.find(what); at != std::string::npos; at = r.out.find(what, at + 1)) ++n;
     return n;
   };
-  EXPECT_EQ(count("<testsuite "), 10u);
-  EXPECT_EQ(count("<testcase "), 10u);
+  EXPECT_EQ(count("<testsuite "), 13u);
+  EXPECT_EQ(count("<testcase "), 13u);
   EXPECT_EQ(count("<failure "), 15u);
   EXPECT_NE(r.out.find("<failure type=\"LR404\""), std::string::npos);
 }
