@@ -11,17 +11,18 @@
 #include "cli/commands.h"
 #include "cli/driver.h"
 #include "cli/explanations.h"
+#include "verification/verify.h"
 
 namespace lr {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Codes found by phases this build does not run from `check`; their examples are run by the
-// tests of those phases when they exist.
-const std::set<std::string> kNotFromCheck = {
-    "LR502", "LR503", "LR601", "LR602", "LR603", "LR604", "LR605", "LR606",
-    "LR607", "LR608", "LR610", "LR611"};
+// Examples that need a phase this build does not run from `check` and `verify`: the
+// probabilistic gates (LR502, LR503) and the simulation, which starts at `home` and so checks
+// the motion to a skill's first target (LR603–LR605 examples) and grasps (LR606, LR611).
+const std::set<std::string> kNotFromCheck = {"LR502", "LR503", "LR603", "LR604",
+                                             "LR605", "LR606", "LR611"};
 
 struct ExampleFile {
   std::string path;
@@ -54,7 +55,20 @@ std::vector<Diagnostic> RunExample(const std::vector<ExampleFile>& files, const 
     if (file.workcell) workcell = (dir / file.path).string();
   }
   auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}, workcell));
-  return run->diagnostics;
+  std::vector<Diagnostic> diagnostics = run->diagnostics;
+  // With a workcell the example is also verified, as `lightrocks verify` does.
+  if (!workcell.empty()) {
+    for (std::size_t i = 0; i < run->models.files.size(); ++i) {
+      const ModelSymbol* model = run->symbols->ModelOfFile(i);
+      if (model == nullptr || model->kind != ast::ModelKind::kWorkcell) continue;
+      std::vector<bool> requested(run->models.sources.size(), false);
+      for (const LoadedFile& file : run->models.files) requested[file.id] = file.requested;
+      DiagnosticSink sink;
+      Verify(*run->program, *model, requested, run->models.sources, sink, VerifyOptions{});
+      for (const Diagnostic& d : sink.diagnostics()) diagnostics.push_back(d);
+    }
+  }
+  return diagnostics;
 }
 
 class ExplanationTest : public testing::TestWithParam<std::string> {};
