@@ -2,3 +2,12 @@
 add_executable(lr_gen_library gen_library.cc)
 add_executable(lr_bench_phases bench_phases.cc)
 target_link_libraries(lr_bench_phases PRIVATE lr_analysis)
+
+# Verification benchmarks compare with KDL (Debian liborocos-kdl-dev) when it is installed.
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  add_executable(lr_bench_verification bench_verification.cc)
+  target_include_directories(lr_bench_verification PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(lr_bench_verification PRIVATE lr_verification Eigen3::Eigen ${orocos_kdl_LIBRARIES})
+endif()

@@ -242,6 +242,10 @@ StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, const Eigen::Isometry
     }
   }
   for (const auto& [a, b] : w.self_pairs) {
+    // Bounding boxes first: most pairs are far apart, and the narrow phase is costly.
+    if (!with_clearance && !w.moving[a].object->getAABB().overlap(w.moving[b].object->getAABB())) {
+      continue;
+    }
     pair_check(w.moving[a].object.get(), w.moving[b].object.get(), w.moving[a].body,
                w.moving[b].body);
     if (result.in_collision && !with_clearance) return result;

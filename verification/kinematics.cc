@@ -42,6 +42,11 @@ Kinematics::Kinematics(const RobotModel& robot, const Eigen::Isometry3d& X_WB,
     lower_[k] = robot.joints[robot.dof_joints[k]].lower;
     upper_[k] = robot.joints[robot.dof_joints[k]].upper;
   }
+  for (int j = robot.links[robot.tip_link].parent_joint; j >= 0;
+       j = robot.links[robot.joints[j].parent_link].parent_joint) {
+    chain_.push_back(j);
+  }
+  std::reverse(chain_.begin(), chain_.end());
 }
 
 std::vector<Eigen::Isometry3d> Kinematics::X_WL(const Eigen::VectorXd& q) const {
@@ -53,13 +58,8 @@ std::vector<Eigen::Isometry3d> Kinematics::X_WL(const Eigen::VectorXd& q) const 
 Eigen::Isometry3d Kinematics::X_WT(const Eigen::VectorXd& q) const {
   // Only the chain matters: walk it instead of the whole tree.
   Eigen::Isometry3d X = X_WB_;
-  std::vector<int> path;
-  for (int j = robot_.links[robot_.tip_link].parent_joint; j >= 0;
-       j = robot_.links[robot_.joints[j].parent_link].parent_joint) {
-    path.push_back(j);
-  }
-  for (auto it = path.rbegin(); it != path.rend(); ++it) {
-    const Joint& joint = robot_.joints[*it];
+  for (int j : chain_) {
+    const Joint& joint = robot_.joints[j];
     X = X * joint.X_PJ;
     const double value = joint.dof >= 0 ? q[joint.dof] : joint.fixed_value;
     if (joint.type == Joint::Type::kPrismatic) {
@@ -72,18 +72,35 @@ Eigen::Isometry3d Kinematics::X_WT(const Eigen::VectorXd& q) const {
 }
 
 Eigen::MatrixXd Kinematics::Jacobian(const Eigen::VectorXd& q) const {
-  const std::vector<Eigen::Isometry3d> X = X_WL(q);
-  const Eigen::Vector3d p_WT = (X[robot_.tip_link] * X_ET_).translation();
+  // One walk along the chain: joint axes and origins in the world, then the TCP.
+  std::vector<Eigen::Vector3d> origins, axes;
+  origins.reserve(dof());
+  axes.reserve(dof());
+  Eigen::Isometry3d X = X_WB_;
+  for (int j : chain_) {
+    const Joint& joint = robot_.joints[j];
+    X = X * joint.X_PJ;
+    if (joint.dof >= 0) {
+      origins.push_back(X.translation());
+      axes.push_back(X.linear() * joint.axis);
+    }
+    const double value = joint.dof >= 0 ? q[joint.dof] : joint.fixed_value;
+    if (joint.type == Joint::Type::kPrismatic) {
+      X.translate(value * joint.axis);
+    } else if (joint.type != Joint::Type::kFixed) {
+      X.rotate(Eigen::AngleAxisd(value, joint.axis));
+    }
+  }
+  const Eigen::Vector3d p_WT = (X * X_ET_).translation();
   Eigen::MatrixXd J(6, static_cast<Eigen::Index>(dof()));
   for (std::size_t k = 0; k < dof(); ++k) {
     const Joint& joint = robot_.joints[robot_.dof_joints[k]];
-    const Eigen::Isometry3d X_WJ = X[joint.parent_link] * joint.X_PJ;
-    const Eigen::Vector3d axis_W = X_WJ.linear() * joint.axis;
+    const Eigen::Vector3d& axis_W = axes[k];
     if (joint.type == Joint::Type::kPrismatic) {
       J.block<3, 1>(0, k) = axis_W;
       J.block<3, 1>(3, k).setZero();
     } else {
-      J.block<3, 1>(0, k) = axis_W.cross(p_WT - X_WJ.translation());
+      J.block<3, 1>(0, k) = axis_W.cross(p_WT - origins[k]);
       J.block<3, 1>(3, k) = axis_W;
     }
   }
@@ -94,6 +111,8 @@ bool Kinematics::Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& 
                          bool respect_limits, const IkOptions& options) const {
   double lambda = 1e-3;
   double previous_error = std::numeric_limits<double>::infinity();
+  double best_error = std::numeric_limits<double>::infinity();
+  int since_progress = 0;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     const Eigen::Isometry3d X = X_WT(q);
     Eigen::Matrix<double, 6, 1> e;
@@ -104,6 +123,14 @@ bool Kinematics::Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& 
       return true;
     }
     const double error = e.head<3>().norm() + 0.1 * e.tail<3>().norm();
+    // A descent that stopped improving (stuck at a joint limit or in a local minimum) is
+    // abandoned early; the next restart is cheaper than more iterations here.
+    if (error < 0.99 * best_error) {
+      best_error = error;
+      since_progress = 0;
+    } else if (++since_progress > 12) {
+      return false;
+    }
     // Levenberg–Marquardt style damping: less when the error falls, more when it grows.
     lambda = error < previous_error ? std::max(lambda * 0.5, 1e-6) : std::min(lambda * 4, 1.0);
     previous_error = error;
@@ -168,7 +195,9 @@ IkVerdict Kinematics::Solve(const Eigen::Isometry3d& X_WT_target, const Eigen::V
   // First from where the robot comes from; a solution there is the nearest one in practice.
   Eigen::VectorXd q = q_from.cwiseMax(lower_).cwiseMin(upper_);
   if (Descend(X_WT_target, q, true, options)) consider(q);
-  int found = comfortable() ? 1 : 0;
+  // A comfortable solution from where the robot comes from is the one to take; otherwise the
+  // restarts collect up to three and keep the best.
+  int found = comfortable() ? 3 : 0;
   for (int k = 1; k <= options.restarts && found < 3; ++k) {
     if (comfortable() && k > options.restarts / 4) break;
     Eigen::VectorXd seed(n);

@@ -67,6 +67,7 @@ class Kinematics {
   Eigen::Isometry3d X_WB_;
   Eigen::Isometry3d X_ET_;
   Eigen::VectorXd lower_, upper_;
+  std::vector<int> chain_;  // joints from the root to the tip link, root first
 };
 
 /// Roll-pitch-yaw, extrinsic X-Y-Z: R = Rz(yaw) Ry(pitch) Rx(roll).
