@@ -43,7 +43,8 @@ Outcome Verify(const std::string& workcell, const std::string& models) {
 
 TEST(Verify, FaultyCellShowsEachPoseAndMotionFinding) {
   const Outcome outcome =
-      Verify("models/examples/faulty/cells/FaultyCell.workcell", "models/examples/faulty/motions");
+      Verify("models/examples/faulty/cells/FaultyCell.workcell",
+             "models/examples/faulty/motions/Sweep.skill");
   EXPECT_EQ(outcome.status, 1);
   const std::string f = outcome.findings;
   auto has = [&](const std::string& what) { return f.find(what) != std::string::npos; };
@@ -56,6 +57,14 @@ TEST(Verify, FaultyCellShowsEachPoseAndMotionFinding) {
   EXPECT_TRUE(has("models/examples/faulty/motions/Sweep.skill:27:28: error[LR605]")) << f;
   // A motion is not checked again when one of its ends is already a finding.
   EXPECT_FALSE(has("Sweep.skill:24:25: error[LR604]")) << f;
+}
+
+TEST(Verify, NoWayOutOfTheCageIsLR604) {
+  const Outcome outcome = Verify("models/examples/faulty/cells/CagedCell.workcell",
+                                 "models/examples/faulty/motions/Escape.skill");
+  EXPECT_EQ(outcome.status, 1);
+  EXPECT_EQ(outcome.findings,
+            "models/examples/faulty/motions/Escape.skill:13:28: error[LR604]\n");
 }
 
 TEST(Verify, BrokenRobotDescriptionIsLR610AtTheUrdfLine) {
