@@ -9,6 +9,28 @@
 
 namespace {
 
+// Applies `lightrocks.toml` (given or found upwards) to check options; false after a one-line
+// error on stderr.
+bool ApplyConfig(const std::string& path, lr::CheckOptions& check) {
+  std::string error;
+  const std::optional<lr::Config> config = lr::LoadConfig(path, error);
+  if (!config) {
+    std::cerr << "lightrocks: error: " << error << "\n";
+    return false;
+  }
+  for (const std::string& root : config->roots) check.roots.push_back(root);
+  check.exclude = config->exclude;
+  check.severity = config->severity;
+  return true;
+}
+
+lr::OutputFormat FormatNamed(const std::string& name) {
+  if (name == "json") return lr::OutputFormat::kJson;
+  if (name == "sarif") return lr::OutputFormat::kSarif;
+  if (name == "junit") return lr::OutputFormat::kJunit;
+  return lr::OutputFormat::kText;
+}
+
 constexpr const char* kDescription =
     "lightrocks — checks LightRocks robot assembly models (processes, tasks, skills, actions,\n"
     "class diagrams, workcells) before they reach a robot.\n\n"
@@ -106,20 +128,9 @@ int main(int argc, char** argv) {
   }
 
   if (check_cmd->parsed()) {
-    std::string error;
-    const std::optional<lr::Config> config = lr::LoadConfig(config_path, error);
-    if (!config) {
-      std::cerr << "lightrocks: error: " << error << "\n";
-      return 2;
-    }
-    for (const std::string& root : config->roots) check.check.roots.push_back(root);
-    check.check.exclude = config->exclude;
-    check.check.severity = config->severity;
+    if (!ApplyConfig(config_path, check.check)) return 2;
     if (check.check.paths.empty()) check.check.paths.push_back(".");
-    check.format = check_format == "json"    ? lr::OutputFormat::kJson
-                   : check_format == "sarif" ? lr::OutputFormat::kSarif
-                   : check_format == "junit" ? lr::OutputFormat::kJunit
-                                             : lr::OutputFormat::kText;
+    check.format = FormatNamed(check_format);
     check.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO) != 0 &&
                                         check.format == lr::OutputFormat::kText);
     return lr::RunCheckCommand(check, std::cout, std::cerr);
@@ -132,30 +143,15 @@ int main(int argc, char** argv) {
     return lr::RunFmtCommand(fmt, std::cout, std::cerr);
   }
   if (verify_cmd->parsed()) {
-    std::string error;
-    const std::optional<lr::Config> config = lr::LoadConfig(verify_config, error);
-    if (!config) {
-      std::cerr << "lightrocks: error: " << error << "\n";
-      return 2;
-    }
-    for (const std::string& root : config->roots) verify.check.check.roots.push_back(root);
-    verify.check.check.exclude = config->exclude;
-    verify.check.check.severity = config->severity;
+    if (!ApplyConfig(verify_config, verify.check.check)) return 2;
     if (verify.check.check.paths.empty()) verify.check.check.paths.push_back(".");
-    verify.check.format = verify_format == "json"    ? lr::OutputFormat::kJson
-                          : verify_format == "sarif" ? lr::OutputFormat::kSarif
-                          : verify_format == "junit" ? lr::OutputFormat::kJunit
-                                                     : lr::OutputFormat::kText;
+    verify.check.format = FormatNamed(verify_format);
     return lr::RunVerifyCommand(verify, std::cout, std::cerr);
   }
   if (statechart_cmd->parsed()) {
-    std::string error;
-    const std::optional<lr::Config> config = lr::LoadConfig("", error);
-    if (!config) {
-      std::cerr << "lightrocks: error: " << error << "\n";
-      return 2;
-    }
-    for (const std::string& root : config->roots) statechart.roots.push_back(root);
+    lr::CheckOptions from_config;
+    if (!ApplyConfig("", from_config)) return 2;
+    for (const std::string& root : from_config.roots) statechart.roots.push_back(root);
     return lr::RunStatechartCommand(statechart, std::cout, std::cerr);
   }
   if (explain_cmd->parsed()) {

@@ -18,6 +18,19 @@ std::size_t StepsFor(const std::vector<double>& radii, const Eigen::VectorXd& de
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(bound / resolution)));
 }
 
+// Checks one state of a motion at path fraction `t`; on collision records it in `result`.
+bool CollidesAt(const CollisionWorld& world, const Kinematics& kinematics,
+                const Eigen::VectorXd& q, double t, bool allow_contacts, MotionCheck& result) {
+  ++result.samples;
+  const StateCheck check = world.Check(q, kinematics.X_WT(q), false, allow_contacts);
+  if (!check.in_collision) return false;
+  result.verdict = MotionCheck::Verdict::kCollides;
+  result.fraction = t;
+  result.body_a = check.body_a;
+  result.body_b = check.body_b;
+  return true;
+}
+
 }  // namespace
 
 MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& kinematics,
@@ -31,15 +44,7 @@ MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& kinematics,
     const double t = static_cast<double>(s) / static_cast<double>(steps);
     const Eigen::VectorXd q = q0 + t * (q1 - q0);
     result.path.push_back(q);
-    ++result.samples;
-    const StateCheck check = world.Check(q, kinematics.X_WT(q), false, options.allow_contacts);
-    if (check.in_collision) {
-      result.verdict = MotionCheck::Verdict::kCollides;
-      result.fraction = t;
-      result.body_a = check.body_a;
-      result.body_b = check.body_b;
-      return result;
-    }
+    if (CollidesAt(world, kinematics, q, t, options.allow_contacts, result)) return result;
   }
   return result;
 }
@@ -96,15 +101,7 @@ MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
     }
     for (std::size_t k = 1; k <= joint_steps; ++k) {
       const Eigen::VectorXd qs = q + (static_cast<double>(k) / joint_steps) * (next - q);
-      ++result.samples;
-      const StateCheck check = world.Check(qs, kinematics.X_WT(qs), false, options.allow_contacts);
-      if (check.in_collision) {
-        result.verdict = MotionCheck::Verdict::kCollides;
-        result.fraction = t;
-        result.body_a = check.body_a;
-        result.body_b = check.body_b;
-        return result;
-      }
+      if (CollidesAt(world, kinematics, qs, t, options.allow_contacts, result)) return result;
     }
     q = next;
     result.path.push_back(q);
