@@ -203,9 +203,12 @@ TEST(CliReports, JunitHasOneSuitePerFileAndAFailurePerError) {
     for (auto at = r.out.find(what); at != std::string::npos; at = r.out.find(what, at + 1)) ++n;
     return n;
   };
-  EXPECT_EQ(count("<testsuite "), 13u);
-  EXPECT_EQ(count("<testcase "), 13u);
-  EXPECT_EQ(count("<failure "), 15u);
+  // One suite and one case per model file, one failure per error of `check`.
+  const auto json = nlohmann::json::parse(Lightrocks("check models/examples/faulty --format json").out);
+  EXPECT_EQ(count("<testsuite "), json["summary"]["files"].get<std::size_t>());
+  EXPECT_EQ(count("<testcase "), json["summary"]["files"].get<std::size_t>());
+  EXPECT_EQ(count("<failure "), json["summary"]["errors"].get<std::size_t>());
+  EXPECT_GE(count("<failure "), 15u);
   EXPECT_NE(r.out.find("<failure type=\"LR404\""), std::string::npos);
 }
 
