@@ -76,11 +76,19 @@ TEST(Verify, BrokenRobotDescriptionIsLR610AtTheUrdfLine) {
       << outcome.findings;
 }
 
-TEST(Verify, ScrewingCellVerifiesClean) {
-  const Outcome outcome = Verify("models/cells/ScrewCell.workcell", "models/assembly/screwing");
-  EXPECT_EQ(outcome.status, 0) << outcome.text;
-  EXPECT_EQ(outcome.findings.find("error["), std::string::npos) << outcome.findings;
-  EXPECT_EQ(outcome.findings.find("warning["), std::string::npos) << outcome.findings;
+TEST(Verify, EveryLbrCaseStudyVerifiesCleanInItsCell) {
+  const std::pair<const char*, const char*> studies[] = {
+      {"models/cells/ScrewCell.workcell", "models/assembly/screwing"},
+      {"models/cells/StackCell.workcell", "models/assembly/stacking"},
+      {"models/cells/SocketCell.workcell", "models/assembly/sockets"},
+      {"models/cells/LightbulbCell.workcell", "models/assembly/lightbulb"},
+  };
+  for (const auto& [cell, models] : studies) {
+    const Outcome outcome = Verify(cell, models);
+    EXPECT_EQ(outcome.status, 0) << cell << "\n" << outcome.text;
+    EXPECT_EQ(outcome.findings.find("error["), std::string::npos) << cell << outcome.findings;
+    EXPECT_EQ(outcome.findings.find("warning["), std::string::npos) << cell << outcome.findings;
+  }
 }
 
 }  // namespace
