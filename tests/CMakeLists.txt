@@ -32,7 +32,7 @@ gtest_discover_tests(lr_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
 if(LR_FUZZ)
   add_executable(lr_fuzz_frontend fuzz/fuzz_frontend.cc)
-  target_link_libraries(lr_fuzz_frontend PRIVATE lr_driver)
+  target_link_libraries(lr_fuzz_frontend PRIVATE lr_analysis)
   target_compile_options(lr_fuzz_frontend PRIVATE -fsanitize=fuzzer)
   target_link_options(lr_fuzz_frontend PRIVATE -fsanitize=fuzzer)
 endif()

@@ -6,7 +6,10 @@
 #include <string>
 #include <unistd.h>
 
-#include "cli/driver.h"
+#include "analysis/net_analysis.h"
+#include "analysis/resolve.h"
+#include "frontend/loader.h"
+#include "frontend/symbol_table.h"
 
 namespace {
 
@@ -33,8 +36,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream out(dir / "demo" / ("Fuzz" + extension), std::ios::binary);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  lr::CheckOptions options;
+  // The check pipeline without the CLI: load, symbols, resolve, net analyses.
+  lr::DiagnosticSink sink;
+  lr::LoadOptions options;
   options.paths = {dir.string()};
-  auto run = lr::RunCheck(options);
+  const lr::ModelSet models = lr::LoadModels(options, sink);
+  const lr::SymbolTable symbols = lr::SymbolTable::Build(models, sink);
+  const lr::Program program = lr::Resolve(models, symbols, {}, sink);
+  lr::AnalyzeNets(program, sink);
   return 0;
 }
