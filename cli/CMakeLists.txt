@@ -12,15 +12,24 @@ add_library(lr_driver
   explain_command.cc
   fmt_command.cc
   check_command.cc
+  cli_common.cc
   config.cc
   statechart_command.cc
-  verify_command.cc
   "${LR_EXPLANATIONS_CC}"
 )
 target_include_directories(lr_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lr_driver PUBLIC lr_verification lr_analysis lr_reports lr_frontend
+target_link_libraries(lr_driver PUBLIC lr_analysis lr_reports lr_frontend
                       PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(lr_driver PUBLIC LR_VERSION="${PROJECT_VERSION}")
 
+# `verify` links the verification libraries; it is its own library and executable so that
+# `lightrocks` itself starts fast.
+add_library(lr_verify_driver verify_command.cc)
+target_link_libraries(lr_verify_driver PUBLIC lr_driver lr_verification)
+
+add_executable(lightrocks-verify verify_main.cc)
+target_link_libraries(lightrocks-verify PRIVATE lr_verify_driver CLI11::CLI11)
+
 add_executable(lightrocks main.cc)
 target_link_libraries(lightrocks PRIVATE lr_driver CLI11::CLI11)
+add_dependencies(lightrocks lightrocks-verify)

@@ -2,43 +2,42 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <vector>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "cli/config.h"
 
 namespace {
-
-// Applies `lightrocks.toml` (given or found upwards) to check options; false after a one-line
-// error on stderr.
-bool ApplyConfig(const std::string& path, lr::CheckOptions& check) {
-  std::string error;
-  const std::optional<lr::Config> config = lr::LoadConfig(path, error);
-  if (!config) {
-    std::cerr << "lightrocks: error: " << error << "\n";
-    return false;
-  }
-  for (const std::string& root : config->roots) check.roots.push_back(root);
-  check.exclude = config->exclude;
-  check.severity = config->severity;
-  return true;
-}
-
-lr::OutputFormat FormatNamed(const std::string& name) {
-  if (name == "json") return lr::OutputFormat::kJson;
-  if (name == "sarif") return lr::OutputFormat::kSarif;
-  if (name == "junit") return lr::OutputFormat::kJunit;
-  return lr::OutputFormat::kText;
-}
 
 constexpr const char* kDescription =
     "lightrocks — checks LightRocks robot assembly models (processes, tasks, skills, actions,\n"
     "class diagrams, workcells) before they reach a robot.\n\n"
     "Exit codes: 0 no errors, 1 errors found, 2 usage or I/O error.";
 
+// Replaces this process by `lightrocks-verify` beside this executable; returns only on failure.
+int ExecVerify(int argc, char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string verify =
+      ((ec ? std::filesystem::path(argv[0]).parent_path() : self.parent_path()) /
+       "lightrocks-verify")
+          .string();
+  std::vector<char*> args{const_cast<char*>(verify.c_str())};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  execv(verify.c_str(), args.data());
+  std::cerr << "lightrocks: error: cannot run `" << verify << "`: " << std::strerror(errno) << "\n";
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "verify") return ExecVerify(argc, argv);
   CLI::App app{kDescription, "lightrocks"};
   app.set_version_flag("--version", std::string("lightrocks ") + LR_VERSION);
   app.require_subcommand(1);
@@ -74,31 +73,12 @@ int main(int argc, char** argv) {
   fmt_cmd->add_flag("--check", fmt.check, "list files not in canonical layout (exit 1); write nothing");
   fmt_cmd->add_flag("--write", fmt.write, "rewrite files in place");
 
-  lr::VerifyCommandOptions verify;
-  std::string verify_format = "text";
-  std::string verify_config;
-  CLI::App* verify_cmd = app.add_subcommand(
-      "verify", "check taught poses and motions in a workcell (IK, collisions, motion planning)");
-  verify_cmd->add_option("paths", verify.check.check.paths, "model files or folders");
-  verify_cmd->add_option("--workcell", verify.check.check.workcell, "the workcell")->required();
-  verify_cmd->add_option("-I,--include", verify.check.check.roots, "model-path root (repeatable)");
-  verify_cmd->add_option("--format", verify_format, "output format")
-      ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
-  verify_cmd->add_option("-o,--output", verify.check.output, "write the report to FILE");
-  verify_cmd->add_flag("--werror", verify.check.werror, "warnings make the run fail (exit 1)");
-  verify_cmd->add_option("--min-clearance-mm", verify.min_clearance,
-                         "minimum clearance in mm (LR607; default 10)")
-      ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
-  verify_cmd->add_option("--joint-margin-deg", verify.joint_limit_margin_deg,
-                         "joint-limit margin in degrees (LR608; default 5)");
-  verify_cmd->add_option("--resolution-mm", verify.resolution,
-                         "largest robot motion between collision checks in mm (default 2)")
-      ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
-  verify_cmd->add_option("--plan-budget", verify.plan_budget,
-                         "seconds of motion planning per colliding motion (default 1)");
-  verify_cmd->add_option("--package", verify.packages,
-                         "resolve package://NAME/… meshes in DIR (NAME=DIR, repeatable)");
-  verify_cmd->add_option("--config", verify_config, "configuration file");
+  // `verify` lives in its own executable, so that `check` does not load the motion-planning,
+  // collision and URDF libraries (their dynamic loading alone costs more than a check of the
+  // shipped models). `main` hands `lightrocks verify …` over to it before parsing.
+  app.add_subcommand("verify",
+                     "check taught poses and motions in a workcell (IK, collisions, motion "
+                     "planning); `lightrocks verify --help` for its options");
 
   lr::StatechartCommandOptions statechart;
   CLI::App* statechart_cmd =
@@ -128,9 +108,9 @@ int main(int argc, char** argv) {
   }
 
   if (check_cmd->parsed()) {
-    if (!ApplyConfig(config_path, check.check)) return 2;
+    if (!lr::ApplyConfig(config_path, check.check)) return 2;
     if (check.check.paths.empty()) check.check.paths.push_back(".");
-    check.format = FormatNamed(check_format);
+    check.format = lr::FormatNamed(check_format);
     check.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO) != 0 &&
                                         check.format == lr::OutputFormat::kText);
     return lr::RunCheckCommand(check, std::cout, std::cerr);
@@ -142,15 +122,9 @@ int main(int argc, char** argv) {
     }
     return lr::RunFmtCommand(fmt, std::cout, std::cerr);
   }
-  if (verify_cmd->parsed()) {
-    if (!ApplyConfig(verify_config, verify.check.check)) return 2;
-    if (verify.check.check.paths.empty()) verify.check.check.paths.push_back(".");
-    verify.check.format = FormatNamed(verify_format);
-    return lr::RunVerifyCommand(verify, std::cout, std::cerr);
-  }
   if (statechart_cmd->parsed()) {
     lr::CheckOptions from_config;
-    if (!ApplyConfig("", from_config)) return 2;
+    if (!lr::ApplyConfig("", from_config)) return 2;
     for (const std::string& root : from_config.roots) statechart.roots.push_back(root);
     return lr::RunStatechartCommand(statechart, std::cout, std::cerr);
   }

@@ -27,7 +27,7 @@ add_executable(lr_cli_tests cli/cli_test.cc)
 target_link_libraries(lr_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(lr_cli_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            LR_BINARY="$<TARGET_FILE:lightrocks>")
-add_dependencies(lr_cli_tests lightrocks)
+add_dependencies(lr_cli_tests lightrocks lightrocks-verify)
 gtest_discover_tests(lr_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
 if(LR_FUZZ)
@@ -49,7 +49,7 @@ add_executable(lr_verification_tests
   verification/verify_test.cc
 )
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-target_link_libraries(lr_verification_tests PRIVATE lr_driver lr_verification Eigen3::Eigen
+target_link_libraries(lr_verification_tests PRIVATE lr_verify_driver lr_verification Eigen3::Eigen
                       GTest::gtest_main)
 target_compile_definitions(lr_verification_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)

@@ -267,3 +267,23 @@ TEST(CliReports, InvalidConfigurationIsAUsageError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliVerify, ExitCodesAndTables) {
+  Result clean = Lightrocks("verify --workcell models/cells/ScrewCell.workcell models/assembly/screwing");
+  EXPECT_EQ(clean.status, 0) << clean.out;
+  EXPECT_NE(clean.out.find("| pose | verdict | joints | min clearance | closest bodies |"),
+            std::string::npos)
+      << clean.out;
+  EXPECT_NE(clean.out.find("| aboveScrew | ok |"), std::string::npos) << clean.out;
+  Result faulty = Lightrocks(
+      "verify --workcell models/examples/faulty/cells/FaultyCell.workcell "
+      "models/examples/faulty/motions/Sweep.skill --format sarif");
+  EXPECT_EQ(faulty.status, 1);
+  EXPECT_NE(faulty.out.find("\"ruleId\": \"LR603\""), std::string::npos);
+  EXPECT_EQ(Lightrocks("verify models/assembly/screwing").status, 2);  // no --workcell
+  EXPECT_EQ(Lightrocks("verify --workcell does/not/exist.workcell models").status, 2);
+}
+
+}  // namespace
