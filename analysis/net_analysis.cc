@@ -83,7 +83,12 @@ class NetAnalyzer {
   DiagnosticSink& sink_;
 
   bool complete_ = true;  // every node resolved
-  std::vector<std::vector<Edge>> edges_;  // [node][declared outcome of its model]
+  // Edges in one array (compressed rows): node u's edge for its model's k-th declared outcome is
+  // edges_[edge_begin_[u] + k]. One allocation, not one per node, for nets of 100,000 nodes.
+  std::vector<Edge> edges_;
+  std::vector<int> edge_begin_;
+  Edge& EdgeAt(int u, int k) { return edges_[static_cast<std::size_t>(edge_begin_[u] + k)]; }
+  int EdgeCount(int u) const { return edge_begin_[u + 1] - edge_begin_[u]; }
   std::vector<Target> targets_;           // per transition
   std::vector<int> starts_;
   int start_node_ = kNone;
@@ -103,14 +108,13 @@ bool NetAnalyzer::BuildEdges() {
   std::unordered_map<std::string_view, int> node_index;
   node_index.reserve(net_.nodes.size());
   for (int i = 0; i < node_count; ++i) node_index.try_emplace(net_.nodes[i].name.name, i);
-  edges_.assign(net_.nodes.size(), {});
+  edge_begin_.assign(net_.nodes.size() + 1, 0);
   for (int i = 0; i < node_count; ++i) {
-    if (info_.node_models[i] == nullptr) {
-      complete_ = false;
-      continue;
-    }
-    edges_[i].assign(Declared(i).size(), Edge{});
+    const int count = info_.node_models[i] == nullptr ? 0 : static_cast<int>(Declared(i).size());
+    if (info_.node_models[i] == nullptr) complete_ = false;
+    edge_begin_[i + 1] = edge_begin_[i] + count;
   }
+  edges_.assign(static_cast<std::size_t>(edge_begin_[node_count]), Edge{});
   targets_.assign(net_.transitions.size(), Target{});
   struct Omitted {
     int node;
@@ -146,7 +150,7 @@ bool NetAnalyzer::BuildEdges() {
         continue;
       }
       if (outcome == kNone) continue;  // LR104, reported by resolution
-      Edge& edge = edges_[node][outcome];
+      Edge& edge = EdgeAt(node, outcome);
       if (edge.transition != kNone) {
         Diagnostic& d = sink_.Report(
             Code::LR405, source.span,
@@ -160,7 +164,8 @@ bool NetAnalyzer::BuildEdges() {
     }
   }
   for (const Omitted& o : omitted) {
-    for (Edge& edge : edges_[o.node]) {
+    for (int k = 0; k < EdgeCount(o.node); ++k) {
+      Edge& edge = EdgeAt(o.node, k);
       if (edge.transition == kNone) edge = Edge{o.transition, o.span};
     }
   }
@@ -196,7 +201,7 @@ void NetAnalyzer::Explore() {
     const auto& declared = Declared(u);
     for (int index : PossibleIndices(u)) {
       const std::string& outcome = declared[index];
-      const Edge& edge = edges_[u][index];
+      const Edge& edge = EdgeAt(u, index);
       if (edge.transition == kNone) continue;
       const Target& target = targets_[edge.transition];
       if (target.outcome != kNone) outcome_reached_[target.outcome] = true;
@@ -224,20 +229,32 @@ void NetAnalyzer::CoReachability() {
   // Backwards from the nodes that end the net's execution: a live edge to an outcome, or an
   // unhandled outcome (stuck: LR404 reports it, so it does not also count as a livelock).
   const std::size_t n = net_.nodes.size();
-  std::vector<std::vector<int>> predecessors(n);
+  // Predecessor lists in compressed rows: counted first, then filled.
+  std::vector<int> pred_begin(n + 1, 0);
+  for (int u : order_) {
+    for (int index : PossibleIndices(u)) {
+      const Edge& edge = EdgeAt(u, index);
+      if (edge.transition == kNone) continue;
+      const int v = targets_[edge.transition].node;
+      if (v != kNone) ++pred_begin[static_cast<std::size_t>(v) + 1];
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v) pred_begin[v + 1] += pred_begin[v];
+  std::vector<int> predecessors(static_cast<std::size_t>(pred_begin[n]));
+  std::vector<int> fill(pred_begin.begin(), pred_begin.end() - 1);
   co_reachable_.assign(n, false);
   std::vector<int> stack;
   for (int u : order_) {
     bool ends = false;
     for (int index : PossibleIndices(u)) {
-      const Edge& edge = edges_[u][index];
+      const Edge& edge = EdgeAt(u, index);
       if (edge.transition == kNone) {
         ends = true;
         continue;
       }
       const Target& target = targets_[edge.transition];
       if (target.outcome != kNone) ends = true;
-      if (target.node != kNone) predecessors[target.node].push_back(u);
+      if (target.node != kNone) predecessors[static_cast<std::size_t>(fill[target.node]++)] = u;
     }
     if (ends) {
       co_reachable_[u] = true;
@@ -247,7 +264,8 @@ void NetAnalyzer::CoReachability() {
   while (!stack.empty()) {
     const int v = stack.back();
     stack.pop_back();
-    for (int u : predecessors[v]) {
+    for (int p = pred_begin[v]; p < pred_begin[v + 1]; ++p) {
+      const int u = predecessors[static_cast<std::size_t>(p)];
       if (!co_reachable_[u]) {
         co_reachable_[u] = true;
         stack.push_back(u);
@@ -273,7 +291,7 @@ void NetAnalyzer::ReportFindings() {
     for (std::size_t k = 0; k < declared.size(); ++k) {
       const bool can = std::find(possible_indices.begin(), possible_indices.end(),
                                  static_cast<int>(k)) != possible_indices.end();
-      const Edge& edge = edges_[u][k];
+      const Edge& edge = EdgeAt(u, static_cast<int>(k));
       if (!can && edge.transition != kNone) {
         Diagnostic& d = sink_.Report(
             Code::LR402, edge.source_span,
@@ -331,9 +349,9 @@ void NetAnalyzer::ReportFindings() {
       seen[u] = true;
       int next = kNone;
       for (int index : PossibleIndices(u)) {
-        if (edges_[u][index].transition == kNone) continue;
-        path.push_back({NodeName(u) + ":" + Declared(u)[index], edges_[u][index].source_span});
-        next = targets_[edges_[u][index].transition].node;
+        if (EdgeAt(u, index).transition == kNone) continue;
+        path.push_back({NodeName(u) + ":" + Declared(u)[index], EdgeAt(u, index).source_span});
+        next = targets_[EdgeAt(u, index).transition].node;
         break;
       }
       u = next;
@@ -347,8 +365,8 @@ void NetAnalyzer::ReportFindings() {
   std::vector<bool> reported(net_.nodes.size(), false);
   for (int u : order_) {
     if (!co_reachable_[u]) continue;
-    for (std::size_t k = 0; k < edges_[u].size(); ++k) {
-      const Edge& edge = edges_[u][k];
+    for (int k = 0; k < EdgeCount(u); ++k) {
+      const Edge& edge = EdgeAt(u, static_cast<int>(k));
       if (edge.transition == kNone) continue;
       const int v = targets_[edge.transition].node;
       if (v == kNone || co_reachable_[v] || reported[v] || v == start_node_) continue;
@@ -369,8 +387,8 @@ void NetAnalyzer::ReportCycles() {
   for (int u : order_) {
     if (!co_reachable_[u]) continue;
     for (int index : PossibleIndices(u)) {
-      if (edges_[u][index].transition == kNone) continue;
-      const int v = targets_[edges_[u][index].transition].node;
+      if (EdgeAt(u, index).transition == kNone) continue;
+      const int v = targets_[EdgeAt(u, index).transition].node;
       if (v != kNone && co_reachable_[v]) successors[u].push_back(v);
     }
   }
@@ -430,8 +448,8 @@ void NetAnalyzer::ReportCycles() {
     if (c == kNone || done[c]) continue;
     for (int k : PossibleIndices(u)) {
       const std::string& outcome = Declared(u)[k];
-      if (edges_[u][k].transition == kNone) continue;
-      const int v = targets_[edges_[u][k].transition].node;
+      if (EdgeAt(u, static_cast<int>(k)).transition == kNone) continue;
+      const int v = targets_[EdgeAt(u, static_cast<int>(k)).transition].node;
       if (v != entry[c] || component[v] != c || (size[c] == 1 && u != v)) continue;
       done[c] = true;
       // The cycle: from the entry along the BFS tree to u, then back.
@@ -439,11 +457,11 @@ void NetAnalyzer::ReportCycles() {
       for (int w = u; w != entry[c] && w != kNone; w = parent_[w]) chain.push_back(w);
       std::string members = "`" + NodeName(entry[c]) + "`";
       for (auto it = chain.rbegin(); it != chain.rend(); ++it) members += ", `" + NodeName(*it) + "`";
-      Diagnostic& d = sink_.Report(Code::LR409, edges_[u][k].source_span,
+      Diagnostic& d = sink_.Report(Code::LR409, EdgeAt(u, static_cast<int>(k)).source_span,
                                    "the cycle through " + members + " in " + Where() +
                                        " can repeat without bound");
       d.witness = PathTo(u);
-      d.witness.push_back({NodeName(u) + ":" + outcome, edges_[u][k].source_span});
+      d.witness.push_back({NodeName(u) + ":" + outcome, EdgeAt(u, static_cast<int>(k)).source_span});
       d.help = "if the retries must end, unroll the loop a fixed number of times or give it a "
                "transition that gives up";
       break;
