@@ -349,9 +349,19 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
     }
   }
 
+  // An excluded `dir/**` is not excluded when the user points at something inside it: then the
+  // whole folder is what they are working on, including the siblings its models refer to.
   std::vector<std::string> exclude;
   for (const std::string& pattern : options.exclude) {
-    exclude.push_back(AbsoluteNormal(pattern).generic_string());
+    const std::string absolute = AbsoluteNormal(pattern).generic_string();
+    const bool folder_pattern = absolute.size() > 3 && absolute.ends_with("/**");
+    const fs::path folder = folder_pattern ? fs::path(absolute.substr(0, absolute.size() - 3))
+                                           : fs::path();
+    const bool inside = folder_pattern &&
+                        std::any_of(requests.begin(), requests.end(), [&](const Request& r) {
+                          return IsUnder(r.absolute, folder);
+                        });
+    if (!inside) exclude.push_back(absolute);
   }
   // Every file under a root or a request, once.
   std::vector<FoundFile> found;

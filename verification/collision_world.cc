@@ -53,6 +53,7 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& shap
 
 struct Part {
   std::string body;  // robot link, tool link or world body name
+  bool movable = false;  // world bodies: an `object`
   CollisionObjectPtr object;
   Eigen::Isometry3d X_LG;
   int link = -1;       // robot link index, or -1
@@ -75,6 +76,7 @@ struct CollisionWorld::Impl {
   std::set<std::pair<std::string, std::string>> allowed;
   int attached = -1;  // index into `fixed`
   Eigen::Isometry3d X_TO = Eigen::Isometry3d::Identity();
+  std::optional<Eigen::AlignedBox3d> grasp_zone;  // in the mount link frame
 
   explicit Impl(const RobotModel& r) : robot(r) {}
 
@@ -110,8 +112,9 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
     for (const CollisionShape& shape : robot.links[l].shapes) {
       auto geometry = MakeGeometry(shape);
       if (!geometry) continue;
-      w.moving.push_back({robot.links[l].name, std::make_shared<fcl::CollisionObjectd>(geometry),
-                          shape.X_LG, static_cast<int>(l), false});
+      w.moving.push_back({robot.links[l].name, false,
+                          std::make_shared<fcl::CollisionObjectd>(geometry), shape.X_LG,
+                          static_cast<int>(l), false});
     }
   }
   if (tool != nullptr && mount_link >= 0) {
@@ -121,9 +124,60 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
       for (const CollisionShape& shape : tool->links[l].shapes) {
         auto geometry = MakeGeometry(shape);
         if (!geometry) continue;
-        w.moving.push_back({tool->links[l].name, std::make_shared<fcl::CollisionObjectd>(geometry),
+        w.moving.push_back({tool->links[l].name, false,
+                            std::make_shared<fcl::CollisionObjectd>(geometry),
                             X_ToolL[l] * shape.X_LG, mount_link, true});
       }
+    }
+    // The grasp zone: between the open fingers (links on prismatic joints) along the axis
+    // that separates them, and within their common extent across it.
+    // Fingers are the links on prismatic joints; a gripper drawn with fixed fingers has them as
+    // its two leaf links with geometry.
+    std::vector<std::size_t> finger_links;
+    for (std::size_t l = 0; l < tool->links.size(); ++l) {
+      const int joint = tool->links[l].parent_joint;
+      if (joint >= 0 && tool->joints[joint].type == Joint::Type::kPrismatic) finger_links.push_back(l);
+    }
+    if (finger_links.size() != 2) {
+      finger_links.clear();
+      for (std::size_t l = 0; l < tool->links.size(); ++l) {
+        const bool leaf = std::none_of(tool->joints.begin(), tool->joints.end(), [&](const Joint& j) {
+          return j.parent_link == static_cast<int>(l);
+        });
+        if (leaf && tool->links[l].parent_joint >= 0 && !tool->links[l].shapes.empty()) {
+          finger_links.push_back(l);
+        }
+      }
+    }
+    std::vector<Eigen::AlignedBox3d> fingers;
+    for (std::size_t l : finger_links) {
+      Eigen::AlignedBox3d box;
+      for (const CollisionShape& shape : tool->links[l].shapes) {
+        auto geometry = MakeGeometry(shape);
+        if (!geometry) continue;
+        geometry->computeLocalAABB();
+        const Eigen::Isometry3d X = X_ToolL[l] * shape.X_LG;
+        for (int corner = 0; corner < 8; ++corner) {
+          const fcl::Vector3d& lo = geometry->aabb_local.min_;
+          const fcl::Vector3d& hi = geometry->aabb_local.max_;
+          box.extend(X * Eigen::Vector3d(corner & 1 ? hi.x() : lo.x(), corner & 2 ? hi.y() : lo.y(),
+                                         corner & 4 ? hi.z() : lo.z()));
+        }
+      }
+      if (!box.isEmpty()) fingers.push_back(box);
+    }
+    if (fingers.size() == 2) {
+      const Eigen::Vector3d gap = fingers[1].center() - fingers[0].center();
+      int axis = 0;
+      gap.cwiseAbs().maxCoeff(&axis);
+      const Eigen::AlignedBox3d& a = gap[axis] > 0 ? fingers[0] : fingers[1];
+      const Eigen::AlignedBox3d& b = gap[axis] > 0 ? fingers[1] : fingers[0];
+      Eigen::Vector3d lo = a.min().cwiseMax(b.min());
+      Eigen::Vector3d hi = a.max().cwiseMin(b.max());
+      lo[axis] = a.max()[axis];
+      hi[axis] = b.min()[axis];
+      const Eigen::AlignedBox3d zone(lo, hi);
+      if (!zone.isEmpty()) w.grasp_zone = zone;
     }
   }
   // Self-collision pairs: robot links that are not adjacent; tool parts against robot links
@@ -146,7 +200,7 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
     if (!geometry) continue;
     auto object = std::make_shared<fcl::CollisionObjectd>(geometry, ToFcl(body.shape.X_LG));
     object->computeAABB();
-    w.fixed.push_back({body.name, object, Eigen::Isometry3d::Identity(), -1, false});
+    w.fixed.push_back({body.name, body.movable, object, Eigen::Isometry3d::Identity(), -1, false});
   }
   for (const Part& part : w.fixed) w.world->registerObject(part.object.get());
   w.world->setup();
@@ -262,6 +316,27 @@ StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, const Eigen::Isometry
     }
   }
   return result;
+}
+
+bool CollisionWorld::has_grasp_zone() const { return impl_->grasp_zone.has_value(); }
+
+std::vector<std::string> CollisionWorld::ObjectsInGraspZone(const Eigen::VectorXd& q) const {
+  const Impl& w = *impl_;
+  std::vector<std::string> found;
+  if (!w.grasp_zone) return found;
+  const Eigen::Isometry3d X_WM = w.X_WB * w.robot.LinkPoses(q)[w.mount_link];
+  Eigen::Isometry3d X_WZ = X_WM;
+  X_WZ.translate(w.grasp_zone->center());
+  const Eigen::Vector3d size = w.grasp_zone->sizes();
+  fcl::CollisionObjectd zone(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()),
+                             ToFcl(X_WZ));
+  for (const Part& part : w.fixed) {
+    if (!part.movable) continue;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(&zone, part.object.get(), request, result) > 0) found.push_back(part.body);
+  }
+  return found;
 }
 
 bool CollisionWorld::Free(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT) const {

@@ -89,6 +89,7 @@ class Verifier {
   void CheckBindings();
   void CheckPoses();
   void CheckMotions();
+  void CheckGrasps();
   VerifyReport Take() { return std::move(report_); }
 
  private:
@@ -415,6 +416,69 @@ void Verifier::CheckMotions() {
   }
 }
 
+// True when one of the action's exits says that nothing was grasped: its condition negates a
+// boolean `<<sensor>>` query (`!gripper.holding()`). The simulation then takes that outcome.
+bool HasEmptyGraspOutcome(const ast::Action& action, const ModelInfo& info) {
+  for (const ast::ExitRule& exit : action.exits) {
+    const auto* negation = std::get_if<ast::UnaryExpr>(&exit.condition->node);
+    if (negation == nullptr || negation->op != ast::UnaryOp::kNot) continue;
+    const auto* call = std::get_if<ast::MemberExpr>(&negation->operand->node);
+    if (call == nullptr || !call->is_call) continue;
+    for (const CallSite& site : info.rule_calls) {
+      if (site.call == call && site.method->stereotypes.Has("sensor")) return true;
+    }
+  }
+  return false;
+}
+
+void Verifier::CheckGrasps() {
+  if (!cell_.world->has_grasp_zone()) return;
+  for (const ModelSymbol& model : program_.symbols().models()) {
+    if (!Requested(model) || model.kind != ast::ModelKind::kSkill) continue;
+    const ast::Net& net = std::get<ast::Net>(model.file->model);
+    const ModelInfo& info = program_.info(&model);
+    std::map<std::string, std::size_t> node_index;
+    for (std::size_t n = 0; n < net.nodes.size(); ++n) node_index[net.nodes[n].name.name] = n;
+    auto node_model = [&](const std::string& name) -> const ModelSymbol* {
+      auto it = node_index.find(name);
+      return it == node_index.end() ? nullptr : info.node_models[it->second];
+    };
+    std::map<std::string, std::vector<const ast::Transition*>> incoming;
+    for (const ast::Transition& t : net.transitions) incoming[t.target.name].push_back(&t);
+    for (const ast::Transition& t : net.transitions) {
+      const ModelSymbol* grasp = node_model(t.target.name);
+      if (grasp == nullptr || grasp->kind != ast::ModelKind::kAction) continue;
+      const ModelInfo& grasp_info = program_.info(grasp);
+      const bool is_grasp = std::any_of(
+          grasp_info.execution_calls.begin(), grasp_info.execution_calls.end(),
+          [](const CallSite& c) { return c.robot_api && c.method->stereotypes.Has("grasp"); });
+      if (!is_grasp) continue;
+      const auto& grasp_ast = std::get<ast::Action>(grasp->file->model);
+      if (HasEmptyGraspOutcome(grasp_ast, grasp_info)) continue;
+      for (const ast::TransitionSource& source : t.sources) {
+        const ModelSymbol* motion = node_model(source.node.name);
+        if (motion == nullptr || motion->kind != ast::ModelKind::kAction) continue;
+        for (const ast::Transition* in : incoming[source.node.name]) {
+          const auto where = TargetOf(program_, *motion, in);
+          if (!where || where->pose.empty()) continue;
+          const PoseState& state = Pose(where->pose, where->span);
+          if (!state.reachable || !state.collision_free) continue;
+          if (!cell_.world->ObjectsInGraspZone(state.q).empty()) continue;
+          Diagnostic& d = sink_.Report(
+              Code::LR606, t.target.span,
+              "`" + t.target.name + "` (action `" + grasp->name + "`) closes the gripper at pose `" +
+                  where->pose + "`, where no object lies between the fingers, and `" +
+                  grasp->name + "` has no outcome for an empty grasp");
+          d.notes.push_back({"pose `" + where->pose + "` is taught here",
+                             cell_.poses.at(where->pose).span});
+          d.help = "teach the pose where the object is, or give `" + grasp->name +
+                   "` an exit such as `exit empty: !gripper.holding();` and handle it";
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 auto Verify(const Program& program, const ModelSymbol& workcell,
@@ -428,6 +492,7 @@ auto Verify(const Program& program, const ModelSymbol& workcell,
   verifier.CheckBindings();
   verifier.CheckPoses();
   verifier.CheckMotions();
+  verifier.CheckGrasps();
   VerifyReport report = verifier.Take();
   report.world_built = true;
   char method[160];

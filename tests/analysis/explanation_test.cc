@@ -20,9 +20,9 @@ namespace fs = std::filesystem;
 
 // Examples that need a phase this build does not run from `check` and `verify`: the
 // probabilistic gates (LR502, LR503) and the simulation, which starts at `home` and so checks
-// the motion to a skill's first target (LR603–LR605 examples) and grasps (LR606, LR611).
+// the motion to a skill's first target (the LR603–LR605 examples, LR611).
 const std::set<std::string> kNotFromCheck = {"LR502", "LR503", "LR603", "LR604",
-                                             "LR605", "LR606", "LR611"};
+                                             "LR605", "LR611"};
 
 struct ExampleFile {
   std::string path;

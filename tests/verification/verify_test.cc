@@ -67,6 +67,18 @@ TEST(Verify, NoWayOutOfTheCageIsLR604) {
             "models/examples/faulty/motions/Escape.skill:13:28: error[LR604]\n");
 }
 
+TEST(Verify, GraspWithNothingBetweenTheFingersIsLR606) {
+  const Outcome empty = Verify("models/examples/faulty/cells/FaultyCell.workcell",
+                               "models/examples/faulty/motions/GraspNothing.skill");
+  EXPECT_EQ(empty.findings,
+            "models/examples/faulty/motions/GraspNothing.skill:13:15: error[LR606]\n");
+  // The near miss: the same clamp where the screw lies between the fingers.
+  const Outcome held = Verify("models/cells/ScrewCell.workcell",
+                              "models/examples/faulty/motions/ClampScrew.skill");
+  EXPECT_EQ(held.status, 0) << held.text;
+  EXPECT_EQ(held.findings, "");
+}
+
 TEST(Verify, BrokenRobotDescriptionIsLR610AtTheUrdfLine) {
   const Outcome outcome =
       Verify("models/examples/faulty/cells/BrokenCell.workcell", "models/examples/faulty/cells");

@@ -48,6 +48,11 @@ class CollisionWorld {
   /// True when `q` is collision-free (fast path for planners and samplers).
   bool Free(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT) const;
   std::size_t obstacle_count() const;
+  /// True when the tool has fingers (links on prismatic joints) and so a grasp zone: the box
+  /// between the open fingers.
+  bool has_grasp_zone() const;
+  /// The movable objects that intersect the grasp zone at configuration `q`.
+  std::vector<std::string> ObjectsInGraspZone(const Eigen::VectorXd& q) const;
   /// For each degree of freedom, a bound on how far any point of the robot, tool or attached
   /// object moves per radian (or metre) of that joint: the motion-checking resolution bound.
   std::vector<double> SweepRadii() const;
