@@ -107,6 +107,40 @@ Eigen::MatrixXd Kinematics::Jacobian(const Eigen::VectorXd& q) const {
   return J;
 }
 
+void Kinematics::ForwardWithJacobian(const Eigen::VectorXd& q, Eigen::Isometry3d& X_WT,
+                                     JacobianMatrix& J) const {
+  const auto n = static_cast<Eigen::Index>(dof());
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDof> origins(3, n), axes(3, n);
+  Eigen::Isometry3d X = X_WB_;
+  for (int j : chain_) {
+    const Joint& joint = robot_.joints[j];
+    X = X * joint.X_PJ;
+    const double value = joint.dof >= 0 ? q[joint.dof] : joint.fixed_value;
+    if (joint.dof >= 0) {
+      origins.col(joint.dof) = X.translation();
+      axes.col(joint.dof) = X.linear() * joint.axis;
+    }
+    if (joint.type == Joint::Type::kPrismatic) {
+      X.translate(value * joint.axis);
+    } else if (joint.type != Joint::Type::kFixed) {
+      X.rotate(Eigen::AngleAxisd(value, joint.axis));
+    }
+  }
+  X_WT = X * X_ET_;
+  const Eigen::Vector3d p_WT = X_WT.translation();
+  J.resize(6, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Joint& joint = robot_.joints[robot_.dof_joints[static_cast<std::size_t>(k)]];
+    if (joint.type == Joint::Type::kPrismatic) {
+      J.block<3, 1>(0, k) = axes.col(k);
+      J.block<3, 1>(3, k).setZero();
+    } else {
+      J.block<3, 1>(0, k) = axes.col(k).cross(p_WT - origins.col(k));
+      J.block<3, 1>(3, k) = axes.col(k);
+    }
+  }
+}
+
 bool Kinematics::Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& q,
                          bool respect_limits, const IkOptions& options) const {
   double lambda = 1e-3;
@@ -114,7 +148,14 @@ bool Kinematics::Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& 
   double best_error = std::numeric_limits<double>::infinity();
   int since_progress = 0;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    const Eigen::Isometry3d X = X_WT(q);
+    Eigen::Isometry3d X;
+    JacobianMatrix J;
+    if (dof() <= static_cast<std::size_t>(kMaxDof)) {
+      ForwardWithJacobian(q, X, J);
+    } else {
+      X = X_WT(q);
+      J = Jacobian(q);
+    }
     Eigen::Matrix<double, 6, 1> e;
     e.head<3>() = X_WT_target.translation() - X.translation();
     e.tail<3>() = RotationError(X_WT_target.linear(), X.linear());
@@ -128,16 +169,16 @@ bool Kinematics::Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& 
     if (error < 0.99 * best_error) {
       best_error = error;
       since_progress = 0;
-    } else if (++since_progress > 12) {
+    } else if (++since_progress > 8) {
       return false;
     }
     // Levenberg–Marquardt style damping: less when the error falls, more when it grows.
     lambda = error < previous_error ? std::max(lambda * 0.5, 1e-6) : std::min(lambda * 4, 1.0);
     previous_error = error;
-    const Eigen::MatrixXd J = Jacobian(q);
     const Eigen::Matrix<double, 6, 6> A =
         J * J.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
-    Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e);
+    const Eigen::Matrix<double, 6, 1> y = A.ldlt().solve(e);
+    Eigen::VectorXd dq = J.transpose() * y;
     const double step = dq.cwiseAbs().maxCoeff();
     if (step > 0.4) dq *= 0.4 / step;
     q += dq;
@@ -195,19 +236,20 @@ IkVerdict Kinematics::Solve(const Eigen::Isometry3d& X_WT_target, const Eigen::V
   // First from where the robot comes from; a solution there is the nearest one in practice.
   Eigen::VectorXd q = q_from.cwiseMax(lower_).cwiseMin(upper_);
   if (Descend(X_WT_target, q, true, options)) consider(q);
-  // A comfortable solution from where the robot comes from is the one to take; otherwise the
-  // restarts collect up to three and keep the best.
-  int found = comfortable() ? 3 : 0;
-  for (int k = 1; k <= options.restarts && found < 3; ++k) {
-    if (comfortable() && k > options.restarts / 4) break;
+  // A comfortable solution from where the robot comes from is the one to take. Otherwise the
+  // restarts start near it and widen (a Halton point scaled about `q_from` by a radius that grows
+  // to the whole joint range), so the first comfortable solution found is also a near one.
+  for (int k = 1; k <= options.restarts && !comfortable(); ++k) {
+    // A solution near a limit is kept if a few more restarts find no comfortable one.
+    if (best_accepted && k > options.restarts / 12) break;
+    const double reach = std::min(1.0, 0.15 + static_cast<double>(k) / (0.5 * options.restarts));
     Eigen::VectorXd seed(n);
     for (Eigen::Index j = 0; j < n; ++j) {
-      seed[j] = lower_[j] + Halton(k, kPrimes[j % 12]) * (upper_[j] - lower_[j]);
+      const double u = 2 * Halton(k, kPrimes[j % 12]) - 1;  // in [-1, 1)
+      const double center = std::clamp(q_from[j], lower_[j], upper_[j]);
+      seed[j] = std::clamp(center + u * reach * (upper_[j] - lower_[j]), lower_[j], upper_[j]);
     }
-    if (Descend(X_WT_target, seed, true, options)) {
-      consider(seed);
-      if (comfortable()) ++found;
-    }
+    if (Descend(X_WT_target, seed, true, options)) consider(seed);
   }
   if (accepted) *accepted = best_accepted.has_value();
   if (best_accepted) return Reachable{*best_accepted};

@@ -27,7 +27,7 @@ using IkVerdict = std::variant<Reachable, Unreachable>;
 struct IkOptions {
   double position_tolerance = 1e-4;                    // m (0.1 mm)
   double orientation_tolerance = 0.01 * M_PI / 180.0;  // rad (0.01°)
-  int max_iterations = 150;
+  int max_iterations = 50;
   int restarts = 60;  // deterministic seeds after the start configuration
 };
 
@@ -68,6 +68,14 @@ class Kinematics {
   Eigen::Isometry3d X_ET_;
   Eigen::VectorXd lower_, upper_;
   std::vector<int> chain_;  // joints from the root to the tip link, root first
+
+ public:
+  /// Fixed-capacity types for the IK inner loop (no heap allocation per iteration).
+  static constexpr int kMaxDof = 16;
+  using JacobianMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;
+  /// The TCP pose and its Jacobian in one walk along the chain.
+  void ForwardWithJacobian(const Eigen::VectorXd& q, Eigen::Isometry3d& X_WT,
+                           JacobianMatrix& J) const;
 };
 
 /// Roll-pitch-yaw, extrinsic X-Y-Z: R = Rz(yaw) Ry(pitch) Rx(roll).
