@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
   auto t0 = Clock::now();
   const int rounds = 5;
   for (int r = 0; r < rounds; ++r) {
-    for (const Eigen::VectorXd& q : states) colliding += world.Free(q, kin.X_WT(q)) ? 0 : 1;
+    for (const Eigen::VectorXd& q : states) colliding += world.Free(q) ? 0 : 1;
   }
   auto t1 = Clock::now();
   const double checks = static_cast<double>(rounds * states.size());
@@ -199,7 +199,7 @@ int main(int argc, char** argv) {
   right.linear() = left.linear();
   left.translation() = Eigen::Vector3d(0.5, 0.4, 0.3);
   right.translation() = Eigen::Vector3d(0.5, -0.4, 0.3);
-  const auto free = [&](const Eigen::VectorXd& q) { return motion_world.Free(q, kin.X_WT(q)); };
+  const auto free = [&](const Eigen::VectorXd& q) { return motion_world.Free(q); };
   const Eigen::VectorXd home = (Eigen::VectorXd(7) << 0, 0.5, 0, -1.0, 0, 1.5, 0).finished();
   const Eigen::VectorXd qa = std::get<Reachable>(kin.Solve(left, home, free)).q;
   const Eigen::VectorXd qb = std::get<Reachable>(kin.Solve(right, qa, free)).q;

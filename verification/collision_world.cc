@@ -75,7 +75,7 @@ struct CollisionWorld::Impl {
   std::vector<std::pair<int, int>> self_pairs;  // indices into `moving`
   std::set<std::pair<std::string, std::string>> allowed;
   int attached = -1;  // index into `fixed`
-  Eigen::Isometry3d X_TO = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_MO = Eigen::Isometry3d::Identity();  // attached object in the mount link
   std::optional<Eigen::AlignedBox3d> grasp_zone;  // in the mount link frame
 
   explicit Impl(const RobotModel& r) : robot(r) {}
@@ -84,7 +84,7 @@ struct CollisionWorld::Impl {
     return allowed.contains({a, b}) || allowed.contains({b, a});
   }
 
-  void Place(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT) const {
+  void Place(const Eigen::VectorXd& q) const {
     const std::vector<Eigen::Isometry3d> X_BL = robot.LinkPoses(q);
     for (const Part& part : moving) {
       const Eigen::Isometry3d X_WL = X_WB * X_BL[part.link];
@@ -93,7 +93,7 @@ struct CollisionWorld::Impl {
     }
     if (attached >= 0) {
       const Part& part = fixed[attached];
-      part.object->setTransform(ToFcl(X_WT * X_TO));
+      part.object->setTransform(ToFcl(X_WB * X_BL[mount_link] * X_MO));
       part.object->computeAABB();
     }
   }
@@ -212,7 +212,7 @@ void CollisionWorld::SetAllowedContacts(std::set<std::pair<std::string, std::str
   impl_->allowed = std::move(allowed);
 }
 
-void CollisionWorld::Attach(const std::string& name, const Eigen::Isometry3d& X_TO) {
+void CollisionWorld::Attach(const std::string& name, const Eigen::Isometry3d& X_MO) {
   Impl& w = *impl_;
   if (w.attached >= 0) {
     w.world->registerObject(w.fixed[w.attached].object.get());
@@ -222,7 +222,7 @@ void CollisionWorld::Attach(const std::string& name, const Eigen::Isometry3d& X_
     if (w.fixed[i].body == name) {
       w.world->unregisterObject(w.fixed[i].object.get());
       w.attached = static_cast<int>(i);
-      w.X_TO = X_TO;
+      w.X_MO = X_MO;
     }
   }
   w.world->update();
@@ -230,10 +230,10 @@ void CollisionWorld::Attach(const std::string& name, const Eigen::Isometry3d& X_
 
 std::size_t CollisionWorld::obstacle_count() const { return impl_->fixed.size(); }
 
-StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT,
-                                 bool with_clearance, bool allow_contacts) const {
+StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
+                                 bool allow_contacts) const {
   const Impl& w = *impl_;
-  w.Place(q, X_WT);
+  w.Place(q);
   StateCheck result;
   result.clearance = std::numeric_limits<double>::infinity();
   auto pair_check = [&](const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b,
@@ -339,9 +339,7 @@ std::vector<std::string> CollisionWorld::ObjectsInGraspZone(const Eigen::VectorX
   return found;
 }
 
-bool CollisionWorld::Free(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT) const {
-  return !Check(q, X_WT, false).in_collision;
-}
+bool CollisionWorld::Free(const Eigen::VectorXd& q) const { return !Check(q, false).in_collision; }
 
 std::vector<double> CollisionWorld::SweepRadii() const {
   const Impl& w = *impl_;

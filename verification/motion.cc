@@ -19,10 +19,10 @@ std::size_t StepsFor(const std::vector<double>& radii, const Eigen::VectorXd& de
 }
 
 // Checks one state of a motion at path fraction `t`; on collision records it in `result`.
-bool CollidesAt(const CollisionWorld& world, const Kinematics& kinematics,
-                const Eigen::VectorXd& q, double t, bool allow_contacts, MotionCheck& result) {
+bool CollidesAt(const CollisionWorld& world, const Eigen::VectorXd& q, double t,
+                bool allow_contacts, MotionCheck& result) {
   ++result.samples;
-  const StateCheck check = world.Check(q, kinematics.X_WT(q), false, allow_contacts);
+  const StateCheck check = world.Check(q, false, allow_contacts);
   if (!check.in_collision) return false;
   result.verdict = MotionCheck::Verdict::kCollides;
   result.fraction = t;
@@ -33,7 +33,7 @@ bool CollidesAt(const CollisionWorld& world, const Kinematics& kinematics,
 
 }  // namespace
 
-MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& kinematics,
+MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& /*kinematics: the world places the robot*/,
                      const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                      const MotionOptions& options) {
   MotionCheck result;
@@ -44,7 +44,7 @@ MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& kinematics,
     const double t = static_cast<double>(s) / static_cast<double>(steps);
     const Eigen::VectorXd q = q0 + t * (q1 - q0);
     result.path.push_back(q);
-    if (CollidesAt(world, kinematics, q, t, options.allow_contacts, result)) return result;
+    if (CollidesAt(world, q, t, options.allow_contacts, result)) return result;
   }
   return result;
 }
@@ -101,7 +101,7 @@ MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
     }
     for (std::size_t k = 1; k <= joint_steps; ++k) {
       const Eigen::VectorXd qs = q + (static_cast<double>(k) / joint_steps) * (next - q);
-      if (CollidesAt(world, kinematics, qs, t, options.allow_contacts, result)) return result;
+      if (CollidesAt(world, qs, t, options.allow_contacts, result)) return result;
     }
     q = next;
     result.path.push_back(q);
@@ -140,7 +140,7 @@ std::optional<std::vector<Eigen::VectorXd>> PlanDetour(const CollisionWorld& wor
   };
   setup.setStateValidityChecker([&](const ob::State* state) {
     const Eigen::VectorXd q = to_q(state);
-    return world.Free(q, kinematics.X_WT(q));
+    return world.Free(q);
   });
   // The same no-gap resolution as the direct check: the longest joint-space segment between
   // checks is the resolution over the largest sweep radius, as a fraction of the space extent.

@@ -157,7 +157,7 @@ void Verifier::CheckBindings() {
 void Verifier::StateFindings(const std::string& name, const Eigen::VectorXd& q, Span use,
                              Span taught, PoseRow& row) {
   const auto& kin = *cell_.kinematics;
-  const verification::StateCheck state = cell_.world->Check(q, kin.X_WT(q), true);
+  const verification::StateCheck state = cell_.world->Check(q, true);
   row.clearance = state.clearance;
   row.closest = state.in_collision ? state.body_a + " – " + state.body_b
                                    : state.closest_a + " – " + state.closest_b;
@@ -232,7 +232,7 @@ const Verifier::PoseState& Verifier::Pose(const std::string& name, Span use) {
     bool accepted = false;
     const auto verdict = kin.Solve(
         taught.X_WT, cell_.home,
-        [&](const Eigen::VectorXd& q) { return cell_.world->Free(q, kin.X_WT(q)); }, &accepted);
+        [&](const Eigen::VectorXd& q) { return cell_.world->Free(q); }, &accepted);
     if (const auto* unreachable = std::get_if<verification::Unreachable>(&verdict)) {
       Diagnostic& d = sink_.Report(Code::LR601, use,
                                    "taught pose `" + name + "` is unreachable: " +
@@ -347,7 +347,7 @@ void Verifier::CheckMotions() {
               bool accepted = false;
               const auto verdict = kin.Solve(
                   taught->second.X_WT, a.q,
-                  [&](const Eigen::VectorXd& q) { return cell_.world->Free(q, kin.X_WT(q)); },
+                  [&](const Eigen::VectorXd& q) { return cell_.world->Free(q); },
                   &accepted);
               if (!std::holds_alternative<verification::Reachable>(verdict)) {
                 Pose(to->pose, to->span);  // reports LR601 once

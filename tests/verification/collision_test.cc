@@ -69,16 +69,16 @@ TEST(Collision, NamesTheCollidingPairAndTheClearance) {
                        {Box("block", {0.1, 0.1, 0.1}, {0.75, 0.0, 0.0}),
                         Box("far", {0.1, 0.1, 0.1}, {0.0, 0.8, 0.0})});
   Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
-  const StateCheck hit = world.Check(q, Eigen::Isometry3d::Identity(), true);
+  const StateCheck hit = world.Check(q, true);
   EXPECT_TRUE(hit.in_collision);
   EXPECT_EQ(hit.body_a, "fore");
   EXPECT_EQ(hit.body_b, "block");
   // Bent by 90° at the shoulder the arm points along y: the forearm tip stops short of `far`?
   q << M_PI / 2, 0;
-  const StateCheck free = world.Check(q, Eigen::Isometry3d::Identity(), true);
+  const StateCheck free = world.Check(q, true);
   EXPECT_TRUE(free.in_collision);  // the upper arm (0..0.5 along y) reaches `far` at 0.75..0.85
   q << 0.3, 1.2;
-  const StateCheck clear = world.Check(q, Eigen::Isometry3d::Identity(), true);
+  const StateCheck clear = world.Check(q, true);
   EXPECT_FALSE(clear.in_collision);
   EXPECT_GT(clear.clearance, 0.0);
   EXPECT_FALSE(clear.closest_a.empty());
@@ -141,8 +141,8 @@ TEST(Motion, NoDetourWhenTheGoalIsWalledOff) {
   Eigen::VectorXd q0(2), q1(2);
   q0 << 0.1, 0.1;
   q1 << 1.45, 0.1;
-  EXPECT_FALSE(world.Check(q0, kin.X_WT(q0), false).in_collision);
-  EXPECT_FALSE(world.Check(q1, kin.X_WT(q1), false).in_collision);
+  EXPECT_FALSE(world.Check(q0, false).in_collision);
+  EXPECT_FALSE(world.Check(q1, false).in_collision);
   EXPECT_FALSE(PlanDetour(world, kin, q0, q1, {0.3, 1}).has_value());
 }
 
@@ -257,7 +257,7 @@ endsolid t
                        {Box("cube", {0.02, 0.02, 0.02}, {0.28, 0.03, 0.0})});
   Eigen::VectorXd q(2);
   q << 0, 1.5;  // forearm folded away
-  EXPECT_TRUE(world.Check(q, Eigen::Isometry3d::Identity(), false).in_collision);
+  EXPECT_TRUE(world.Check(q, false).in_collision);
 }
 
 }  // namespace

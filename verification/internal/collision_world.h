@@ -39,14 +39,14 @@ class CollisionWorld {
 
   /// Pairs allowed to touch (during compliant motions): names of bodies or links.
   void SetAllowedContacts(std::set<std::pair<std::string, std::string>> allowed);
-  /// Attaches the movable body `name` to the TCP at its current relative pose; empty detaches.
-  void Attach(const std::string& name, const Eigen::Isometry3d& X_TO);
-  /// Collision (and, when `with_clearance`, the smallest distance) at configuration `q`,
-  /// with the TCP at `X_WT` (for an attached object).
-  StateCheck Check(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT, bool with_clearance,
+  /// Attaches the movable body `name` to the mount link, at pose `X_MO` in that link's frame (it
+  /// then moves with the tool); a name that is no body detaches.
+  void Attach(const std::string& name, const Eigen::Isometry3d& X_MO);
+  /// Collision (and, when `with_clearance`, the smallest distance) at configuration `q`.
+  StateCheck Check(const Eigen::VectorXd& q, bool with_clearance,
                    bool allow_contacts = false) const;
   /// True when `q` is collision-free (fast path for planners and samplers).
-  bool Free(const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WT) const;
+  bool Free(const Eigen::VectorXd& q) const;
   std::size_t obstacle_count() const;
   /// True when the tool has fingers (links on prismatic joints) and so a grasp zone: the box
   /// between the open fingers.
