@@ -8,8 +8,13 @@ namespace {
 
 // Orientation error as a rotation vector (axis * angle) taking R_actual to R_target.
 Eigen::Vector3d RotationError(const Eigen::Matrix3d& R_target, const Eigen::Matrix3d& R_actual) {
-  const Eigen::AngleAxisd error(R_target * R_actual.transpose());
-  return error.axis() * error.angle();
+  // Through the quaternion: axis * angle with angle = 2 atan2(|v|, w), without AngleAxis's
+  // trigonometry on the matrix.
+  Eigen::Quaterniond error(R_target * R_actual.transpose());
+  if (error.w() < 0) error.coeffs() = -error.coeffs();
+  const double norm = error.vec().norm();
+  if (norm < 1e-12) return 2.0 * error.vec();
+  return error.vec() * (2.0 * std::atan2(norm, error.w()) / norm);
 }
 
 // Radical inverse in base `b`: the deterministic, well-spread Halton sequence used for restarts.
