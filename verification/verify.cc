@@ -80,6 +80,29 @@ std::optional<MotionTarget> TargetOf(const Program& program, const ModelSymbol& 
   return std::nullopt;
 }
 
+// One skill as the verifier walks it: the model of each node and the transitions into it.
+struct SkillGraph {
+  SkillGraph(const Program& program, const ModelSymbol& skill)
+      : net(std::get<ast::Net>(skill.file->model)), info(program.info(&skill)) {
+    for (std::size_t n = 0; n < net.nodes.size(); ++n) node_index[net.nodes[n].name.name] = n;
+    for (const ast::Transition& t : net.transitions) incoming[t.target.name].push_back(&t);
+  }
+  const ModelSymbol* ModelOf(const std::string& node) const {
+    auto it = node_index.find(node);
+    return it == node_index.end() ? nullptr : info.node_models[it->second];
+  }
+  const std::vector<const ast::Transition*>& Incoming(const std::string& node) const {
+    static const std::vector<const ast::Transition*> kNone;
+    auto it = incoming.find(node);
+    return it == incoming.end() ? kNone : it->second;
+  }
+
+  const ast::Net& net;
+  const ModelInfo& info;
+  std::map<std::string, std::size_t> node_index;
+  std::map<std::string, std::vector<const ast::Transition*>> incoming;
+};
+
 class Verifier {
  public:
   Verifier(const Program& program, Cell& cell, const std::vector<bool>& requested,
@@ -308,26 +331,17 @@ void Verifier::CheckMotions() {
   std::set<std::tuple<std::string, std::string, std::string>> checked;
   for (const ModelSymbol& model : program_.symbols().models()) {
     if (!Requested(model) || model.kind != ast::ModelKind::kSkill) continue;
-    const ast::Net& net = std::get<ast::Net>(model.file->model);
-    const ModelInfo& info = program_.info(&model);
-    std::map<std::string, std::size_t> node_index;
-    for (std::size_t n = 0; n < net.nodes.size(); ++n) node_index[net.nodes[n].name.name] = n;
-    auto node_model = [&](const std::string& name) -> const ModelSymbol* {
-      auto it = node_index.find(name);
-      return it == node_index.end() ? nullptr : info.node_models[it->second];
-    };
-    // Incoming transitions of each node.
-    std::map<std::string, std::vector<const ast::Transition*>> incoming;
-    for (const ast::Transition& t : net.transitions) incoming[t.target.name].push_back(&t);
+    const SkillGraph graph(program_, model);
+    const ast::Net& net = graph.net;
     for (const ast::Transition& t : net.transitions) {
-      const ModelSymbol* to_model = node_model(t.target.name);
+      const ModelSymbol* to_model = graph.ModelOf(t.target.name);
       if (to_model == nullptr || to_model->kind != ast::ModelKind::kAction) continue;
       const auto to = TargetOf(program_, *to_model, &t);
       if (!to || to->pose.empty()) continue;
       for (const ast::TransitionSource& source : t.sources) {
-        const ModelSymbol* from_model = node_model(source.node.name);
+        const ModelSymbol* from_model = graph.ModelOf(source.node.name);
         if (from_model == nullptr || from_model->kind != ast::ModelKind::kAction) continue;
-        for (const ast::Transition* in : incoming[source.node.name]) {
+        for (const ast::Transition* in : graph.Incoming(source.node.name)) {
           const auto from = TargetOf(program_, *from_model, in);
           if (!from || from->pose.empty() || from->pose == to->pose) continue;
           if (!checked.insert({from->pose, to->pose, to->kind}).second) continue;
@@ -435,18 +449,10 @@ void Verifier::CheckGrasps() {
   if (!cell_.world->has_grasp_zone()) return;
   for (const ModelSymbol& model : program_.symbols().models()) {
     if (!Requested(model) || model.kind != ast::ModelKind::kSkill) continue;
-    const ast::Net& net = std::get<ast::Net>(model.file->model);
-    const ModelInfo& info = program_.info(&model);
-    std::map<std::string, std::size_t> node_index;
-    for (std::size_t n = 0; n < net.nodes.size(); ++n) node_index[net.nodes[n].name.name] = n;
-    auto node_model = [&](const std::string& name) -> const ModelSymbol* {
-      auto it = node_index.find(name);
-      return it == node_index.end() ? nullptr : info.node_models[it->second];
-    };
-    std::map<std::string, std::vector<const ast::Transition*>> incoming;
-    for (const ast::Transition& t : net.transitions) incoming[t.target.name].push_back(&t);
+    const SkillGraph graph(program_, model);
+    const ast::Net& net = graph.net;
     for (const ast::Transition& t : net.transitions) {
-      const ModelSymbol* grasp = node_model(t.target.name);
+      const ModelSymbol* grasp = graph.ModelOf(t.target.name);
       if (grasp == nullptr || grasp->kind != ast::ModelKind::kAction) continue;
       const ModelInfo& grasp_info = program_.info(grasp);
       const bool is_grasp = std::any_of(
@@ -456,9 +462,9 @@ void Verifier::CheckGrasps() {
       const auto& grasp_ast = std::get<ast::Action>(grasp->file->model);
       if (HasEmptyGraspOutcome(grasp_ast, grasp_info)) continue;
       for (const ast::TransitionSource& source : t.sources) {
-        const ModelSymbol* motion = node_model(source.node.name);
+        const ModelSymbol* motion = graph.ModelOf(source.node.name);
         if (motion == nullptr || motion->kind != ast::ModelKind::kAction) continue;
-        for (const ast::Transition* in : incoming[source.node.name]) {
+        for (const ast::Transition* in : graph.Incoming(source.node.name)) {
           const auto where = TargetOf(program_, *motion, in);
           if (!where || where->pose.empty()) continue;
           const PoseState& state = Pose(where->pose, where->span);
