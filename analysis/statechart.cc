@@ -45,7 +45,7 @@ class Builder {
     const bool is_net = model.kind != ast::ModelKind::kAction;
     chart_.states.push_back(StatechartState{
         is_net ? StatechartState::Kind::kComposite : StatechartState::Kind::kSimple, name,
-        &model, parent, {}, -1, span});
+        &model, parent, {}, -1, {}, span});
     if (parent >= 0) chart_.states[parent].children.push_back(self);
     if (!is_net) return self;
     const ast::Net& net = std::get<ast::Net>(model.file->model);
@@ -60,7 +60,7 @@ class Builder {
     for (const ast::Identifier& outcome : net.outcomes) {
       const int final_state = static_cast<int>(chart_.states.size());
       chart_.states.push_back(StatechartState{StatechartState::Kind::kFinal, outcome.name,
-                                              nullptr, self, {}, -1, outcome.span});
+                                              nullptr, self, {}, -1, {}, outcome.span});
       chart_.states[self].children.push_back(final_state);
       state_of.try_emplace(outcome.name, final_state);
     }
@@ -74,6 +74,7 @@ class Builder {
           target_info ? Bindings(info, *target_info, t) : std::vector<StatechartBinding>{};
       if (t.from_start) {
         chart_.states[self].initial = target->second;
+        chart_.states[self].initial_bindings = std::move(bindings);
         continue;
       }
       for (const ast::TransitionSource& s : t.sources) {

@@ -29,6 +29,7 @@ struct StatechartState {
   int parent = -1;
   std::vector<int> children;
   int initial = -1;  // composite: the child the start transition enters
+  std::vector<StatechartBinding> initial_bindings;  // composite: bindings of the start transition
   Span span;
 };
 
@@ -36,7 +37,7 @@ struct StatechartTransition {
   int source;           // a child state of the composite it lives in
   std::string outcome;  // the source's outcome that fires it
   int target;
-  std::vector<StatechartBinding> bindings;
+  std::vector<StatechartBinding> bindings;  // one per parameter of the target's model, in order
   Span span;
 };
 

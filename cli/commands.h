@@ -35,9 +35,21 @@ struct VerifyCommandOptions {
   double resolution = 0.002;
   double plan_budget = 1.0;
   std::vector<std::string> packages;  // NAME=DIR
+  std::string explore = "exhaustive";  // exhaustive | first | scenario (with `scenario`)
+  int max_cycles = 2;                  // K
+  std::string scenario;                // scenario file
 };
 
 int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err);
+
+struct SimulateCommandOptions {
+  VerifyCommandOptions verify;  // workcell, models, tolerances; explore defaults to `first`
+  std::string model;            // the process, task or skill to run (file or qualified name)
+  std::string trace;            // write the JSON-lines trace here
+};
+
+int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
+                       std::ostream& err);
 
 struct FmtCommandOptions {
   std::vector<std::string> paths;

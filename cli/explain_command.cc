@@ -25,7 +25,8 @@ int RunExplainCommand(const std::string& code, bool all, std::ostream& out, std:
   }
   const std::optional<Code> parsed = ParseCode(code);
   if (!parsed) {
-    err << "lightrocks: error: `" << code << "` is not a diagnostic code (LR001 … LR611)\n";
+    err << "lightrocks: error: `" << code << "` is not a diagnostic code (" << AllCodes().front().name
+        << " … " << AllCodes().back().name << ")\n";
     return 2;
   }
   for (const Explanation& explanation : AllExplanations()) {

@@ -18,7 +18,8 @@ constexpr const char* kDescription =
     "class diagrams, workcells) before they reach a robot.\n\n"
     "Exit codes: 0 no errors, 1 errors found, 2 usage or I/O error.";
 
-// Replaces this process by `lightrocks-verify` beside this executable; returns only on failure.
+// Replaces this process by `lightrocks-verify` beside this executable (for `verify` and
+// `simulate`); returns only on failure.
 int ExecVerify(int argc, char** argv) {
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -27,7 +28,7 @@ int ExecVerify(int argc, char** argv) {
        "lightrocks-verify")
           .string();
   std::vector<char*> args{const_cast<char*>(verify.c_str())};
-  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
   execv(verify.c_str(), args.data());
   std::cerr << "lightrocks: error: cannot run `" << verify << "`: " << std::strerror(errno) << "\n";
@@ -37,7 +38,9 @@ int ExecVerify(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::string_view(argv[1]) == "verify") return ExecVerify(argc, argv);
+  if (argc > 1 && (std::string_view(argv[1]) == "verify" || std::string_view(argv[1]) == "simulate")) {
+    return ExecVerify(argc, argv);
+  }
   CLI::App app{kDescription, "lightrocks"};
   app.set_version_flag("--version", std::string("lightrocks ") + LR_VERSION);
   app.require_subcommand(1);
@@ -73,12 +76,15 @@ int main(int argc, char** argv) {
   fmt_cmd->add_flag("--check", fmt.check, "list files not in canonical layout (exit 1); write nothing");
   fmt_cmd->add_flag("--write", fmt.write, "rewrite files in place");
 
-  // `verify` lives in its own executable, so that `check` does not load the motion-planning,
-  // collision and URDF libraries (their dynamic loading alone costs more than a check of the
-  // shipped models). `main` hands `lightrocks verify …` over to it before parsing.
+  // `verify` and `simulate` live in their own executable, so that `check` does not load the
+  // motion-planning, collision and URDF libraries (their dynamic loading alone costs more than
+  // a check of the shipped models). `main` hands them over to it before parsing.
   app.add_subcommand("verify",
-                     "check taught poses and motions in a workcell (IK, collisions, motion "
-                     "planning); `lightrocks verify --help` for its options");
+                     "check taught poses and, on every simulated path, motions and grasps in a "
+                     "workcell (IK, collisions, motion planning); `lightrocks verify --help`");
+  app.add_subcommand("simulate",
+                     "run a process, task or skill in a workcell and print its steps and trace; "
+                     "`lightrocks simulate --help`");
 
   lr::StatechartCommandOptions statechart;
   CLI::App* statechart_cmd =

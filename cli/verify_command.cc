@@ -1,61 +1,172 @@
+// `lightrocks verify` and `lightrocks simulate`: the workcell is built once; `Verify` checks
+// the taught poses and bindings, and the simulation checks every motion on every path.
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <ostream>
 
 #include "cli/commands.h"
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+#include "sim/trace.h"
 #include "verification/verify.h"
 
 namespace lr {
+namespace {
 
-int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
-  namespace fs = std::filesystem;
-  std::unique_ptr<CheckRun> run = RunCheck(options.check.check);
-  for (const IoProblem& problem : run->io_problems) {
+namespace fs = std::filesystem;
+
+// What both commands share: the checked models, the workcell and the options.
+struct KinematicRun {
+  std::unique_ptr<CheckRun> run;
+  const ModelSymbol* workcell = nullptr;
+  VerifyOptions verify;
+  SimOptions sim;
+  std::optional<Scenario> scenario;
+  std::vector<bool> requested;
+};
+
+// Returns 0, or the exit code of a usage or I/O problem.
+int Prepare(const VerifyCommandOptions& options, KinematicRun& k, DiagnosticSink& sink,
+            std::ostream& err) {
+  k.run = RunCheck(options.check.check);
+  for (const IoProblem& problem : k.run->io_problems) {
     err << "lightrocks: " << (problem.fatal ? "error: " : "warning: ") << problem.message << "\n";
   }
-  if (run->has_fatal_io_problem()) return 2;
-  const ModelSymbol* workcell = nullptr;
+  if (k.run->has_fatal_io_problem()) return 2;
   const fs::path wanted = fs::absolute(options.check.check.workcell).lexically_normal();
-  for (std::size_t i = 0; i < run->models.files.size(); ++i) {
-    if (fs::absolute(run->models.files[i].display_path).lexically_normal() == wanted) {
-      const ModelSymbol* model = run->symbols->ModelOfFile(i);
-      if (model && model->kind == ast::ModelKind::kWorkcell) workcell = model;
+  for (std::size_t i = 0; i < k.run->models.files.size(); ++i) {
+    if (fs::absolute(k.run->models.files[i].display_path).lexically_normal() == wanted) {
+      const ModelSymbol* model = k.run->symbols->ModelOfFile(i);
+      if (model && model->kind == ast::ModelKind::kWorkcell) k.workcell = model;
     }
   }
-  if (workcell == nullptr) {
+  if (k.workcell == nullptr) {
     err << "lightrocks: error: `" << options.check.check.workcell << "` holds no workcell\n";
     return 2;
   }
-  VerifyOptions verify;
-  verify.min_clearance = options.min_clearance;
-  verify.joint_limit_margin = options.joint_limit_margin_deg * std::numbers::pi / 180;
-  verify.resolution = options.resolution;
-  verify.plan_budget = options.plan_budget;
+  k.verify.min_clearance = options.min_clearance;
+  k.verify.joint_limit_margin = options.joint_limit_margin_deg * std::numbers::pi / 180;
+  k.verify.resolution = options.resolution;
+  k.verify.plan_budget = options.plan_budget;
   for (const std::string& package : options.packages) {
     const auto eq = package.find('=');
     if (eq == std::string::npos) {
       err << "lightrocks: error: `--package " << package << "`: expected NAME=DIR\n";
       return 2;
     }
-    verify.packages.push_back({package.substr(0, eq), package.substr(eq + 1)});
+    k.verify.packages.push_back({package.substr(0, eq), package.substr(eq + 1)});
   }
-  std::vector<bool> requested(run->models.sources.size(), false);
-  for (const LoadedFile& file : run->models.files) requested[file.id] = file.requested;
+  if (options.max_cycles < 1) {
+    err << "lightrocks: error: `--max-cycles` must be at least 1\n";
+    return 2;
+  }
+  k.sim.max_cycles = options.max_cycles;
+  if (!options.scenario.empty()) {
+    std::ifstream in(options.scenario, std::ios::binary);
+    if (!in) {
+      err << "lightrocks: error: cannot read scenario `" << options.scenario << "`\n";
+      return 2;
+    }
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const FileId file = k.run->models.sources.Add(options.scenario, std::move(text));
+    k.scenario = ParseScenario(k.run->models.sources, file, sink);
+    k.sim.mode = SimOptions::Mode::kScenario;
+    k.sim.scenario = &*k.scenario;
+  } else if (options.explore == "first") {
+    k.sim.mode = SimOptions::Mode::kFirst;
+  } else if (options.explore == "exhaustive") {
+    k.sim.mode = SimOptions::Mode::kExhaustive;
+  } else {
+    err << "lightrocks: error: `--explore " << options.explore
+        << "`: expected `exhaustive` or `first` (or give `--scenario FILE`)\n";
+    return 2;
+  }
+  k.requested.assign(k.run->models.sources.size(), false);
+  for (const LoadedFile& file : k.run->models.files) k.requested[file.id] = file.requested;
   // The workcell's own findings (and its robot files) are reported too.
-  requested[run->models.files[workcell->file_index].id] = true;
-  DiagnosticSink sink;
-  const VerifyReport report =
-      Verify(*run->program, *workcell, requested, run->models.sources, sink, verify);
+  k.requested[k.run->models.files[k.workcell->file_index].id] = true;
+  return 0;
+}
+
+void Merge(CheckRun& run, DiagnosticSink& sink, const CheckOptions& check) {
   for (Diagnostic& d : sink.Take()) {
-    if (auto it = options.check.check.severity.find(d.code);
-        it != options.check.check.severity.end()) {
+    if (auto it = check.severity.find(d.code); it != check.severity.end()) {
       if (!it->second) continue;
       d.severity = *it->second;
     }
-    run->diagnostics.push_back(std::move(d));
+    run.diagnostics.push_back(std::move(d));
   }
-  SortDiagnostics(run->diagnostics, run->models.sources);
-  return EmitRun(*run, options.check, RenderVerifyTables(report), out, err);
+  SortDiagnostics(run.diagnostics, run.models.sources);
+}
+
+}  // namespace
+
+int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  KinematicRun k;
+  DiagnosticSink sink;
+  if (const int code = Prepare(options, k, sink, err); code != 0) return code;
+  std::unique_ptr<KinematicCell> cell =
+      BuildKinematicCell(*k.run->program, *k.workcell, k.run->models.sources, sink, k.verify);
+  VerifyReport report = Verify(*k.run->program, *cell, k.requested, sink);
+  std::vector<SimulationReport> simulations;
+  if (cell->usable()) {
+    for (const ModelSymbol* root : SimulationRoots(*k.run->program, k.requested)) {
+      simulations.push_back(Simulate(*k.run->program, *root, *cell, sink, k.sim));
+      for (MotionRow& row : simulations.back().motions) report.motions.push_back(std::move(row));
+    }
+  }
+  Merge(*k.run, sink, options.check.check);
+  return EmitRun(*k.run, options.check,
+                 RenderVerifyTables(report) + RenderSimulationTable(simulations), out, err);
+}
+
+int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
+                       std::ostream& err) {
+  KinematicRun k;
+  DiagnosticSink sink;
+  if (const int code = Prepare(options.verify, k, sink, err); code != 0) return code;
+  // The model: a loaded file, or a qualified or simple model name.
+  const ModelSymbol* root = nullptr;
+  const fs::path wanted = fs::absolute(options.model).lexically_normal();
+  for (std::size_t i = 0; i < k.run->models.files.size() && root == nullptr; ++i) {
+    if (fs::absolute(k.run->models.files[i].display_path).lexically_normal() == wanted) {
+      root = k.run->symbols->ModelOfFile(i);
+    }
+  }
+  for (const ModelSymbol& model : k.run->symbols->models()) {
+    if (root == nullptr && (model.qualified_name == options.model || model.name == options.model)) {
+      root = &model;
+    }
+  }
+  if (root == nullptr || root->kind == ast::ModelKind::kAction ||
+      root->kind == ast::ModelKind::kClassDiagram || root->kind == ast::ModelKind::kWorkcell) {
+    err << "lightrocks: error: `" << options.model
+        << "` is no process, task or skill among the loaded models\n";
+    return 2;
+  }
+  std::unique_ptr<KinematicCell> cell =
+      BuildKinematicCell(*k.run->program, *k.workcell, k.run->models.sources, sink, k.verify);
+  SimOptions sim = k.sim;
+  sim.trace = true;
+  SimulationReport report;
+  if (cell->usable()) report = Simulate(*k.run->program, *root, *cell, sink, sim);
+  std::string tables;
+  if (sim.mode == SimOptions::Mode::kExhaustive) {
+    tables = RenderSimulationTable({report});
+  } else {
+    tables = "\n" + RenderTrace(report);
+  }
+  if (!options.trace.empty() && cell->usable()) {
+    std::ofstream trace(options.trace, std::ios::binary);
+    if (!trace) {
+      err << "lightrocks: error: cannot write `" << options.trace << "`\n";
+      return 2;
+    }
+    trace << TraceJsonLines(report, cell->joint_names());
+  }
+  Merge(*k.run, sink, options.verify.check.check);
+  return EmitRun(*k.run, options.verify.check, tables, out, err);
 }
 
 }  // namespace lr

@@ -1,52 +1,100 @@
-// `lightrocks verify` (run as `lightrocks-verify` by `lightrocks`): taught poses and motions in
-// a workcell. A separate executable, so that the other sub-commands do not load its libraries.
+// `lightrocks verify` and `lightrocks simulate` (run as `lightrocks-verify verify|simulate …` by
+// `lightrocks`): the kinematic commands. A separate executable, so that the other sub-commands
+// do not load the robot libraries.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 
-int main(int argc, char** argv) {
-  CLI::App app{"lightrocks verify — checks that every taught pose the models use is reachable, "
-               "collision-free and clear in the workcell, and that every motion between "
-               "consecutive motion actions of a skill has a collision-free path.\n\nExit codes: 0 "
-               "no errors, 1 errors found, 2 usage or I/O error.",
-               "lightrocks verify"};
-  lr::VerifyCommandOptions verify;
-  std::string verify_format = "text";
-  std::string verify_config;
-  
-  app.add_option("paths", verify.check.check.paths, "model files or folders");
+namespace {
+
+// The options both commands take.
+void AddKinematicOptions(CLI::App& app, lr::VerifyCommandOptions& verify, std::string& format,
+                         std::string& config) {
   app.add_option("--workcell", verify.check.check.workcell, "the workcell")->required();
   app.add_option("-I,--include", verify.check.check.roots, "model-path root (repeatable)");
-  app.add_option("--format", verify_format, "output format")
+  app.add_option("--format", format, "output format")
       ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
   app.add_option("-o,--output", verify.check.output, "write the report to FILE");
   app.add_flag("--werror", verify.check.werror, "warnings make the run fail (exit 1)");
   app.add_option("--min-clearance-mm", verify.min_clearance,
-                         "minimum clearance in mm (LR607; default 10)")
+                 "minimum clearance in mm (LR607; default 10)")
       ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
   app.add_option("--joint-margin-deg", verify.joint_limit_margin_deg,
-                         "joint-limit margin in degrees (LR608; default 5)");
+                 "joint-limit margin in degrees (LR608; default 5)");
   app.add_option("--resolution-mm", verify.resolution,
-                         "largest robot motion between collision checks in mm (default 2)")
+                 "largest robot motion between collision checks in mm (default 2)")
       ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
   app.add_option("--plan-budget", verify.plan_budget,
-                         "seconds of motion planning per colliding motion (default 1)");
+                 "seconds of motion planning per colliding motion (default 1)");
   app.add_option("--package", verify.packages,
-                         "resolve package://NAME/… meshes in DIR (NAME=DIR, repeatable)");
-  app.add_option("--config", verify_config, "configuration file");
+                 "resolve package://NAME/… meshes in DIR (NAME=DIR, repeatable)");
+  app.add_option("--max-cycles", verify.max_cycles,
+                 "how often one cycle of a net is run at most on an explored path (K, default 2)");
+  app.add_option("--scenario", verify.scenario,
+                 "follow the outcomes this file names (docs/simulation.md)");
+  app.add_option("--config", config, "configuration file");
+}
+
+int Finish(lr::VerifyCommandOptions& verify, const std::string& format, const std::string& config) {
+  if (!lr::ApplyConfig(config, verify.check.check)) return 2;
+  if (verify.check.check.paths.empty()) verify.check.check.paths.push_back(".");
+  verify.check.format = lr::FormatNamed(format);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lightrocks verify / simulate — the kinematic commands.\n\nExit codes: 0 no "
+               "errors, 1 errors found, 2 usage or I/O error.",
+               "lightrocks"};
+  app.require_subcommand(1);
+  lr::VerifyCommandOptions verify;
+  std::string verify_format = "text", verify_config;
+  CLI::App* verify_cmd = app.add_subcommand(
+      "verify",
+      "checks that every taught pose the models use is reachable, collision-free and clear in "
+      "the workcell, and simulates every process, task and skill given (those no other given "
+      "model uses) so that every motion on every path is checked");
+  verify_cmd->add_option("paths", verify.check.check.paths, "model files or folders");
+  AddKinematicOptions(*verify_cmd, verify, verify_format, verify_config);
+  verify_cmd->add_option("--explore", verify.explore,
+                         "`exhaustive` (default: every branch) or `first` (first outcome only)")
+      ->check(CLI::IsMember({"exhaustive", "first"}));
+
+  lr::SimulateCommandOptions simulate;
+  simulate.verify.explore = "first";
+  std::string simulate_format = "text", simulate_config;
+  CLI::App* simulate_cmd = app.add_subcommand(
+      "simulate",
+      "runs one process, task or skill in the workcell and prints the executed steps; at each "
+      "branch it takes the outcome the scenario names, else the first possible one");
+  simulate_cmd->add_option("model", simulate.model, "the process, task or skill (file or name)")
+      ->required();
+  simulate_cmd->add_option("paths", simulate.verify.check.check.paths,
+                           "model files or folders (default: .)");
+  AddKinematicOptions(*simulate_cmd, simulate.verify, simulate_format, simulate_config);
+  simulate_cmd->add_option("--explore", simulate.verify.explore,
+                           "`first` (default) or `exhaustive` (summary of all paths)")
+      ->check(CLI::IsMember({"exhaustive", "first"}));
+  simulate_cmd->add_option("--trace", simulate.trace, "write the JSON-lines trace to FILE");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "lightrocks: error: " << e.what() << " (see `lightrocks verify --help`)\n";
+    std::cerr << "lightrocks: error: " << e.what() << " (see `lightrocks --help`)\n";
     return 2;
   }
-  if (!lr::ApplyConfig(verify_config, verify.check.check)) return 2;
-  if (verify.check.check.paths.empty()) verify.check.check.paths.push_back(".");
-  verify.check.format = lr::FormatNamed(verify_format);
-  return lr::RunVerifyCommand(verify, std::cout, std::cerr);
+  if (verify_cmd->parsed()) {
+    if (const int code = Finish(verify, verify_format, verify_config); code != 0) return code;
+    return lr::RunVerifyCommand(verify, std::cout, std::cerr);
+  }
+  if (const int code = Finish(simulate.verify, simulate_format, simulate_config); code != 0) {
+    return code;
+  }
+  return lr::RunSimulateCommand(simulate, std::cout, std::cerr);
 }

@@ -9,6 +9,7 @@ find_package(pugixml REQUIRED)
 
 add_library(lr_verification
   collision_world.cc
+  kinematic_cell.cc
   kinematics.cc
   motion.cc
   robot_model.cc

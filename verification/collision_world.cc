@@ -74,6 +74,7 @@ struct CollisionWorld::Impl {
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> world;
   std::vector<std::pair<int, int>> self_pairs;  // indices into `moving`
   std::set<std::pair<std::string, std::string>> allowed;
+  std::set<std::pair<std::string, std::string>> ignored;
   int attached = -1;  // index into `fixed`
   Eigen::Isometry3d X_MO = Eigen::Isometry3d::Identity();  // attached object in the mount link
   std::optional<Eigen::AlignedBox3d> grasp_zone;  // in the mount link frame
@@ -82,6 +83,15 @@ struct CollisionWorld::Impl {
 
   bool Allowed(const std::string& a, const std::string& b) const {
     return allowed.contains({a, b}) || allowed.contains({b, a});
+  }
+  bool Ignored(const std::string& a, const std::string& b) const {
+    return !ignored.empty() && (ignored.contains({a, b}) || ignored.contains({b, a}));
+  }
+  int FindBody(const std::string& name) const {
+    for (std::size_t i = 0; i < fixed.size(); ++i) {
+      if (fixed[i].body == name) return static_cast<int>(i);
+    }
+    return -1;
   }
 
   void Place(const Eigen::VectorXd& q) const {
@@ -228,6 +238,52 @@ void CollisionWorld::Attach(const std::string& name, const Eigen::Isometry3d& X_
   w.world->update();
 }
 
+void CollisionWorld::SetObjectPose(const std::string& name, const Eigen::Isometry3d& X_WO) {
+  Impl& w = *impl_;
+  const int index = w.FindBody(name);
+  if (index < 0 || !w.fixed[index].movable) return;
+  Part& part = w.fixed[index];
+  part.object->setTransform(ToFcl(X_WO));
+  part.object->computeAABB();
+  if (index != w.attached) w.world->update(part.object.get());
+}
+
+Eigen::Isometry3d CollisionWorld::BodyPose(const std::string& name) const {
+  const Impl& w = *impl_;
+  const int index = w.FindBody(name);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (index < 0) return X;
+  const fcl::Transform3d& T = w.fixed[index].object->getTransform();
+  X.linear() = T.linear();
+  X.translation() = T.translation();
+  return X;
+}
+
+Eigen::Isometry3d CollisionWorld::MountPose(const Eigen::VectorXd& q) const {
+  const Impl& w = *impl_;
+  return w.X_WB * w.robot.LinkPoses(q)[w.mount_link];
+}
+
+void CollisionWorld::SetIgnoredContacts(std::set<std::pair<std::string, std::string>> ignored) {
+  impl_->ignored = std::move(ignored);
+}
+
+std::vector<std::string> CollisionWorld::BodiesNear(const std::string& name,
+                                                    double tolerance) const {
+  const Impl& w = *impl_;
+  std::vector<std::string> near;
+  const int index = w.FindBody(name);
+  if (index < 0) return near;
+  for (std::size_t i = 0; i < w.fixed.size(); ++i) {
+    if (static_cast<int>(i) == index) continue;
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::distance(w.fixed[index].object.get(), w.fixed[i].object.get(), request, result);
+    if (result.min_distance <= tolerance) near.push_back(w.fixed[i].body);
+  }
+  return near;
+}
+
 std::size_t CollisionWorld::obstacle_count() const { return impl_->fixed.size(); }
 
 StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
@@ -239,6 +295,7 @@ StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
   auto pair_check = [&](const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b,
                         const std::string& name_a, const std::string& name_b) {
     if (allow_contacts && w.Allowed(name_a, name_b)) return false;
+    if (w.Ignored(name_a, name_b)) return false;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd collision;
     if (fcl::collide(a, b, request, collision) > 0) {

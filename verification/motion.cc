@@ -110,6 +110,63 @@ MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
   return result;
 }
 
+MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinematics,
+                           const Eigen::VectorXd& q0, double translation, double rotation,
+                           const MotionOptions& options) {
+  MotionCheck result;
+  result.q_end = q0;
+  const Eigen::Isometry3d X_WT_start = kinematics.X_WT(q0);
+  const std::size_t steps = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::ceil(std::max(std::abs(translation), std::abs(rotation) * 0.3) /
+                                            (0.5 * options.resolution))));
+  const std::vector<double> radii = world.SweepRadii();
+  Eigen::VectorXd q = q0;
+  IkOptions ik;
+  ik.max_iterations = 50;
+  result.path.push_back(q0);
+  for (std::size_t s = 1; s <= steps; ++s) {
+    const double t = static_cast<double>(s) / static_cast<double>(steps);
+    const Eigen::Isometry3d X = X_WT_start * Eigen::Translation3d(0, 0, t * translation) *
+                                Eigen::AngleAxisd(t * rotation, Eigen::Vector3d::UnitZ());
+    Eigen::VectorXd next = q;
+    const bool followed = kinematics.Descend(X, next, true, ik);
+    const std::size_t joint_steps = followed ? StepsFor(radii, next - q, options.resolution) : 0;
+    if (!followed || joint_steps > 8) {
+      result.stopped = true;
+      result.fraction = t;
+      result.stop_reason = "the joint limits";
+      break;
+    }
+    bool contact = false;
+    for (std::size_t k = 1; k <= joint_steps && !contact; ++k) {
+      const Eigen::VectorXd qs = q + (static_cast<double>(k) / joint_steps) * (next - q);
+      ++result.samples;
+      const StateCheck strict = world.Check(qs, false, false);
+      if (!strict.in_collision) continue;
+      const StateCheck allowed = world.Check(qs, false, true);
+      if (allowed.in_collision) {
+        result.verdict = MotionCheck::Verdict::kCollides;
+        result.fraction = t;
+        result.body_a = allowed.body_a;
+        result.body_b = allowed.body_b;
+        result.q_end = q;
+        return result;
+      }
+      // A push ends at the contact it seeks; a turn goes on through the contacts allowed.
+      if (translation == 0) continue;
+      contact = true;
+      result.stopped = true;
+      result.fraction = t;
+      result.stop_reason = "contact of `" + strict.body_a + "` with `" + strict.body_b + "`";
+    }
+    if (contact) break;
+    q = next;
+    result.path.push_back(q);
+  }
+  result.q_end = q;
+  return result;
+}
+
 std::optional<std::vector<Eigen::VectorXd>> PlanDetour(const CollisionWorld& world,
                                                        const Kinematics& kinematics,
                                                        const Eigen::VectorXd& q0,

@@ -1,4 +1,5 @@
-// The verify driver: pose checks, motion checks inside skills, bindings.
+// The verify driver: bindings and taught poses. Motions and grasps are checked along every
+// path by the simulation (sim/).
 #include "verification/verify.h"
 
 #include <algorithm>
@@ -33,76 +34,6 @@ std::string Meters(double value) {
   return buffer;
 }
 
-// Where a motion action goes: the taught pose given to its motion call's `Pose` argument.
-struct MotionTarget {
-  std::string kind;  // "ptp", "lin"
-  std::string pose;  // empty: not known statically (propagated from the enclosing net)
-  Span span;         // the `@pose` expression
-};
-
-std::optional<MotionTarget> TargetOf(const Program& program, const ModelSymbol& action,
-                                     const ast::Transition* incoming) {
-  const ModelInfo& info = program.info(&action);
-  for (const CallSite& call : info.execution_calls) {
-    if (!call.robot_api) continue;
-    std::string kind;
-    if (call.method->stereotypes.Has("ptp")) kind = "ptp";
-    if (call.method->stereotypes.Has("lin")) kind = "lin";
-    if (kind.empty()) return std::nullopt;
-    const MethodSignature* signature = program.FindSignature(call.method);
-    if (signature == nullptr) return std::nullopt;
-    for (std::size_t a = 0; a < signature->params.size() && a < call.call->arguments.size(); ++a) {
-      if (signature->params[a].kind != Type::Kind::kPose) continue;
-      MotionTarget target{kind, {}, Span{}};
-      const ast::Expr& argument = *call.call->arguments[a];
-      const ast::Expr* value = &argument;
-      if (const auto* name = std::get_if<ast::NameRef>(&argument.node)) {
-        value = nullptr;
-        const ParamInfo* param = info.FindParam(name->name.name);
-        if (incoming != nullptr) {
-          for (const ast::Assignment& assignment : incoming->assignments) {
-            if (assignment.parameter.name == name->name.name) value = assignment.value.get();
-          }
-        }
-        if (value == nullptr && param != nullptr && param->decl->default_value) {
-          value = param->decl->default_value.get();
-        }
-      }
-      if (value != nullptr) {
-        if (const auto* pose = std::get_if<ast::PoseRef>(&value->node)) {
-          target.pose = pose->name.name;
-          target.span = value->span;
-        }
-      }
-      return target;
-    }
-  }
-  return std::nullopt;
-}
-
-// One skill as the verifier walks it: the model of each node and the transitions into it.
-struct SkillGraph {
-  SkillGraph(const Program& program, const ModelSymbol& skill)
-      : net(std::get<ast::Net>(skill.file->model)), info(program.info(&skill)) {
-    for (std::size_t n = 0; n < net.nodes.size(); ++n) node_index[net.nodes[n].name.name] = n;
-    for (const ast::Transition& t : net.transitions) incoming[t.target.name].push_back(&t);
-  }
-  const ModelSymbol* ModelOf(const std::string& node) const {
-    auto it = node_index.find(node);
-    return it == node_index.end() ? nullptr : info.node_models[it->second];
-  }
-  const std::vector<const ast::Transition*>& Incoming(const std::string& node) const {
-    static const std::vector<const ast::Transition*> kNone;
-    auto it = incoming.find(node);
-    return it == incoming.end() ? kNone : it->second;
-  }
-
-  const ast::Net& net;
-  const ModelInfo& info;
-  std::map<std::string, std::size_t> node_index;
-  std::map<std::string, std::vector<const ast::Transition*>> incoming;
-};
-
 class Verifier {
  public:
   Verifier(const Program& program, Cell& cell, const std::vector<bool>& requested,
@@ -111,8 +42,6 @@ class Verifier {
 
   void CheckBindings();
   void CheckPoses();
-  void CheckMotions();
-  void CheckGrasps();
   VerifyReport Take() { return std::move(report_); }
 
  private:
@@ -324,181 +253,15 @@ void Verifier::CheckPoses() {
   for (const Use& use : uses) Pose(use.name, use.span);
 }
 
-void Verifier::CheckMotions() {
-  const auto& kin = *cell_.kinematics;
-  verification::MotionOptions motion_options;
-  motion_options.resolution = options_.resolution;
-  std::set<std::tuple<std::string, std::string, std::string>> checked;
-  for (const ModelSymbol& model : program_.symbols().models()) {
-    if (!Requested(model) || model.kind != ast::ModelKind::kSkill) continue;
-    const SkillGraph graph(program_, model);
-    const ast::Net& net = graph.net;
-    for (const ast::Transition& t : net.transitions) {
-      const ModelSymbol* to_model = graph.ModelOf(t.target.name);
-      if (to_model == nullptr || to_model->kind != ast::ModelKind::kAction) continue;
-      const auto to = TargetOf(program_, *to_model, &t);
-      if (!to || to->pose.empty()) continue;
-      for (const ast::TransitionSource& source : t.sources) {
-        const ModelSymbol* from_model = graph.ModelOf(source.node.name);
-        if (from_model == nullptr || from_model->kind != ast::ModelKind::kAction) continue;
-        for (const ast::Transition* in : graph.Incoming(source.node.name)) {
-          const auto from = TargetOf(program_, *from_model, in);
-          if (!from || from->pose.empty() || from->pose == to->pose) continue;
-          if (!checked.insert({from->pose, to->pose, to->kind}).second) continue;
-          const PoseState& a = Pose(from->pose, from->span);
-          const PoseState& b = Pose(to->pose, to->span);
-          // A finding at either end is the root cause; the motion is not checked on top of it.
-          if (!a.reachable || !a.collision_free || !b.reachable || !b.collision_free) continue;
-          MotionRow row{model.name, from->pose, to->pose, to->kind, "ok", 0, 0};
-          MotionCheck check;
-          Eigen::VectorXd q_target;
-          if (to->kind == "ptp") {
-            auto taught = cell_.poses.find(to->pose);
-            if (taught == cell_.poses.end()) continue;
-            if (taught->second.joints) {
-              q_target = taught->second.q;
-            } else {
-              bool accepted = false;
-              const auto verdict = kin.Solve(
-                  taught->second.X_WT, a.q,
-                  [&](const Eigen::VectorXd& q) { return cell_.world->Free(q); },
-                  &accepted);
-              if (!std::holds_alternative<verification::Reachable>(verdict)) {
-                Pose(to->pose, to->span);  // reports LR601 once
-                continue;
-              }
-              q_target = std::get<verification::Reachable>(verdict).q;
-            }
-            check = verification::CheckPtp(*cell_.world, kin, a.q, q_target, motion_options);
-          } else {
-            auto taught = cell_.poses.find(to->pose);
-            if (taught == cell_.poses.end()) continue;
-            const Eigen::Isometry3d X_target =
-                taught->second.joints ? kin.X_WT(taught->second.q) : taught->second.X_WT;
-            check = verification::CheckLin(*cell_.world, kin, a.q, X_target, motion_options);
-            q_target = check.q_end.size() ? check.q_end : a.q;
-          }
-          row.samples = check.samples;
-          for (Eigen::Index j = 0; j < q_target.size() && q_target.size() == a.q.size(); ++j) {
-            const double velocity = kin.robot().joints[kin.robot().dof_joints[j]].velocity;
-            if (velocity > 0) row.duration = std::max(row.duration, std::abs(q_target[j] - a.q[j]) / velocity);
-          }
-          char percent[16];
-          std::snprintf(percent, sizeof percent, "%.0f%%", 100 * check.fraction);
-          const std::string motion = "motion from `" + from->pose + "` to `" + to->pose + "` (" +
-                                     to->kind + ", `" + source.node.name + "` -> `" +
-                                     t.target.name + "` in skill `" + model.name + "`)";
-          if (check.verdict == MotionCheck::Verdict::kCollides) {
-            const auto detour = verification::PlanDetour(*cell_.world, kin, a.q, q_target,
-                                                         {options_.plan_budget, 1});
-            if (detour) {
-              Diagnostic& d = sink_.Report(Code::LR603, to->span,
-                                           motion + " collides at " + percent + " of its path: `" +
-                                               check.body_a + "` with `" + check.body_b + "`");
-              std::string via;
-              for (std::size_t w = 1; w + 1 < detour->size(); ++w) {
-                via += (via.empty() ? "" : ", then ") + Degrees((*detour)[w]);
-              }
-              d.help = "a collision-free route exists via " +
-                       (via.empty() ? std::string("a different joint path") : "joints " + via) +
-                       "; teach these as via poses and move through them";
-              d.notes.push_back({"the path was checked every " + Meters(options_.resolution) +
-                                     " of robot motion",
-                                 Span{}});
-              row.verdict = "collides (detour found)";
-            } else {
-              Diagnostic& d = sink_.Report(Code::LR604, to->span,
-                                           motion + " collides at " + percent + " of its path (`" +
-                                               check.body_a + "` with `" + check.body_b +
-                                               "`), and no collision-free path was found");
-              char budget[64];
-              std::snprintf(budget, sizeof budget, "RRTConnect searched for %.1f s",
-                            options_.plan_budget);
-              d.notes.push_back({budget, Span{}});
-              row.verdict = "no path";
-            }
-          } else if (check.verdict != MotionCheck::Verdict::kFree) {
-            Diagnostic& d = sink_.Report(Code::LR605, to->span, "linear " + motion + ": " + check.detail);
-            d.help = "make it a joint-space motion (`<<ptp>>`) or move the pose away from the "
-                     "singularity";
-            row.verdict = check.verdict == MotionCheck::Verdict::kSingular ? "singular" : "leaves workspace";
-          }
-          report_.motions.push_back(row);
-        }
-      }
-    }
-  }
-}
-
-// True when one of the action's exits says that nothing was grasped: its condition negates a
-// boolean `<<sensor>>` query (`!gripper.holding()`). The simulation then takes that outcome.
-bool HasEmptyGraspOutcome(const ast::Action& action, const ModelInfo& info) {
-  for (const ast::ExitRule& exit : action.exits) {
-    const auto* negation = std::get_if<ast::UnaryExpr>(&exit.condition->node);
-    if (negation == nullptr || negation->op != ast::UnaryOp::kNot) continue;
-    const auto* call = std::get_if<ast::MemberExpr>(&negation->operand->node);
-    if (call == nullptr || !call->is_call) continue;
-    for (const CallSite& site : info.rule_calls) {
-      if (site.call == call && site.method->stereotypes.Has("sensor")) return true;
-    }
-  }
-  return false;
-}
-
-void Verifier::CheckGrasps() {
-  if (!cell_.world->has_grasp_zone()) return;
-  for (const ModelSymbol& model : program_.symbols().models()) {
-    if (!Requested(model) || model.kind != ast::ModelKind::kSkill) continue;
-    const SkillGraph graph(program_, model);
-    const ast::Net& net = graph.net;
-    for (const ast::Transition& t : net.transitions) {
-      const ModelSymbol* grasp = graph.ModelOf(t.target.name);
-      if (grasp == nullptr || grasp->kind != ast::ModelKind::kAction) continue;
-      const ModelInfo& grasp_info = program_.info(grasp);
-      const bool is_grasp = std::any_of(
-          grasp_info.execution_calls.begin(), grasp_info.execution_calls.end(),
-          [](const CallSite& c) { return c.robot_api && c.method->stereotypes.Has("grasp"); });
-      if (!is_grasp) continue;
-      const auto& grasp_ast = std::get<ast::Action>(grasp->file->model);
-      if (HasEmptyGraspOutcome(grasp_ast, grasp_info)) continue;
-      for (const ast::TransitionSource& source : t.sources) {
-        const ModelSymbol* motion = graph.ModelOf(source.node.name);
-        if (motion == nullptr || motion->kind != ast::ModelKind::kAction) continue;
-        for (const ast::Transition* in : graph.Incoming(source.node.name)) {
-          const auto where = TargetOf(program_, *motion, in);
-          if (!where || where->pose.empty()) continue;
-          const PoseState& state = Pose(where->pose, where->span);
-          if (!state.reachable || !state.collision_free) continue;
-          if (!cell_.world->ObjectsInGraspZone(state.q).empty()) continue;
-          Diagnostic& d = sink_.Report(
-              Code::LR606, t.target.span,
-              "`" + t.target.name + "` (action `" + grasp->name + "`) closes the gripper at pose `" +
-                  where->pose + "`, where no object lies between the fingers, and `" +
-                  grasp->name + "` has no outcome for an empty grasp");
-          d.notes.push_back({"pose `" + where->pose + "` is taught here",
-                             cell_.poses.at(where->pose).span});
-          d.help = "teach the pose where the object is, or give `" + grasp->name +
-                   "` an exit such as `exit empty: !gripper.holding();` and handle it";
-        }
-      }
-    }
-  }
-}
-
 }  // namespace
 
-auto Verify(const Program& program, const ModelSymbol& workcell,
-            const std::vector<bool>& requested, SourceManager& sources, DiagnosticSink& sink,
-            const VerifyOptions& options) -> VerifyReport {
-  const auto& cell_ast = std::get<ast::Workcell>(workcell.file->model);
-  const std::string& path = program.models().files[workcell.file_index].display_path;
-  std::unique_ptr<Cell> cell = verification::BuildCell(cell_ast, path, sources, sink, options);
-  if (!cell->world) return {};
-  Verifier verifier(program, *cell, requested, sink, options);
+auto Verify(const Program& program, KinematicCell& cell, const std::vector<bool>& requested,
+            DiagnosticSink& sink) -> VerifyReport {
+  if (!cell.usable()) return {};
+  const VerifyOptions& options = cell.options();
+  Verifier verifier(program, cell.internal(), requested, sink, options);
   verifier.CheckBindings();
   verifier.CheckPoses();
-  verifier.CheckMotions();
-  verifier.CheckGrasps();
   VerifyReport report = verifier.Take();
   report.world_built = true;
   char method[160];
@@ -508,6 +271,15 @@ auto Verify(const Program& program, const ModelSymbol& workcell,
                 options.resolution * 1000);
   report.method = method;
   return report;
+}
+
+std::unique_ptr<KinematicCell> BuildKinematicCell(const Program& program,
+                                                  const ModelSymbol& workcell,
+                                                  SourceManager& sources, DiagnosticSink& sink,
+                                                  const VerifyOptions& options) {
+  const auto& cell_ast = std::get<ast::Workcell>(workcell.file->model);
+  const std::string& path = program.models().files[workcell.file_index].display_path;
+  return KinematicCell::Build(cell_ast, path, sources, sink, options);
 }
 
 std::string RenderVerifyTables(const VerifyReport& report) {
@@ -522,11 +294,12 @@ std::string RenderVerifyTables(const VerifyReport& report) {
     out += "| " + row.pose + " | " + row.verdict + " | " + row.joints + " | " + buffer + " | " +
            row.closest + " |\n";
   }
-  out += "\n| skill | from | to | kind | verdict | states checked | duration |\n|---|---|---|---|---|---:|---:|\n";
+  out += "\n| action | from | to | kind | holding | verdict | states checked | duration |\n|---|---|---|---|---|---|---:|---:|\n";
   for (const MotionRow& row : report.motions) {
     std::snprintf(buffer, sizeof buffer, "%.2f s", row.duration);
-    out += "| " + row.skill + " | " + row.from + " | " + row.to + " | " + row.kind + " | " +
-           row.verdict + " | " + std::to_string(row.samples) + " | " + buffer + " |\n";
+    out += "| " + row.where + " | " + row.from + " | " + row.to + " | " + row.kind + " | " +
+           (row.held.empty() ? "-" : row.held) + " | " + row.verdict + " | " +
+           std::to_string(row.samples) + " | " + buffer + " |\n";
   }
   if (!report.method.empty()) out += "\nmotions: " + report.method + "\n";
   return out;

@@ -1,25 +1,19 @@
 #pragma once
-/// `lightrocks verify`: every taught pose the given models use is reachable, collision-free and
-/// clear (LR601, LR602, LR607, LR608), every motion between consecutive motion actions inside a
-/// skill has a collision-free direct path or a planned detour (LR603, LR604, LR605), every robot
-/// API interface the actions use is bound (LR609), and the robot and tool descriptions are valid
-/// (LR610). VERIFICATION.md gives the semantics. No Eigen, FCL or OMPL in this header.
+/// `lightrocks verify`, the pose part: every taught pose the given models use is reachable,
+/// collision-free and clear (LR601, LR602, LR607, LR608), every robot API interface the actions
+/// use is bound (LR609), and the robot and tool descriptions are valid (LR610). The motions
+/// (LR603–LR606) are checked on every path by the simulation (sim/). VERIFICATION.md gives the
+/// semantics. No Eigen, FCL or OMPL in this header.
 
 #include <string>
 #include <vector>
 
 #include "analysis/program.h"
 #include "frontend/diagnostic.h"
+#include "verification/kinematic_cell.h"
+#include "verification/verify_options.h"
 
 namespace lr {
-
-struct VerifyOptions {
-  double min_clearance = 0.010;                 // m (LR607)
-  double joint_limit_margin = 5 * 3.14159265358979323846 / 180;  // rad (LR608)
-  double resolution = 0.002;                    // m between collision checks along a motion
-  double plan_budget = 1.0;                     // s for OMPL per motion
-  std::vector<std::pair<std::string, std::string>> packages;  // `package://` folders
-};
 
 struct PoseRow {
   std::string pose;
@@ -30,10 +24,14 @@ struct PoseRow {
   double worst_margin = 0;  // rad to the nearest joint limit
 };
 
+/// One motion checked on a simulated path (the first path that reached it).
 struct MotionRow {
-  std::string skill, from, to, kind, verdict;
+  std::string where;  // the action's instance path, `ScrewAssembly/first/pick/descend`
+  std::string from, to, kind, verdict;
+  std::string held;   // the object the tool holds during the motion
   std::size_t samples = 0;
-  double duration = 0;  // s, from the joint velocity limits
+  double duration = 0;  // s
+  double seconds_checked = 0;  // s of wall time the check took
 };
 
 struct VerifyReport {
@@ -43,10 +41,17 @@ struct VerifyReport {
   bool world_built = false;
 };
 
+/// Bindings and taught poses of the requested models in `cell` (motions and grasps are checked
+/// along every path by the simulation, sim/simulation.h).
 /// @param requested  which loaded files are checked (others are context)
-auto Verify(const Program& program, const ModelSymbol& workcell,
-            const std::vector<bool>& requested, SourceManager& sources, DiagnosticSink& sink,
-            const VerifyOptions& options) -> VerifyReport;
+auto Verify(const Program& program, KinematicCell& cell, const std::vector<bool>& requested,
+            DiagnosticSink& sink) -> VerifyReport;
+
+/// Builds the cell of workcell model `workcell` (LR610 findings into `sink`).
+std::unique_ptr<KinematicCell> BuildKinematicCell(const Program& program,
+                                                  const ModelSymbol& workcell,
+                                                  SourceManager& sources, DiagnosticSink& sink,
+                                                  const VerifyOptions& options);
 
 /// The summary tables in Markdown-like text.
 std::string RenderVerifyTables(const VerifyReport& report);

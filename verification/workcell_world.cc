@@ -101,6 +101,7 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
           break;
         }
       }
+      if (body.movable) cell->objects.push_back({body.name, body.shape.X_LG});
       bodies.push_back(body);
     }
     if (const auto* contact = std::get_if<ast::ContactItem>(&item.item)) {

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/driver.h"
 #include "cli/explanations.h"
+#include "sim/simulation.h"
 #include "verification/verify.h"
 
 namespace lr {
@@ -21,8 +22,7 @@ namespace fs = std::filesystem;
 // Examples that need a phase this build does not run from `check` and `verify`: the
 // probabilistic gates (LR502, LR503) and the simulation, which starts at `home` and so checks
 // the motion to a skill's first target (the LR603–LR605 examples, LR611).
-const std::set<std::string> kNotFromCheck = {"LR502", "LR503", "LR603", "LR604",
-                                             "LR605", "LR611"};
+const std::set<std::string> kNotFromCheck = {"LR502", "LR503", "LR614", "LR615"};
 
 struct ExampleFile {
   std::string path;
@@ -64,7 +64,14 @@ std::vector<Diagnostic> RunExample(const std::vector<ExampleFile>& files, const 
       std::vector<bool> requested(run->models.sources.size(), false);
       for (const LoadedFile& file : run->models.files) requested[file.id] = file.requested;
       DiagnosticSink sink;
-      Verify(*run->program, *model, requested, run->models.sources, sink, VerifyOptions{});
+      // As `lightrocks verify` does: poses and bindings, then every path simulated.
+      auto cell = BuildKinematicCell(*run->program, *model, run->models.sources, sink, VerifyOptions{});
+      Verify(*run->program, *cell, requested, sink);
+      if (cell->usable()) {
+        for (const ModelSymbol* root : SimulationRoots(*run->program, requested)) {
+          Simulate(*run->program, *root, *cell, sink, SimOptions{});
+        }
+      }
       for (const Diagnostic& d : sink.diagnostics()) diagnostics.push_back(d);
     }
   }

@@ -42,6 +42,17 @@ class CollisionWorld {
   /// Attaches the movable body `name` to the mount link, at pose `X_MO` in that link's frame (it
   /// then moves with the tool); a name that is no body detaches.
   void Attach(const std::string& name, const Eigen::Isometry3d& X_MO);
+  /// Moves the movable body `name` to `X_WO` in the world (where a released object stays).
+  void SetObjectPose(const std::string& name, const Eigen::Isometry3d& X_WO);
+  /// The pose of world body `name` in the world (identity for an unknown name).
+  Eigen::Isometry3d BodyPose(const std::string& name) const;
+  /// The pose of the mount link in the world at configuration `q`.
+  Eigen::Isometry3d MountPose(const Eigen::VectorXd& q) const;
+  /// Pairs never counted as colliding until changed again, whatever the motion: the simulation
+  /// uses it for an object lifted off the bodies it rested on when it was grasped.
+  void SetIgnoredContacts(std::set<std::pair<std::string, std::string>> ignored);
+  /// The world bodies within `tolerance` of body `name` (the attached object included).
+  std::vector<std::string> BodiesNear(const std::string& name, double tolerance) const;
   /// Collision (and, when `with_clearance`, the smallest distance) at configuration `q`.
   StateCheck Check(const Eigen::VectorXd& q, bool with_clearance,
                    bool allow_contacts = false) const;

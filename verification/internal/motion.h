@@ -20,6 +20,8 @@ struct MotionCheck {
   std::size_t samples = 0;     // states checked
   Eigen::VectorXd q_end;       // the configuration reached (LIN: from IK along the line)
   std::vector<Eigen::VectorXd> path;  // the checked states (for clearance plots and replay)
+  bool stopped = false;        // a compliant motion ended before its full displacement
+  std::string stop_reason;     // "contact of `screw` with `fixture`", "joint limits"
 };
 
 struct MotionOptions {
@@ -39,6 +41,15 @@ MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& kinematics,
 MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
                      const Eigen::VectorXd& q0, const Eigen::Isometry3d& X_WT_target,
                      const MotionOptions& options = {});
+
+/// A compliant motion: the TCP moves `translation` along its own z axis while it turns by
+/// `rotation` about that axis, followed with IK. A motion with a translation (a push) ends early,
+/// in contact, at the last state before a pair the workcell allows to touch would touch; a pure
+/// rotation turns on through allowed contacts. Any motion ends where no configuration within the
+/// joint limits follows the path. A pair that touches without being allowed is a collision.
+MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinematics,
+                           const Eigen::VectorXd& q0, double translation, double rotation,
+                           const MotionOptions& options = {});
 
 struct PlanOptions {
   double time_budget = 1.0;  // s

@@ -29,6 +29,8 @@ struct Cell {
   std::unique_ptr<Kinematics> kinematics;
   std::unique_ptr<CollisionWorld> world;
   std::map<std::string, TaughtPose> poses;
+  /// The movable objects in workcell order, where the workcell places them.
+  std::vector<std::pair<std::string, Eigen::Isometry3d>> objects;
   std::map<std::string, std::string> binds;  // interface (simple and qualified) -> device
   std::map<std::string, Span> bind_spans;
   Eigen::VectorXd home;

@@ -1,0 +1,11 @@
+# The kinematic simulation. It sees the workcell only through verification/kinematic_cell.h, so
+# no Eigen, FCL or OMPL header is compiled here.
+add_library(lr_sim
+  evaluate.cc
+  machine.cc
+  scenario.cc
+  simulate.cc
+  trace.cc
+)
+target_include_directories(lr_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lr_sim PUBLIC lr_analysis lr_verification PRIVATE nlohmann_json::nlohmann_json)

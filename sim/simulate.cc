@@ -1,0 +1,328 @@
+// Exploration strategies over the machine: exhaustive (depth first, identical states merged,
+// cycle time folded bottom-up), and single runs (scenario or first outcome) with a trace.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <unordered_map>
+
+#include "sim/internal/machine.h"
+#include "sim/simulation.h"
+
+namespace lr {
+namespace {
+
+using sim::Advance;
+using sim::Execution;
+using sim::Machine;
+using sim::State;
+
+// What is known about every path from one state to its end.
+struct Summary {
+  std::uint64_t paths = 0, cut = 0, stopped = 0;
+  double min_time = std::numeric_limits<double>::infinity();
+  double max_time = -std::numeric_limits<double>::infinity();
+  std::uint64_t outcomes = 0;  // bit per root outcome (the first 64)
+};
+
+std::uint64_t Saturating(std::uint64_t a, std::uint64_t b) {
+  return a > std::numeric_limits<std::uint64_t>::max() - b ? std::numeric_limits<std::uint64_t>::max()
+                                                           : a + b;
+}
+
+constexpr std::size_t kMaxPathLength = 100'000;
+
+class Explorer {
+ public:
+  Explorer(Machine& machine, const SimOptions& options, SimulationReport& report,
+           std::vector<std::string> root_outcomes)
+      : machine_(machine), options_(options), report_(report), root_outcomes_(std::move(root_outcomes)) {}
+
+  Summary Explore(const State& state) {
+    std::string key;
+    if (!options_.record_paths) {
+      sim::Encode(state, key);
+      if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+    }
+    Summary summary;
+    if (memo_.size() >= options_.max_states || witness_.size() >= kMaxPathLength) {
+      report_.complete = false;
+      summary.cut = 1;
+      return summary;
+    }
+    ++report_.steps;
+    const Execution execution = machine_.Execute(state, witness_);
+    if (execution.stopped) {
+      summary.stopped = 1;
+      if (options_.record_paths) Record(PathEnd{PathEnd::Kind::kStopped, {}});
+    }
+    for (const std::string& outcome : execution.outcomes) {
+      if (execution.stopped) break;
+      witness_.push_back({machine_.PathOf(state) + ":" + outcome, machine_.SpanOf(state)});
+      time_ += execution.duration;
+      Advance advance = machine_.Follow(state, execution.robot, outcome);
+      Summary sub;
+      if (advance.next) {
+        sub = Explore(*advance.next);
+      } else if (advance.end.kind == PathEnd::Kind::kOutcome) {
+        sub.paths = 1;
+        sub.min_time = sub.max_time = 0;
+        sub.outcomes = OutcomeBit(advance.end.outcome);
+        if (options_.record_paths) Record(advance.end);
+      } else {
+        (advance.end.kind == PathEnd::Kind::kCut ? sub.cut : sub.stopped) = 1;
+        if (options_.record_paths) Record(advance.end);
+      }
+      time_ -= execution.duration;
+      witness_.pop_back();
+      summary.paths = Saturating(summary.paths, sub.paths);
+      summary.cut = Saturating(summary.cut, sub.cut);
+      summary.stopped = Saturating(summary.stopped, sub.stopped);
+      summary.outcomes |= sub.outcomes;
+      if (sub.paths > 0) {
+        summary.min_time = std::min(summary.min_time, execution.duration + sub.min_time);
+        summary.max_time = std::max(summary.max_time, execution.duration + sub.max_time);
+      }
+    }
+    if (!options_.record_paths) memo_.emplace(std::move(key), summary);
+    return summary;
+  }
+
+  std::uint64_t OutcomeBit(const std::string& outcome) const {
+    for (std::size_t o = 0; o < root_outcomes_.size() && o < 64; ++o) {
+      if (root_outcomes_[o] == outcome) return std::uint64_t{1} << o;
+    }
+    return 0;
+  }
+
+  std::size_t states() const { return memo_.size(); }
+
+ private:
+  void Record(const PathEnd& end) {
+    ExploredPath path;
+    for (const WitnessStep& step : witness_) path.steps.push_back(step.label);
+    path.end = end;
+    path.time = time_;
+    report_.explored.push_back(std::move(path));
+  }
+
+  Machine& machine_;
+  const SimOptions& options_;
+  SimulationReport& report_;
+  std::vector<std::string> root_outcomes_;
+  std::unordered_map<std::string, Summary> memo_;
+  std::vector<WitnessStep> witness_;
+  double time_ = 0;
+};
+
+bool PathMatches(const std::vector<std::string>& wanted, const std::vector<std::string>& chain) {
+  // `chain` runs from the root; the scenario may name the root or start below it.
+  if (wanted.size() == chain.size()) return wanted == chain;
+  if (wanted.size() + 1 == chain.size()) return std::equal(wanted.begin(), wanted.end(), chain.begin() + 1);
+  return false;
+}
+
+std::string Join(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& part : parts) out += (out.empty() ? "" : "/") + part;
+  return out;
+}
+
+// A single run: the scenario's outcomes, elsewhere the decided or first possible one.
+void RunOnce(Machine& machine, KinematicCell& cell, State state, const SimOptions& options,
+             DiagnosticSink& sink, SimulationReport& report) {
+  std::vector<WitnessStep> witness;
+  std::size_t line = 0;
+  const Scenario* scenario = options.mode == SimOptions::Mode::kScenario ? options.scenario : nullptr;
+  double time = 0;
+  auto scenario_problem = [&](Span span, const std::string& message) {
+    Diagnostic& d = sink.Report(Code::LR614, span, message);
+    d.witness = witness;
+    report.end = {PathEnd::Kind::kStopped, {}};
+  };
+  while (true) {
+    if (witness.size() >= kMaxPathLength) {
+      report.end = {PathEnd::Kind::kCut, {}};
+      report.complete = false;
+      return;
+    }
+    ++report.steps;
+    const Execution execution = machine.Execute(state, witness);
+    const std::vector<std::string> chain = machine.ChainOf(state);
+    const std::string path = machine.PathOf(state);
+    TraceStep step;
+    step.chain = chain;
+    step.action = chain.empty() ? std::string() : machine.chart().states[state.stack.back().state].model->name;
+    step.call = execution.call;
+    step.kind = execution.kind;
+    step.duration = execution.duration;
+    step.note = execution.note;
+    time += execution.duration;
+    step.time = time;
+    step.joints_known = execution.robot.known;
+    if (execution.robot.known) {
+      step.q = execution.robot.q;
+      step.tcp = cell.Tcp(execution.robot.q);
+      if (options.trace) step.clearance = cell.Clearance(execution.robot.q, execution.robot.objects);
+    }
+    if (execution.robot.objects.held >= 0) {
+      step.held = cell.object_names()[execution.robot.objects.held];
+    }
+    if (execution.stopped) {
+      if (options.trace) report.trace.push_back(step);
+      report.end = {PathEnd::Kind::kStopped, {}};
+      return;
+    }
+    std::string chosen = execution.outcomes.front();
+    if (scenario != nullptr) {
+      const bool listed = line < scenario->lines.size() && PathMatches(scenario->lines[line].path, chain);
+      if (listed) {
+        const ScenarioLine& wanted = scenario->lines[line];
+        if (std::find(execution.outcomes.begin(), execution.outcomes.end(), wanted.outcome) ==
+            execution.outcomes.end()) {
+          std::string possible;
+          for (const std::string& o : execution.outcomes) possible += (possible.empty() ? "`" : ", `") + o + "`";
+          scenario_problem(wanted.outcome_span,
+                           "the scenario takes `" + wanted.outcome + "` at `" + path +
+                               "`, but on this path it can only finish with " + possible);
+          if (options.trace) report.trace.push_back(step);
+          return;
+        }
+        chosen = wanted.outcome;
+        ++line;
+      } else if (execution.outcomes.size() > 1) {
+        if (line >= scenario->lines.size()) {
+          scenario_problem(scenario->lines.empty() ? scenario->file : scenario->lines.back().span,
+                           "the scenario ends before the decision at `" + path + "` (" +
+                               std::to_string(execution.outcomes.size()) + " possible outcomes)");
+        } else {
+          scenario_problem(scenario->lines[line].span,
+                           "the scenario names `" + Join(scenario->lines[line].path) +
+                               "` next, but the next decision is at `" + path + "`");
+        }
+        if (options.trace) report.trace.push_back(step);
+        return;
+      }
+    }
+    step.outcome = chosen;
+    if (options.trace) report.trace.push_back(step);
+    witness.push_back({path + ":" + chosen, machine.SpanOf(state)});
+    Advance advance = machine.Follow(state, execution.robot, chosen);
+    if (!advance.next) {
+      report.end = advance.end;
+      if (advance.end.kind == PathEnd::Kind::kOutcome) {
+        report.paths = 1;
+        report.min_cycle = report.max_cycle = time;
+        report.outcomes.push_back(advance.end.outcome);
+        if (scenario != nullptr && line < scenario->lines.size()) {
+          Diagnostic& d = sink.Report(Code::LR614, scenario->lines[line].span,
+                                      "the run ended with `" + advance.end.outcome +
+                                          "` before this line of the scenario was reached");
+          d.witness = witness;
+        }
+      }
+      return;
+    }
+    state = std::move(*advance.next);
+  }
+}
+
+}  // namespace
+
+SimulationReport Simulate(const Program& program, const ModelSymbol& root, KinematicCell& cell,
+                          DiagnosticSink& sink, const SimOptions& options) {
+  SimulationReport report;
+  report.root = root.name;
+  if (!cell.usable()) return report;
+  Machine machine(program, root, cell, sink, options, report);
+  PathEnd end;
+  std::optional<State> start = machine.Start(end);
+  const std::vector<std::string>& root_outcomes = program.info(&root).outcomes;
+  if (!start) {
+    report.end = end;
+    if (end.kind == PathEnd::Kind::kOutcome) {
+      report.paths = 1;
+      report.min_cycle = report.max_cycle = 0;
+      report.outcomes.push_back(end.outcome);
+    }
+    return report;
+  }
+  if (options.mode != SimOptions::Mode::kExhaustive) {
+    RunOnce(machine, cell, std::move(*start), options, sink, report);
+    return report;
+  }
+  Explorer explorer(machine, options, report, root_outcomes);
+  const Summary summary = explorer.Explore(*start);
+  report.states = options.record_paths ? report.steps : explorer.states();
+  report.paths = summary.paths;
+  report.cut_paths = summary.cut;
+  report.stopped_paths = summary.stopped;
+  if (summary.paths > 0) {
+    report.min_cycle = summary.min_time;
+    report.max_cycle = summary.max_time;
+  }
+  for (std::size_t o = 0; o < root_outcomes.size() && o < 64; ++o) {
+    if (summary.outcomes & (std::uint64_t{1} << o)) report.outcomes.push_back(root_outcomes[o]);
+  }
+  if (!report.complete) {
+    Diagnostic& d = sink.Report(Code::LR615, root.file->model_name()->span,
+                                "the exploration of `" + root.name + "` stopped after " +
+                                    std::to_string(report.states) +
+                                    " states; paths beyond were not verified");
+    d.help = "lower `--max-cycles`, or verify the tasks of this process one by one";
+  }
+  return report;
+}
+
+std::vector<const ModelSymbol*> SimulationRoots(const Program& program,
+                                                const std::vector<bool>& requested) {
+  auto is_requested = [&](const ModelSymbol& model) {
+    const FileId id = program.models().files[model.file_index].id;
+    return id < requested.size() && requested[id];
+  };
+  std::set<const ModelSymbol*> used;
+  for (const ModelSymbol& model : program.symbols().models()) {
+    if (!is_requested(model)) continue;
+    for (const ModelSymbol* node : program.info(&model).node_models) {
+      if (node != nullptr && node != &model) used.insert(node);
+    }
+  }
+  std::vector<const ModelSymbol*> roots;
+  for (const ModelSymbol& model : program.symbols().models()) {
+    const bool net = model.kind == ast::ModelKind::kSkill || model.kind == ast::ModelKind::kTask ||
+                     model.kind == ast::ModelKind::kProcess;
+    if (net && is_requested(model) && !used.contains(&model)) roots.push_back(&model);
+  }
+  std::sort(roots.begin(), roots.end(), [](const ModelSymbol* a, const ModelSymbol* b) {
+    return a->qualified_name < b->qualified_name;
+  });
+  return roots;
+}
+
+std::string RenderSimulationTable(const std::vector<SimulationReport>& reports) {
+  if (reports.empty()) return {};
+  std::string out =
+      "\n| simulated | outcomes reached | paths | cut by K | stopped | states | motions checked | "
+      "cycle time min | cycle time max |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  char buffer[64];
+  for (const SimulationReport& r : reports) {
+    std::string outcomes;
+    for (const std::string& o : r.outcomes) outcomes += (outcomes.empty() ? "" : ", ") + o;
+    out += "| " + r.root + " | " + (outcomes.empty() ? "-" : outcomes) + " | " +
+           std::to_string(r.paths) + " | " + std::to_string(r.cut_paths) + " | " +
+           std::to_string(r.stopped_paths) + " | " + std::to_string(r.states) + " | " +
+           std::to_string(r.motions_checked);
+    for (const std::optional<double>& t : {r.min_cycle, r.max_cycle}) {
+      if (t) {
+        std::snprintf(buffer, sizeof buffer, " | %.2f s", *t);
+        out += buffer;
+      } else {
+        out += " | -";
+      }
+    }
+    out += " |\n";
+  }
+  return out;
+}
+
+}  // namespace lr

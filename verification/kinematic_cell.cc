@@ -1,0 +1,316 @@
+#include "verification/kinematic_cell.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "verification/internal/motion.h"
+#include "verification/internal/workcell_world.h"
+
+namespace lr {
+namespace {
+
+using verification::MotionCheck;
+
+Eigen::VectorXd ToEigen(const Joints& q) {
+  return Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+}
+
+Joints FromEigen(const Eigen::VectorXd& q) { return Joints(q.data(), q.data() + q.size()); }
+
+Placement ToPlacement(const Eigen::Isometry3d& X) {
+  Eigen::Quaterniond r(X.linear());
+  r.normalize();
+  // One sign for each rotation, so that equal placements compare equal.
+  if (r.w() < 0) r.coeffs() = -r.coeffs();
+  Placement p;
+  p.position = {X.translation().x(), X.translation().y(), X.translation().z()};
+  p.rotation = {r.w(), r.x(), r.y(), r.z()};
+  return p;
+}
+
+Eigen::Isometry3d FromPlacement(const Placement& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p.position[0], p.position[1], p.position[2]);
+  X.linear() = Eigen::Quaterniond(p.rotation[0], p.rotation[1], p.rotation[2], p.rotation[3])
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
+MotionResult FromCheck(const MotionCheck& check) {
+  MotionResult result;
+  result.verdict = static_cast<MotionResult::Verdict>(check.verdict);
+  result.fraction = check.fraction;
+  result.body_a = check.body_a;
+  result.body_b = check.body_b;
+  result.detail = check.detail;
+  result.samples = check.samples;
+  result.q_end = FromEigen(check.q_end);
+  result.stopped = check.stopped;
+  result.stop_reason = check.stop_reason;
+  for (const Eigen::VectorXd& q : check.path) result.path.push_back(FromEigen(q));
+  return result;
+}
+
+}  // namespace
+
+std::unique_ptr<KinematicCell> KinematicCell::Build(const ast::Workcell& workcell,
+                                                    const std::string& workcell_path,
+                                                    SourceManager& sources, DiagnosticSink& sink,
+                                                    const VerifyOptions& options) {
+  std::unique_ptr<KinematicCell> cell(new KinematicCell());
+  cell->options_ = options;
+  cell->cell_ = verification::BuildCell(workcell, workcell_path, sources, sink, options);
+  for (const auto& [name, X_WO] : cell->cell_->objects) cell->object_names_.push_back(name);
+  if (cell->usable()) cell->applied_ = cell->InitialLayout();
+  return cell;
+}
+
+KinematicCell::~KinematicCell() = default;
+
+bool KinematicCell::usable() const { return cell_ && cell_->world != nullptr; }
+const ast::Workcell& KinematicCell::workcell() const { return *cell_->ast; }
+std::size_t KinematicCell::dof() const { return cell_->kinematics->dof(); }
+
+std::vector<std::string> KinematicCell::joint_names() const {
+  std::vector<std::string> names;
+  const auto& robot = cell_->kinematics->robot();
+  for (int joint : robot.dof_joints) names.push_back(robot.joints[joint].name);
+  return names;
+}
+
+std::optional<Joints> KinematicCell::home() const {
+  if (!cell_->has_home) return std::nullopt;
+  return FromEigen(cell_->home);
+}
+
+std::string KinematicCell::DeviceOf(const InterfaceSymbol& interface) const {
+  for (const std::string& name : {interface.qualified_name, interface.decl->name.name}) {
+    if (auto it = cell_->binds.find(name); it != cell_->binds.end()) return it->second;
+  }
+  return {};
+}
+
+const std::string& KinematicCell::robot_name() const { return cell_->robot_name; }
+const std::string& KinematicCell::tool_name() const { return cell_->tool_name; }
+
+bool KinematicCell::HasPose(const std::string& name) const { return cell_->poses.contains(name); }
+
+Span KinematicCell::PoseSpan(const std::string& name) const {
+  auto it = cell_->poses.find(name);
+  return it == cell_->poses.end() ? Span{} : it->second.span;
+}
+
+KinematicCell::PoseSolution KinematicCell::Solve(const std::string& pose, const Joints& q_from,
+                                                 const ObjectLayout& layout) {
+  PoseSolution solution;
+  auto it = cell_->poses.find(pose);
+  if (it == cell_->poses.end()) {
+    solution.why = "the workcell teaches no pose `" + pose + "`";
+    return solution;
+  }
+  Apply(layout);
+  const auto& kin = *cell_->kinematics;
+  const verification::TaughtPose& taught = it->second;
+  if (taught.joints) {
+    for (Eigen::Index j = 0; j < taught.q.size(); ++j) {
+      if (taught.q[j] < kin.lower()[j] - 1e-9 || taught.q[j] > kin.upper()[j] + 1e-9) {
+        solution.why = "it is outside the joint limits";
+        return solution;
+      }
+    }
+    solution.reachable = true;
+    solution.q = FromEigen(taught.q);
+    solution.collision_free = cell_->world->Free(taught.q);
+    return solution;
+  }
+  bool accepted = false;
+  const auto verdict = kin.Solve(
+      taught.X_WT, ToEigen(q_from), [&](const Eigen::VectorXd& q) { return cell_->world->Free(q); },
+      &accepted);
+  if (const auto* unreachable = std::get_if<verification::Unreachable>(&verdict)) {
+    solution.why = unreachable->detail;
+    return solution;
+  }
+  solution.reachable = true;
+  solution.collision_free = accepted;
+  solution.q = FromEigen(std::get<verification::Reachable>(verdict).q);
+  return solution;
+}
+
+Placement KinematicCell::Tcp(const Joints& q) const {
+  return ToPlacement(cell_->kinematics->X_WT(ToEigen(q)));
+}
+
+bool KinematicCell::AtPose(const Joints& q, const std::string& pose) const {
+  auto it = cell_->poses.find(pose);
+  if (it == cell_->poses.end()) return false;
+  const auto& kin = *cell_->kinematics;
+  const Eigen::Isometry3d target = it->second.joints ? kin.X_WT(it->second.q) : it->second.X_WT;
+  const Eigen::Isometry3d here = kin.X_WT(ToEigen(q));
+  const double distance = (target.translation() - here.translation()).norm();
+  const double angle = Eigen::AngleAxisd(target.linear().transpose() * here.linear()).angle();
+  return distance <= 1e-4 + 1e-9 && angle <= 0.01 * M_PI / 180 + 1e-9;
+}
+
+ObjectLayout KinematicCell::InitialLayout() const {
+  ObjectLayout layout;
+  for (const auto& [name, X_WO] : cell_->objects) layout.poses.push_back(ToPlacement(X_WO));
+  return layout;
+}
+
+bool KinematicCell::has_grasp_zone() const { return cell_->world->has_grasp_zone(); }
+
+int KinematicCell::ObjectInGraspZone(const Joints& q, const ObjectLayout& layout) {
+  Apply(layout);
+  const Eigen::VectorXd qe = ToEigen(q);
+  const Eigen::Vector3d tcp = cell_->kinematics->X_WT(qe).translation();
+  int best = -1;
+  double best_distance = 0;
+  for (const std::string& name : cell_->world->ObjectsInGraspZone(qe)) {
+    for (std::size_t i = 0; i < object_names_.size(); ++i) {
+      if (object_names_[i] != name || static_cast<int>(i) == layout.held) continue;
+      const double distance = (cell_->world->BodyPose(name).translation() - tcp).norm();
+      if (best < 0 || distance < best_distance) {
+        best = static_cast<int>(i);
+        best_distance = distance;
+      }
+    }
+  }
+  return best;
+}
+
+ObjectLayout KinematicCell::Grasp(const Joints& q, int object, const ObjectLayout& layout) {
+  ObjectLayout next = layout;
+  if (object < 0 || object >= static_cast<int>(object_names_.size())) return next;
+  Apply(layout);
+  const Eigen::Isometry3d X_WM = cell_->world->MountPose(ToEigen(q));
+  const Eigen::Isometry3d X_WO = FromPlacement(layout.poses[object]);
+  next.held = object;
+  next.held_in_mount = ToPlacement(X_WM.inverse() * X_WO);
+  // An object resting on a table touches it; lifting it off is not a collision.
+  next.lifting_off = cell_->world->BodiesNear(object_names_[object], 1e-4);
+  return next;
+}
+
+ObjectLayout KinematicCell::Release(const Joints& q, const ObjectLayout& layout) {
+  ObjectLayout next = layout;
+  if (layout.held < 0) return next;
+  const Eigen::Isometry3d X_WM = cell_->world->MountPose(ToEigen(q));
+  next.poses[layout.held] = ToPlacement(X_WM * FromPlacement(layout.held_in_mount));
+  next.held = -1;
+  next.held_in_mount = Placement{};
+  next.lifting_off.clear();
+  return next;
+}
+
+void KinematicCell::Apply(const ObjectLayout& layout) {
+  if (layout == applied_) return;
+  auto& world = *cell_->world;
+  if (layout.held != applied_.held || layout.held_in_mount != applied_.held_in_mount) {
+    world.Attach(layout.held >= 0 ? object_names_[layout.held] : std::string(),
+                 FromPlacement(layout.held_in_mount));
+  }
+  for (std::size_t i = 0; i < object_names_.size() && i < layout.poses.size(); ++i) {
+    if (static_cast<int>(i) == layout.held) continue;
+    if (i < applied_.poses.size() && layout.poses[i] == applied_.poses[i] &&
+        static_cast<int>(i) != applied_.held) {
+      continue;
+    }
+    world.SetObjectPose(object_names_[i], FromPlacement(layout.poses[i]));
+  }
+  std::set<std::pair<std::string, std::string>> ignored;
+  if (layout.held >= 0) {
+    for (const std::string& body : layout.lifting_off) {
+      ignored.insert({object_names_[layout.held], body});
+    }
+  }
+  world.SetIgnoredContacts(std::move(ignored));
+  applied_ = layout;
+}
+
+MotionResult KinematicCell::Finish(const Joints& q0, MotionResult result) const {
+  if (result.q_end.empty()) result.q_end = q0;
+  const auto& kin = *cell_->kinematics;
+  const auto& robot = kin.robot();
+  for (std::size_t j = 0; j < q0.size() && j < result.q_end.size(); ++j) {
+    const double velocity = robot.joints[robot.dof_joints[j]].velocity;
+    if (velocity > 0) {
+      result.joint_time = std::max(result.joint_time, std::abs(result.q_end[j] - q0[j]) / velocity);
+    }
+  }
+  Eigen::Vector3d last = kin.X_WT(ToEigen(q0)).translation();
+  for (const Joints& q : result.path) {
+    const Eigen::Vector3d p = kin.X_WT(ToEigen(q)).translation();
+    result.tcp_length += (p - last).norm();
+    last = p;
+  }
+  return result;
+}
+
+MotionResult KinematicCell::Ptp(const Joints& q0, const Joints& q1, const ObjectLayout& layout) {
+  Apply(layout);
+  verification::MotionOptions options;
+  options.resolution = options_.resolution;
+  const MotionCheck check = verification::CheckPtp(*cell_->world, *cell_->kinematics, ToEigen(q0),
+                                                   ToEigen(q1), options);
+  MotionResult result = FromCheck(check);
+  result.q_end = q1;
+  return Finish(q0, std::move(result));
+}
+
+MotionResult KinematicCell::Lin(const Joints& q0, const std::string& pose,
+                                const ObjectLayout& layout) {
+  Apply(layout);
+  const auto& kin = *cell_->kinematics;
+  const verification::TaughtPose& taught = cell_->poses.at(pose);
+  const Eigen::Isometry3d target = taught.joints ? kin.X_WT(taught.q) : taught.X_WT;
+  verification::MotionOptions options;
+  options.resolution = options_.resolution;
+  const MotionCheck check = verification::CheckLin(*cell_->world, kin, ToEigen(q0), target, options);
+  return Finish(q0, FromCheck(check));
+}
+
+MotionResult KinematicCell::Compliant(const Joints& q0, double translation, double rotation,
+                                      const ObjectLayout& layout) {
+  Apply(layout);
+  verification::MotionOptions options;
+  options.resolution = options_.resolution;
+  const MotionCheck check = verification::CheckCompliant(*cell_->world, *cell_->kinematics,
+                                                         ToEigen(q0), translation, rotation, options);
+  return Finish(q0, FromCheck(check));
+}
+
+std::optional<std::vector<Joints>> KinematicCell::Detour(const Joints& q0, const Joints& q1,
+                                                         const ObjectLayout& layout) {
+  Apply(layout);
+  const auto path = verification::PlanDetour(*cell_->world, *cell_->kinematics, ToEigen(q0),
+                                             ToEigen(q1), {options_.plan_budget, 1});
+  if (!path) return std::nullopt;
+  std::vector<Joints> via;
+  for (std::size_t w = 1; w + 1 < path->size(); ++w) via.push_back(FromEigen((*path)[w]));
+  return via;
+}
+
+ClearanceResult KinematicCell::Clearance(const Joints& q, const ObjectLayout& layout) {
+  Apply(layout);
+  const verification::StateCheck check = cell_->world->Check(ToEigen(q), true);
+  ClearanceResult result;
+  result.in_collision = check.in_collision;
+  result.distance = check.in_collision ? 0 : check.clearance;
+  result.body_a = check.in_collision ? check.body_a : check.closest_a;
+  result.body_b = check.in_collision ? check.body_b : check.closest_b;
+  return result;
+}
+
+std::string KinematicCell::Degrees(const Joints& q) {
+  std::string out = "(";
+  char buffer[32];
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    std::snprintf(buffer, sizeof buffer, "%s%.1f", j ? ", " : "", q[j] * 180 / M_PI);
+    out += buffer;
+  }
+  return out + ") deg";
+}
+
+}  // namespace lr

@@ -1,0 +1,147 @@
+#pragma once
+/// A workcell built into a robot, a tool and a collision world, seen through plain types: joint
+/// vectors and placements instead of Eigen, names instead of FCL objects. The simulation
+/// (sim/) drives it; `Verify` (verify.h) checks taught poses in it. VERIFICATION.md gives the
+/// semantics of every query. No Eigen, FCL or OMPL in this header.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "frontend/ast.h"
+#include "frontend/diagnostic.h"
+#include "frontend/symbol_table.h"
+#include "verification/verify_options.h"
+
+namespace lr {
+
+namespace verification {
+struct Cell;
+}
+
+/// Joint values in SI units (rad, m), in the order of the robot's moving joints.
+using Joints = std::vector<double>;
+
+/// A rigid placement: position in metres and unit quaternion (w, x, y, z).
+struct Placement {
+  std::array<double, 3> position{0, 0, 0};
+  std::array<double, 4> rotation{1, 0, 0, 0};
+  friend bool operator==(const Placement&, const Placement&) = default;
+};
+
+/// Where every movable object of the workcell is, and which one the tool holds.
+struct ObjectLayout {
+  std::vector<Placement> poses;  // per object (object_names order), in the world
+  int held = -1;                 // index of the held object, -1 when the tool holds nothing
+  Placement held_in_mount;       // the held object in the mount link's frame
+  /// Bodies the held object rested on when it was grasped: it may touch them until the first
+  /// motion after the grasp has lifted it off.
+  std::vector<std::string> lifting_off;
+  friend bool operator==(const ObjectLayout&, const ObjectLayout&) = default;
+};
+
+struct MotionResult {
+  enum class Verdict { kFree, kCollides, kSingular, kLeavesWorkspace };
+  Verdict verdict = Verdict::kFree;
+  double fraction = 0;         // where along the path the problem is, 0..1
+  std::string body_a, body_b;  // kCollides
+  std::string detail;          // kSingular, kLeavesWorkspace
+  std::size_t samples = 0;     // states checked
+  Joints q_end;                // where the motion ends (a compliant one possibly early)
+  bool stopped = false;        // a compliant motion ended before its full displacement
+  std::string stop_reason;
+  double tcp_length = 0;       // m travelled by the TCP along the checked path
+  double joint_time = 0;       // s: the slowest joint at its velocity limit
+  std::vector<Joints> path;    // the checked states, start to end
+};
+
+/// How close the robot, tool and held object come to everything else at one configuration.
+struct ClearanceResult {
+  bool in_collision = false;
+  double distance = 0;  // m, smallest distance between bodies that must stay apart
+  std::string body_a, body_b;
+};
+
+class KinematicCell {
+ public:
+  /// Reads the robot and tool and builds the world; problems are LR610 findings. `usable()` is
+  /// false when the robot could not be read.
+  static std::unique_ptr<KinematicCell> Build(const ast::Workcell& workcell,
+                                              const std::string& workcell_path,
+                                              SourceManager& sources, DiagnosticSink& sink,
+                                              const VerifyOptions& options);
+  ~KinematicCell();
+  KinematicCell(const KinematicCell&) = delete;
+  KinematicCell& operator=(const KinematicCell&) = delete;
+
+  bool usable() const;
+  const ast::Workcell& workcell() const;
+  const VerifyOptions& options() const { return options_; }
+  std::size_t dof() const;
+  std::vector<std::string> joint_names() const;
+  /// The `home` joint pose, or nullopt when the workcell has none.
+  std::optional<Joints> home() const;
+
+  /// The device an interface is bound to (`bind Arm -> lbr;`), empty when unbound.
+  std::string DeviceOf(const InterfaceSymbol& interface) const;
+  const std::string& robot_name() const;
+  const std::string& tool_name() const;
+
+  bool HasPose(const std::string& name) const;
+  /// The `pose` item in the workcell, for notes.
+  Span PoseSpan(const std::string& name) const;
+  struct PoseSolution {
+    bool reachable = false;
+    bool collision_free = false;
+    Joints q;
+    std::string why;  // when not reachable
+  };
+  /// The configuration for a taught pose coming from `q_from` (IK for a Cartesian pose,
+  /// preferring collision-free solutions in `layout`).
+  PoseSolution Solve(const std::string& pose, const Joints& q_from, const ObjectLayout& layout);
+  /// The TCP in the world.
+  Placement Tcp(const Joints& q) const;
+  /// True when the TCP at `q` is at the taught pose (0.1 mm, 0.01°).
+  bool AtPose(const Joints& q, const std::string& pose) const;
+
+  const std::vector<std::string>& object_names() const { return object_names_; }
+  ObjectLayout InitialLayout() const;
+  /// The movable object between the open fingers at `q` (the one nearest the TCP), or -1.
+  int ObjectInGraspZone(const Joints& q, const ObjectLayout& layout);
+  bool has_grasp_zone() const;
+  /// `layout` after the tool at `q` closes on `object`: held, in the mount frame, lifting off
+  /// what it rests on.
+  ObjectLayout Grasp(const Joints& q, int object, const ObjectLayout& layout);
+  /// `layout` after the tool at `q` opens: the held object stays where it is.
+  ObjectLayout Release(const Joints& q, const ObjectLayout& layout);
+
+  /// Motions as VERIFICATION.md "Checks along a motion" defines them, in `layout`.
+  MotionResult Ptp(const Joints& q0, const Joints& q1, const ObjectLayout& layout);
+  MotionResult Lin(const Joints& q0, const std::string& pose, const ObjectLayout& layout);
+  MotionResult Compliant(const Joints& q0, double translation, double rotation,
+                         const ObjectLayout& layout);
+  /// A collision-free joint path from `q0` to `q1` (OMPL), as via points without the ends.
+  std::optional<std::vector<Joints>> Detour(const Joints& q0, const Joints& q1,
+                                            const ObjectLayout& layout);
+  ClearanceResult Clearance(const Joints& q, const ObjectLayout& layout);
+
+  /// "(0.0, 30.0, …) deg"
+  static std::string Degrees(const Joints& q);
+
+  /// For the other verification passes.
+  verification::Cell& internal() { return *cell_; }
+
+ private:
+  KinematicCell() = default;
+  void Apply(const ObjectLayout& layout);
+  MotionResult Finish(const Joints& q0, MotionResult result) const;
+
+  std::unique_ptr<verification::Cell> cell_;
+  VerifyOptions options_;
+  std::vector<std::string> object_names_;
+  ObjectLayout applied_;  // what the collision world currently holds
+};
+
+}  // namespace lr
