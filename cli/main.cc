@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = app.add_subcommand("check", "parse, resolve and check models");
   check_cmd->add_option("paths", check.check.paths, "model files or folders (default: .)");
   check_cmd->add_option("-I,--include", check.check.roots,
-                        "model-path root (repeatable; default: the given folders)");
+                        "model-path root (repeatable; default: the given folders)")
+      ->allow_extra_args(false);
   check_cmd->add_option("--format", check_format, "output format")
       ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
   check_cmd->add_option("-o,--output", check.output, "write the report to FILE");
@@ -90,7 +91,8 @@ int main(int argc, char** argv) {
   CLI::App* statechart_cmd =
       app.add_subcommand("statechart", "print the hierarchical statechart of a skill, task or process");
   statechart_cmd->add_option("model", statechart.model, "model file or qualified name")->required();
-  statechart_cmd->add_option("-I,--include", statechart.roots, "model-path root (repeatable)");
+  statechart_cmd->add_option("-I,--include", statechart.roots, "model-path root (repeatable)")
+      ->allow_extra_args(false);
   statechart_cmd->add_option("--format", statechart.format, "output format")
       ->check(CLI::IsMember({"json", "dot"}));
 

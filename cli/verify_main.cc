@@ -13,7 +13,8 @@ namespace {
 void AddKinematicOptions(CLI::App& app, lr::VerifyCommandOptions& verify, std::string& format,
                          std::string& config) {
   app.add_option("--workcell", verify.check.check.workcell, "the workcell")->required();
-  app.add_option("-I,--include", verify.check.check.roots, "model-path root (repeatable)");
+  app.add_option("-I,--include", verify.check.check.roots, "model-path root (repeatable)")
+      ->allow_extra_args(false);
   app.add_option("--format", format, "output format")
       ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
   app.add_option("-o,--output", verify.check.output, "write the report to FILE");
@@ -29,7 +30,8 @@ void AddKinematicOptions(CLI::App& app, lr::VerifyCommandOptions& verify, std::s
   app.add_option("--plan-budget", verify.plan_budget,
                  "seconds of motion planning per colliding motion (default 1)");
   app.add_option("--package", verify.packages,
-                 "resolve package://NAME/… meshes in DIR (NAME=DIR, repeatable)");
+                 "resolve package://NAME/… meshes in DIR (NAME=DIR, repeatable)")
+      ->allow_extra_args(false);
   app.add_option("--max-cycles", verify.max_cycles,
                  "how often one cycle of a net is run at most on an explored path (K, default 2)");
   app.add_option("--scenario", verify.scenario,

@@ -155,6 +155,18 @@ std::optional<State> Machine::Start(PathEnd& end) {
   }
   state.robot.objects = cell_.InitialLayout();
   start_q_ = home ? *home : Joints(cell_.dof(), 0.0);
+  if (home) {
+    const ClearanceResult clash = cell_.Clearance(*home, state.robot.objects);
+    if (clash.in_collision) {
+      // Every run starts here; motions from it are not checked on top of this finding.
+      Diagnostic& d = sink_.Report(Code::LR602, cell_.PoseSpan("home"),
+                                   "the robot starts every run at taught pose `home`, where `" +
+                                       clash.body_a + "` collides with `" + clash.body_b + "`");
+      d.help = "teach `home` where the robot is clear of the cell";
+      state.robot.known = false;
+      state.robot.at.clear();
+    }
+  }
   if (root_.kind == ast::ModelKind::kAction) {
     Frame frame;
     frame.state = 0;
@@ -461,9 +473,9 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     const KinematicCell::PoseSolution solution = cell_.Solve(target, start_q_, layout);
     ++report_.motions_unknown;
     execution.note = "not checked: the configuration before it is not known";
-    robot.known = solution.reachable;
+    robot.known = solution.reachable && solution.collision_free;
     robot.q = solution.q;
-    robot.at = solution.reachable ? target : std::string();
+    robot.at = robot.known ? target : std::string();
     if (!cell_.home() && solution.reachable) {
       Diagnostic* d = Report(Code::LR611, cell_.workcell().name.span,
                              "workcell `" + cell_.workcell().name.name +
@@ -493,12 +505,13 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     }
   }
   if (!solution.reachable || !solution.collision_free) {
-    // The pose itself is the root cause (LR601/LR602 at the pose); the motion is not checked.
+    // The pose itself is the root cause (LR601/LR602 at the pose): neither this motion nor the
+    // next one, which would start in the collision, is checked.
     execution.note = "not checked: the target pose is " +
                      std::string(solution.reachable ? "in collision" : "unreachable");
-    robot.known = solution.reachable;
-    robot.q = solution.q;
-    robot.at = solution.reachable ? target : std::string();
+    ++report_.motions_unknown;
+    robot.known = false;
+    robot.at.clear();
     return;
   }
   std::string key = kind;

@@ -171,7 +171,7 @@ TEST(CliReports, SarifValidatesAgainstTheSchema) {
   const auto& run = sarif["runs"][0];
   EXPECT_EQ(run["tool"]["driver"]["name"], "lightrocks");
   const auto& rules = run["tool"]["driver"]["rules"];
-  EXPECT_EQ(rules.size(), 55u);
+  EXPECT_EQ(rules.size(), 59u);  // every code of frontend/diagnostic_codes.def
   for (const auto& rule : rules) {
     EXPECT_FALSE(rule["fullDescription"]["text"].get<std::string>().empty()) << rule["id"];
     EXPECT_NE(rule["help"]["text"].get<std::string>().find("## Erroneous example"),
@@ -270,6 +270,27 @@ TEST(CliReports, InvalidConfigurationIsAUsageError) {
 
 namespace {
 
+TEST(CliSimulate, PrintsStepsAndWritesTheTrace) {
+  const std::string trace = testing::TempDir() + "/lr-cli-trace.jsonl";
+  Result run = Lightrocks("simulate ScrewAssembly --workcell models/cells/ScrewCell.workcell "
+                          "models/assembly/screwing models/assembly/common --trace " + trace);
+  EXPECT_EQ(run.status, 0) << run.out;
+  EXPECT_NE(run.out.find("ScrewAssembly/first/pick/grasp"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("run finished with `assembled`"), std::string::npos) << run.out;
+  std::istringstream lines(Read(trace));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(nlohmann::json::parse(line)["kind"], "header");
+  EXPECT_EQ(Lightrocks("simulate NoSuchModel --workcell models/cells/ScrewCell.workcell "
+                       "models/assembly/screwing")
+                .status,
+            2);
+  EXPECT_EQ(Lightrocks("simulate ScrewAssembly --workcell models/cells/ScrewCell.workcell "
+                       "--max-cycles 0 models/assembly/screwing")
+                .status,
+            2);
+}
+
 TEST(CliVerify, ExitCodesAndTables) {
   Result clean = Lightrocks("verify --workcell models/cells/ScrewCell.workcell models/assembly/screwing");
   EXPECT_EQ(clean.status, 0) << clean.out;
@@ -282,6 +303,14 @@ TEST(CliVerify, ExitCodesAndTables) {
       "models/examples/faulty/motions/Sweep.skill --format sarif");
   EXPECT_EQ(faulty.status, 1);
   EXPECT_NE(faulty.out.find("\"ruleId\": \"LR603\""), std::string::npos);
+  // Motion findings carry the simulated path that leads to them as a SARIF code flow.
+  bool motion_flow = false;
+  for (const auto& result : nlohmann::json::parse(faulty.out)["runs"][0]["results"]) {
+    if (result["ruleId"] != "LR603") continue;
+    const auto& steps = result["codeFlows"][0]["threadFlows"][0]["locations"];
+    motion_flow = motion_flow || (steps.size() >= 2 && steps[0]["location"]["message"]["text"] == "begin:reached");
+  }
+  EXPECT_TRUE(motion_flow) << faulty.out;
   EXPECT_EQ(Lightrocks("verify models/assembly/screwing").status, 2);  // no --workcell
   EXPECT_EQ(Lightrocks("verify --workcell does/not/exist.workcell models").status, 2);
 }

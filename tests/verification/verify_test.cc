@@ -1,5 +1,5 @@
 // Golden findings of `lightrocks verify` on the faulty workcells in models/examples/faulty, and
-// the shipped screwing cell verifying clean.
+// the shipped case studies verifying clean on every simulated path.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -63,7 +63,9 @@ TEST(Verify, NoWayOutOfTheCageIsLR604) {
   const Outcome outcome = Verify("models/examples/faulty/cells/CagedCell.workcell",
                                  "models/examples/faulty/motions/Escape.skill");
   EXPECT_EQ(outcome.status, 1);
+  // Into the closed cage from `home`, and out of it again: neither motion has a path.
   EXPECT_EQ(outcome.findings,
+            "models/examples/faulty/motions/Escape.skill:12:29: error[LR604]\n"
             "models/examples/faulty/motions/Escape.skill:13:28: error[LR604]\n");
 }
 
@@ -71,7 +73,7 @@ TEST(Verify, GraspWithNothingBetweenTheFingersIsLR606) {
   const Outcome empty = Verify("models/examples/faulty/cells/FaultyCell.workcell",
                                "models/examples/faulty/motions/GraspNothing.skill");
   EXPECT_EQ(empty.findings,
-            "models/examples/faulty/motions/GraspNothing.skill:13:15: error[LR606]\n");
+            "models/examples/faulty/motions/GraspNothing.skill:10:3: error[LR606]\n");
   // The near miss: the same clamp where the screw lies between the fingers.
   const Outcome held = Verify("models/cells/ScrewCell.workcell",
                               "models/examples/faulty/motions/ClampScrew.skill");

@@ -1,0 +1,305 @@
+// The simulation: scenario runs with exact traces, exhaustive path sets, the cycle bound,
+// attach and detach in the collision world, run-time stops, and deterministic traces.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/driver.h"
+#include "sim/simulation.h"
+#include "sim/trace.h"
+#include "verification/verify.h"
+
+namespace lr {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = LR_SOURCE_DIR;
+
+// Models of the shipped library and of tests/sim/models, in one workcell.
+class Bench {
+ public:
+  explicit Bench(const std::string& workcell = "models/cells/ScrewCell.workcell") {
+    run_ = RunCheck(CheckOptionsFor({kSource + "/models/assembly", kSource + "/models/lbr",
+                                     kSource + "/models/domain", kSource + "/tests/sim/models",
+                                     kSource + "/" + workcell},
+                                    {kSource + "/models", kSource + "/tests/sim/models"}));
+    for (std::size_t i = 0; i < run_->models.files.size(); ++i) {
+      const ModelSymbol* model = run_->symbols->ModelOfFile(i);
+      if (model != nullptr && model->kind == ast::ModelKind::kWorkcell &&
+          fs::path(run_->models.files[i].display_path).filename() == fs::path(workcell).filename()) {
+        cell_ = BuildKinematicCell(*run_->program, *model, run_->models.sources, sink, {});
+      }
+    }
+  }
+  bool ready() const { return cell_ != nullptr && cell_->usable(); }
+  KinematicCell& cell() { return *cell_; }
+
+  const ModelSymbol* Model(const std::string& name) const {
+    for (const ModelSymbol& model : run_->symbols->models()) {
+      if (model.name == name) return &model;
+    }
+    return nullptr;
+  }
+  SimulationReport Run(const std::string& model, SimOptions options) {
+    return Simulate(*run_->program, *Model(model), *cell_, sink, options);
+  }
+  Scenario ScenarioOf(const std::string& text) {
+    const FileId file = run_->models.sources.Add("test.scenario", text);
+    return ParseScenario(run_->models.sources, file, sink);
+  }
+  std::vector<std::string> Codes() const {
+    std::vector<std::string> codes;
+    for (const Diagnostic& d : sink.diagnostics()) codes.emplace_back(Info(d.code).name);
+    return codes;
+  }
+
+  DiagnosticSink sink;
+
+ private:
+  std::unique_ptr<CheckRun> run_;
+  std::unique_ptr<KinematicCell> cell_;
+};
+
+std::vector<std::string> Steps(const SimulationReport& report) {
+  std::vector<std::string> steps;
+  for (const TraceStep& step : report.trace) {
+    std::string path;
+    for (std::size_t c = 1; c < step.chain.size(); ++c) path += (c > 1 ? "/" : "") + step.chain[c];
+    steps.push_back(path + ":" + step.outcome + (step.held.empty() ? "" : " [" + step.held + "]"));
+  }
+  return steps;
+}
+
+TEST(Simulation, ScenarioRunGivesTheExactTrace) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  const Scenario scenario = bench.ScenarioOf(
+      "# the first try misses the screw, the second screws it in at the first spin\n"
+      "first/pick/grasp missed\n"
+      "retry/pick/grasp grasped\n"
+      "retry/place/seat inContact\n"
+      "retry/screwing/spin tightened\n");
+  SimOptions options;
+  options.mode = SimOptions::Mode::kScenario;
+  options.scenario = &scenario;
+  options.trace = true;
+  const SimulationReport report = bench.Run("ScrewAssembly", options);
+  EXPECT_TRUE(bench.sink.diagnostics().empty()) << bench.Codes().front();
+  const std::vector<std::string> expected = {
+      "first/pick/open:opened",          "first/pick/approach:reached",
+      "first/pick/descend:reached",      "first/pick/grasp:missed [screw]",
+      "first/abort/release:opened",      "first/abort/lift:reached",
+      "retry/pick/open:opened",          "retry/pick/approach:reached",
+      "retry/pick/descend:reached",      "retry/pick/grasp:grasped [screw]",
+      "retry/pick/lift:reached [screw]", "retry/place/approach:reached [screw]",
+      "retry/place/descend:reached [screw]", "retry/place/seat:inContact [screw]",
+      "retry/screwing/spin:tightened [screw]", "retry/retreat/release:opened",
+      "retry/retreat/lift:reached"};
+  EXPECT_EQ(Steps(report), expected);
+  EXPECT_EQ(report.end.kind, PathEnd::Kind::kOutcome);
+  EXPECT_EQ(report.end.outcome, "assembled");
+  // Time only grows, and the motions took time at the joints' velocity limits.
+  double last = 0;
+  for (const TraceStep& step : report.trace) {
+    EXPECT_GE(step.time, last);
+    last = step.time;
+    EXPECT_TRUE(step.joints_known);
+    ASSERT_TRUE(step.clearance.has_value());
+    EXPECT_FALSE(step.clearance->in_collision) << step.chain.back();
+  }
+  EXPECT_GT(last, 1.0);
+  ASSERT_TRUE(report.min_cycle.has_value());
+  EXPECT_DOUBLE_EQ(*report.min_cycle, last);
+}
+
+TEST(Simulation, ScenarioThatDoesNotFitIsLR614) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  SimOptions options;
+  options.mode = SimOptions::Mode::kScenario;
+  options.trace = true;
+  // An outcome the state rules out: after `open` the gripper holds nothing.
+  const Scenario wrong_outcome = bench.ScenarioOf("first/pick/open stillClosed\n");
+  options.scenario = &wrong_outcome;
+  EXPECT_EQ(bench.Run("ScrewAssembly", options).end.kind, PathEnd::Kind::kStopped);
+  // A decision the scenario does not name next.
+  const Scenario wrong_path = bench.ScenarioOf("first/place/seat inContact\n");
+  options.scenario = &wrong_path;
+  EXPECT_EQ(bench.Run("ScrewAssembly", options).end.kind, PathEnd::Kind::kStopped);
+  // A scenario that ends before the run does, and a malformed line.
+  const Scenario too_short = bench.ScenarioOf("first/pick/grasp grasped\nthis is not a line\n");
+  options.scenario = &too_short;
+  EXPECT_EQ(bench.Run("ScrewAssembly", options).end.kind, PathEnd::Kind::kStopped);
+  const std::vector<std::string> codes = bench.Codes();
+  EXPECT_EQ(std::count(codes.begin(), codes.end(), "LR614"), 4) << testing::PrintToString(codes);
+}
+
+std::set<std::string> Paths(const SimulationReport& report) {
+  std::set<std::string> paths;
+  for (const ExploredPath& path : report.explored) {
+    std::string text;
+    for (const std::string& step : path.steps) text += step + " ";
+    switch (path.end.kind) {
+      case PathEnd::Kind::kOutcome: text += "=> " + path.end.outcome; break;
+      case PathEnd::Kind::kCut: text += "=> cut"; break;
+      case PathEnd::Kind::kStopped: text += "=> stopped"; break;
+      case PathEnd::Kind::kStuck: text += "=> stuck"; break;
+    }
+    paths.insert(text);
+  }
+  return paths;
+}
+
+TEST(Simulation, ExhaustiveRunExploresEveryBranch) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  SimOptions options;
+  options.record_paths = true;
+  const SimulationReport report = bench.Run("TwoPushes", options);
+  // `go` is decided (reached); both pushes branch.
+  const std::set<std::string> expected = {
+      "go:reached first:inContact => a",
+      "go:reached first:noContact second:inContact => b",
+      "go:reached first:noContact second:noContact => c",
+  };
+  EXPECT_EQ(Paths(report), expected);
+  EXPECT_EQ(report.outcomes, (std::vector<std::string>{"a", "b", "c"}));
+  // The merged exploration counts the same paths.
+  const SimulationReport merged = bench.Run("TwoPushes", SimOptions{});
+  EXPECT_EQ(merged.paths, 3u);
+  EXPECT_EQ(merged.motions_checked, 3u);  // the motion from home and two pushes
+}
+
+TEST(Simulation, CycleLimitBoundsTheExploration) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  for (int k : {1, 2, 3}) {
+    SimOptions options;
+    options.record_paths = true;
+    options.max_cycles = k;
+    const SimulationReport report = bench.Run("RetryPush", options);
+    // The push runs once, then the loop back to it at most K times; the path that would take
+    // it once more is cut.
+    std::set<std::string> expected;
+    std::string prefix = "go:reached ";
+    for (int repeat = 0; repeat <= k; ++repeat) {
+      expected.insert(prefix + "push:inContact => done");
+      prefix += "push:noContact ";
+    }
+    expected.insert(prefix + "=> cut");
+    EXPECT_EQ(Paths(report), expected) << "K = " << k;
+    const SimulationReport merged = bench.Run("RetryPush", SimOptions{.max_cycles = k});
+    EXPECT_EQ(merged.paths, static_cast<std::uint64_t>(k + 1));
+    EXPECT_EQ(merged.cut_paths, 1u);
+  }
+}
+
+TEST(Simulation, HeldObjectCollidesWhereTheEmptyGripperDoesNot) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  KinematicCell& cell = bench.cell();
+  const ObjectLayout empty = cell.InitialLayout();
+  const auto grasp = cell.Solve("graspScrew", *cell.home(), empty);
+  ASSERT_TRUE(grasp.reachable && grasp.collision_free);
+  const int screw = cell.ObjectInGraspZone(grasp.q, empty);
+  ASSERT_GE(screw, 0);
+  EXPECT_EQ(cell.object_names()[screw], "screw");
+  const ObjectLayout held = cell.Grasp(grasp.q, screw, empty);
+  EXPECT_EQ(held.held, screw);
+  // Above the fixture, 10 mm lower than `thread`: the fingers are clear, the screw is not.
+  const auto thread = cell.Solve("thread", grasp.q, held);
+  ASSERT_TRUE(thread.reachable && thread.collision_free);
+  const MotionResult down = cell.Compliant(thread.q, 0.012, 0, empty);
+  ASSERT_EQ(down.verdict, MotionResult::Verdict::kFree);
+  EXPECT_FALSE(down.stopped);
+  const Joints& low = down.q_end;
+  EXPECT_FALSE(cell.Clearance(low, empty).in_collision);
+  const ClearanceResult with_screw = cell.Clearance(low, held);
+  EXPECT_TRUE(with_screw.in_collision);
+  EXPECT_EQ(std::set<std::string>({with_screw.body_a, with_screw.body_b}),
+            std::set<std::string>({"screw", "fixture"}));
+  // The same push holding the screw ends at the contact the workcell allows.
+  const MotionResult push = cell.Compliant(thread.q, 0.012, 0, held);
+  EXPECT_EQ(push.verdict, MotionResult::Verdict::kFree);
+  EXPECT_TRUE(push.stopped);
+  EXPECT_NE(push.stop_reason.find("fixture"), std::string::npos) << push.stop_reason;
+  // Released, the screw stays where it is: the robot leaves, the screw does not follow.
+  const ObjectLayout released = cell.Release(push.q_end, held);
+  EXPECT_EQ(released.held, -1);
+  EXPECT_NEAR(released.poses[screw].position[2], cell.Tcp(push.q_end).position[2] - 0.0325, 1e-3);
+  EXPECT_FALSE(cell.Clearance(*cell.home(), released).in_collision);
+  EXPECT_EQ(cell.ObjectInGraspZone(push.q_end, released), screw);
+  EXPECT_EQ(cell.ObjectInGraspZone(grasp.q, released), -1);  // nothing left where it was
+}
+
+TEST(Simulation, RunTimeStopsAreFindingsWithWitness) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  bench.Run("GraspTwice", SimOptions{});
+  bench.Run("OpenWrongly", SimOptions{});
+  std::map<std::string, const Diagnostic*> by_code;
+  for (const Diagnostic& d : bench.sink.diagnostics()) by_code[std::string(Info(d.code).name)] = &d;
+  ASSERT_TRUE(by_code.contains("LR612")) << testing::PrintToString(bench.Codes());
+  ASSERT_TRUE(by_code.contains("LR613")) << testing::PrintToString(bench.Codes());
+  std::vector<std::string> witness;
+  for (const WitnessStep& step : by_code["LR612"]->witness) witness.push_back(step.label);
+  EXPECT_EQ(witness, (std::vector<std::string>{"open:opened", "approach:reached",
+                                               "descend:reached", "grasp:grasped", "again"}));
+}
+
+TEST(Simulation, WithoutHomeTheFirstMotionIsNotCheckedLR611) {
+  Bench bench("tests/sim/models/cells/NoHomeCell.workcell");
+  ASSERT_TRUE(bench.ready());
+  const SimulationReport report = bench.Run("TwoPushes", SimOptions{});
+  EXPECT_EQ(bench.Codes(), std::vector<std::string>{"LR611"});
+  EXPECT_EQ(report.motions_unknown, 1u);
+  EXPECT_EQ(report.paths, 3u);
+}
+
+std::string SimulateToTrace(const std::string& trace_path) {
+  SimulateCommandOptions options;
+  options.model = "ScrewAssembly";
+  options.verify.explore = "first";
+  options.verify.check.check.paths = {kSource + "/models/assembly/screwing",
+                                      kSource + "/models/assembly/common"};
+  options.verify.check.check.roots = {kSource + "/models"};
+  options.verify.check.check.workcell = kSource + "/models/cells/ScrewCell.workcell";
+  options.verify.check.check.paths.push_back(options.verify.check.check.workcell);
+  options.trace = trace_path;
+  std::ostringstream out, err;
+  EXPECT_EQ(RunSimulateCommand(options, out, err), 0) << out.str() << err.str();
+  std::ifstream in(trace_path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(Simulation, TraceIsDeterministicJsonLines) {
+  const fs::path dir = fs::temp_directory_path() / "lr-sim-trace";
+  fs::create_directories(dir);
+  const std::string a = SimulateToTrace((dir / "a.jsonl").string());
+  const std::string b = SimulateToTrace((dir / "b.jsonl").string());
+  EXPECT_EQ(a, b);
+  std::istringstream lines(a);
+  std::vector<nlohmann::json> parsed;
+  for (std::string line; std::getline(lines, line);) parsed.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(parsed.size(), 3u);
+  EXPECT_EQ(parsed.front()["kind"], "header");
+  EXPECT_EQ(parsed.front()["joints"].size(), 7u);
+  EXPECT_EQ(parsed.back()["kind"], "end");
+  EXPECT_EQ(parsed.back()["outcome"], "assembled");
+  const nlohmann::json& first = parsed[1];
+  EXPECT_EQ(first["kind"], "step");
+  EXPECT_EQ(first["chain"], nlohmann::json({"ScrewAssembly", "first", "pick", "open"}));
+  for (const char* field : {"time", "action", "outcome", "joints", "tcp", "held", "clearance"}) {
+    EXPECT_TRUE(first.contains(field)) << field;
+  }
+  EXPECT_EQ(first["tcp"]["quaternion"].size(), 4u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lr
