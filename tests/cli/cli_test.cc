@@ -305,7 +305,8 @@ TEST(CliVerify, ExitCodesAndTables) {
   EXPECT_NE(faulty.out.find("\"ruleId\": \"LR603\""), std::string::npos);
   // Motion findings carry the simulated path that leads to them as a SARIF code flow.
   bool motion_flow = false;
-  for (const auto& result : nlohmann::json::parse(faulty.out)["runs"][0]["results"]) {
+  const nlohmann::json sarif = nlohmann::json::parse(faulty.out);
+  for (const auto& result : sarif["runs"][0]["results"]) {
     if (result["ruleId"] != "LR603") continue;
     const auto& steps = result["codeFlows"][0]["threadFlows"][0]["locations"];
     motion_flow = motion_flow || (steps.size() >= 2 && steps[0]["location"]["message"]["text"] == "begin:reached");
