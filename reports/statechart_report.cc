@@ -37,6 +37,15 @@ std::string DotEscape(std::string_view text) {
   return out;
 }
 
+Json BindingsJson(const std::vector<StatechartBinding>& bindings) {
+  Json out = Json::array();
+  for (const StatechartBinding& b : bindings) {
+    out.push_back(Json{{"parameter", b.parameter}, {"source", SourceName(b.source)},
+                       {"value", b.text}});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string StatechartJson(const Statechart& chart, const SourceManager& sources) {
@@ -48,18 +57,16 @@ std::string StatechartJson(const Statechart& chart, const SourceManager& sources
     state["parent"] = s.parent >= 0 ? Json(s.parent) : Json(nullptr);
     state["children"] = s.children;
     state["initial"] = s.initial >= 0 ? Json(s.initial) : Json(nullptr);
+    if (s.kind == StatechartState::Kind::kComposite) {
+      state["initial_bindings"] = BindingsJson(s.initial_bindings);
+    }
     state["location"] = FormatLocation(sources, s.span);
     states.push_back(std::move(state));
   }
   Json transitions = Json::array();
   for (const StatechartTransition& t : chart.transitions) {
-    Json bindings = Json::array();
-    for (const StatechartBinding& b : t.bindings) {
-      bindings.push_back(Json{{"parameter", b.parameter}, {"source", SourceName(b.source)},
-                              {"value", b.text}});
-    }
     transitions.push_back(Json{{"source", t.source}, {"outcome", t.outcome}, {"target", t.target},
-                               {"bindings", std::move(bindings)},
+                               {"bindings", BindingsJson(t.bindings)},
                                {"location", FormatLocation(sources, t.span)}});
   }
   return Json{{"states", std::move(states)}, {"transitions", std::move(transitions)}}.dump(2) + "\n";

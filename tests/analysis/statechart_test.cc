@@ -17,6 +17,14 @@ TEST(Statechart, ScrewingSkillBecomesOneCompositeState) {
   EXPECT_EQ(root.children.size(), 6u);
   ASSERT_GE(root.initial, 0);
   EXPECT_EQ(chart.states[root.initial].name, "spin");
+  // The start transition binds too: `start -> spin (maxTorque = torque)`.
+  bool start_binds_torque = false;
+  for (const StatechartBinding& b : root.initial_bindings) {
+    if (b.parameter == "maxTorque") {
+      start_binds_torque = b.source == StatechartBinding::Source::kAssigned && b.text == "torque";
+    }
+  }
+  EXPECT_TRUE(start_binds_torque);
   EXPECT_EQ(chart.transitions.size(), 8u);  // `spin:pushed, spin:pulled` counts twice
   bool saw_binding = false;
   for (const StatechartTransition& t : chart.transitions) {
