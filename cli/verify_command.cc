@@ -26,7 +26,8 @@ struct KinematicRun {
   std::vector<bool> requested;
 };
 
-// Returns 0, or the exit code of a usage or I/O problem.
+// Returns 0, the exit code of a usage or I/O problem, or -1 when the run's findings (a
+// workcell that does not parse) are to be shown instead.
 int Prepare(const VerifyCommandOptions& options, KinematicRun& k, DiagnosticSink& sink,
             std::ostream& err) {
   k.run = RunCheck(options.check.check);
@@ -43,6 +44,8 @@ int Prepare(const VerifyCommandOptions& options, KinematicRun& k, DiagnosticSink
   }
   if (k.workcell == nullptr) {
     err << "lightrocks: error: `" << options.check.check.workcell << "` holds no workcell\n";
+    // A workcell that does not parse: its findings say why.
+    if (k.run->error_count() > 0) return -1;
     return 2;
   }
   k.verify.min_clearance = options.min_clearance;
@@ -105,7 +108,9 @@ void Merge(CheckRun& run, DiagnosticSink& sink, const CheckOptions& check) {
 int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
   KinematicRun k;
   DiagnosticSink sink;
-  if (const int code = Prepare(options, k, sink, err); code != 0) return code;
+  if (const int code = Prepare(options, k, sink, err); code != 0) {
+    return code < 0 ? EmitRun(*k.run, options.check, "", out, err) : code;
+  }
   std::unique_ptr<KinematicCell> cell =
       BuildKinematicCell(*k.run->program, *k.workcell, k.run->models.sources, sink, k.verify);
   VerifyReport report = Verify(*k.run->program, *cell, k.requested, sink);
@@ -125,7 +130,9 @@ int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
                        std::ostream& err) {
   KinematicRun k;
   DiagnosticSink sink;
-  if (const int code = Prepare(options.verify, k, sink, err); code != 0) return code;
+  if (const int code = Prepare(options.verify, k, sink, err); code != 0) {
+    return code < 0 ? EmitRun(*k.run, options.verify.check, "", out, err) : code;
+  }
   // The model: a loaded file, or a qualified or simple model name.
   const ModelSymbol* root = nullptr;
   const fs::path wanted = fs::absolute(options.model).lexically_normal();

@@ -402,15 +402,19 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
   if (kind == "compliant") {
     if (!robot.known) {
       execution.note = "not checked: the configuration before it is not known";
-      ++report_.motions_unknown;
+      Unchecked(state, "compliant", "relative", held, execution.note);
       return;
     }
     const double translation = length && length->kind == Value::Kind::kNumber ? length->number : 0;
     const double rotation = angle && angle->kind == Value::Kind::kNumber ? angle->number : 0;
+    // `<<compliant, axisX>>` names the TCP axis of the relative motion; z by default.
+    const auto& stereotypes = call.method->stereotypes;
+    const int axis = stereotypes.Has("axisX") ? 0 : stereotypes.Has("axisY") ? 1 : 2;
     std::string key = "compliant";
     for (double v : robot.q) PutDouble(key, v);
     PutDouble(key, translation);
     PutDouble(key, rotation);
+    PutInt(key, axis);
     {
       State probe;
       probe.robot.objects = layout;
@@ -419,7 +423,7 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     auto cached = motions_.find(key);
     if (cached == motions_.end()) {
       const auto started = std::chrono::steady_clock::now();
-      MotionResult result = cell_.Compliant(robot.q, translation, rotation, layout);
+      MotionResult result = cell_.Compliant(robot.q, translation, rotation, axis, layout);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       ++report_.motions_checked;
@@ -461,7 +465,8 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
   // ptp and lin: to a taught pose.
   if (pose == nullptr || pose->kind != Value::Kind::kPose || !cell_.HasPose(pose->text)) {
     execution.note = "not checked: the target is not known on this path";
-    ++report_.motions_unknown;
+    Unchecked(state, kind, "?", held, execution.note);
+    ++report_.targets_unknown;
     robot.known = false;
     robot.at.clear();
     return;
@@ -471,8 +476,8 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
   if (!robot.known) {
     // The start is not known (no `home`, or an unknown target before): begin at the target.
     const KinematicCell::PoseSolution solution = cell_.Solve(target, start_q_, layout);
-    ++report_.motions_unknown;
     execution.note = "not checked: the configuration before it is not known";
+    Unchecked(state, kind, target, held, execution.note);
     robot.known = solution.reachable && solution.collision_free;
     robot.q = solution.q;
     robot.at = robot.known ? target : std::string();
@@ -509,7 +514,7 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     // next one, which would start in the collision, is checked.
     execution.note = "not checked: the target pose is " +
                      std::string(solution.reachable ? "in collision" : "unreachable");
-    ++report_.motions_unknown;
+    Unchecked(state, kind, target, held, execution.note);
     robot.known = false;
     robot.at.clear();
     return;
@@ -524,6 +529,7 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     Encode(probe, key);
   }
   auto cached = motions_.find(key);
+  bool fresh = false;
   if (cached == motions_.end()) {
     const auto started = std::chrono::steady_clock::now();
     MotionResult result = kind == "ptp" ? cell_.Ptp(robot.q, solution.q, layout)
@@ -532,6 +538,7 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
       result.q_end = solution.q;  // the run goes on from the target
     }
     ReportMotion(state, kind, target, at, result, solution.q, layout, witness);
+    fresh = true;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     ++report_.motions_checked;
@@ -551,8 +558,23 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
                          : duration / std::min(1.0, speed->number);
   }
   execution.duration = duration;
+  if (fresh) report_.motions.back().duration = duration;
   robot.q = result.q_end;
   robot.at = target;
+}
+
+void Machine::Unchecked(const State& state, const std::string& kind, const std::string& to,
+                        const std::string& held, const std::string& why) {
+  ++report_.motions_unknown;
+  MotionRow row;
+  row.where = PathOf(state);
+  row.from = state.robot.at.empty() ? (state.robot.known ? "(joints)" : "?") : state.robot.at;
+  row.to = to;
+  row.kind = kind;
+  row.held = held;
+  row.verdict = why;
+  const std::string key = row.where + '\n' + row.from + '\n' + row.to + '\n' + row.held + '\n' + why;
+  if (unchecked_.insert(key).second) report_.motions.push_back(std::move(row));
 }
 
 void Machine::ReportMotion(const State& state, const std::string& kind, const std::string& to,

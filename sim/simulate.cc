@@ -6,6 +6,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "analysis/net_analysis.h"
 #include "sim/internal/machine.h"
 #include "sim/simulation.h"
 
@@ -227,6 +228,41 @@ void RunOnce(Machine& machine, KinematicCell& cell, State state, const SimOption
   }
 }
 
+void ReportUnreachedOutcomes(const Program& program, const ModelSymbol& root,
+                             const KinematicCell& cell, const SimulationReport& report,
+                             DiagnosticSink& sink) {
+  const auto* net = std::get_if<ast::Net>(&root.file->model);
+  if (net == nullptr) return;
+  std::vector<std::string> unreached;
+  for (const ast::Identifier& outcome : net->outcomes) {
+    if (std::find(report.outcomes.begin(), report.outcomes.end(), outcome.name) == report.outcomes.end()) {
+      unreached.push_back(outcome.name);
+    }
+  }
+  if (unreached.empty()) return;
+  // Outcomes the net analysis already finds unreachable are its findings (LR401 there).
+  DiagnosticSink scratch;
+  const NetAnalysis analysis = AnalyzeNets(program, scratch);
+  const OutcomeSummary& summary =
+      analysis.summaries[static_cast<std::size_t>(&program.info(&root) - program.infos().data())];
+  for (const ast::Identifier& outcome : net->outcomes) {
+    if (std::find(unreached.begin(), unreached.end(), outcome.name) == unreached.end()) continue;
+    if (std::find(summary.outcomes.begin(), summary.outcomes.end(), outcome.name) ==
+        summary.outcomes.end()) {
+      continue;
+    }
+    Diagnostic& d = sink.Report(Code::LR401, outcome.span,
+                                "no simulated path of `" + root.name + "` in workcell `" +
+                                    cell.workcell().name.name + "` reaches outcome `" +
+                                    outcome.name + "`");
+    d.notes.push_back({"every branch was explored; what the robot holds and where it is rules "
+                       "the outcome out on each path",
+                       Span{}});
+    d.help = "simulate a run that should reach it (`lightrocks simulate --scenario`) to see "
+             "where it goes instead";
+  }
+}
+
 }  // namespace
 
 SimulationReport Simulate(const Program& program, const ModelSymbol& root, KinematicCell& cell,
@@ -263,6 +299,22 @@ SimulationReport Simulate(const Program& program, const ModelSymbol& root, Kinem
   }
   for (std::size_t o = 0; o < root_outcomes.size() && o < 64; ++o) {
     if (summary.outcomes & (std::uint64_t{1} << o)) report.outcomes.push_back(root_outcomes[o]);
+  }
+  if (report.targets_unknown > 0) {
+    Diagnostic& d = sink.Report(Code::LR616, root.file->model_name()->span,
+                                "`" + root.name + "` leaves the targets of its motions to the model "
+                                "that uses it: " + std::to_string(report.motions_unknown) +
+                                (report.motions_unknown == 1 ? " motion run" : " motion runs") +
+                                " on its simulated paths were not checked");
+    d.help = "verify the process or task that assigns the poses (give it on the command line "
+             "with this model)";
+  }
+  // Every path explored, none cut and none stopped (those have their own findings): a declared
+  // outcome no path reaches is unreachable in this workcell, whatever the net analysis says from
+  // the outcomes alone.
+  if (report.complete && report.cut_paths == 0 && report.stopped_paths == 0 &&
+      report.targets_unknown == 0) {
+    ReportUnreachedOutcomes(program, root, cell, report, sink);
   }
   if (!report.complete) {
     Diagnostic& d = sink.Report(Code::LR615, root.file->model_name()->span,

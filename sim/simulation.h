@@ -72,7 +72,8 @@ struct SimulationReport {
   std::uint64_t stopped_paths = 0;  // paths the run-time system would stop (LR612, LR613, …)
   std::size_t motions_checked = 0;  // distinct motions checked in the workcell
   double motion_seconds = 0;        // wall time spent checking them
-  std::size_t motions_unknown = 0;  // motions whose target or start was not known
+  std::size_t motions_unknown = 0;  // motion executions not checked (target or start not known)
+  std::size_t targets_unknown = 0;  // of them: the target's value was not known (LR616)
   bool complete = true;             // false when `max_states` stopped the exploration
   std::optional<double> min_cycle, max_cycle;  // s over complete paths
   std::vector<std::string> outcomes;  // root outcomes reached, in declaration order

@@ -1,5 +1,6 @@
 #include "verification/kinematic_cell.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -272,12 +273,14 @@ MotionResult KinematicCell::Lin(const Joints& q0, const std::string& pose,
 }
 
 MotionResult KinematicCell::Compliant(const Joints& q0, double translation, double rotation,
-                                      const ObjectLayout& layout) {
+                                      int axis, const ObjectLayout& layout) {
   Apply(layout);
   verification::MotionOptions options;
   options.resolution = options_.resolution;
   const MotionCheck check = verification::CheckCompliant(*cell_->world, *cell_->kinematics,
-                                                         ToEigen(q0), translation, rotation, options);
+                                                         ToEigen(q0), translation, rotation,
+                                                         Eigen::Vector3d::Unit(std::clamp(axis, 0, 2)),
+                                                         options);
   return Finish(q0, FromCheck(check));
 }
 

@@ -120,7 +120,8 @@ class KinematicCell {
   /// Motions as VERIFICATION.md "Checks along a motion" defines them, in `layout`.
   MotionResult Ptp(const Joints& q0, const Joints& q1, const ObjectLayout& layout);
   MotionResult Lin(const Joints& q0, const std::string& pose, const ObjectLayout& layout);
-  MotionResult Compliant(const Joints& q0, double translation, double rotation,
+  /// `axis` 0, 1, 2: the TCP's x, y or z axis.
+  MotionResult Compliant(const Joints& q0, double translation, double rotation, int axis,
                          const ObjectLayout& layout);
   /// A collision-free joint path from `q0` to `q1` (OMPL), as via points without the ends.
   std::optional<std::vector<Joints>> Detour(const Joints& q0, const Joints& q1,

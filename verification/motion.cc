@@ -112,7 +112,7 @@ MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
 
 MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinematics,
                            const Eigen::VectorXd& q0, double translation, double rotation,
-                           const MotionOptions& options) {
+                           const Eigen::Vector3d& axis, const MotionOptions& options) {
   MotionCheck result;
   result.q_end = q0;
   const Eigen::Isometry3d X_WT_start = kinematics.X_WT(q0);
@@ -126,8 +126,8 @@ MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinema
   result.path.push_back(q0);
   for (std::size_t s = 1; s <= steps; ++s) {
     const double t = static_cast<double>(s) / static_cast<double>(steps);
-    const Eigen::Isometry3d X = X_WT_start * Eigen::Translation3d(0, 0, t * translation) *
-                                Eigen::AngleAxisd(t * rotation, Eigen::Vector3d::UnitZ());
+    const Eigen::Isometry3d X = X_WT_start * Eigen::Translation3d(t * translation * axis) *
+                                Eigen::AngleAxisd(t * rotation, axis);
     Eigen::VectorXd next = q;
     const bool followed = kinematics.Descend(X, next, true, ik);
     const std::size_t joint_steps = followed ? StepsFor(radii, next - q, options.resolution) : 0;

@@ -92,6 +92,9 @@ class Machine {
   void Move(const State& state, const std::string& kind, const CallSite& call,
             const std::vector<Value>& args, const std::vector<WitnessStep>& witness,
             Execution& execution);
+  /// A motion the simulation could not check (a row in the motion table).
+  void Unchecked(const State& state, const std::string& kind, const std::string& to,
+                 const std::string& held, const std::string& why);
   void ReportMotion(const State& state, const std::string& kind, const std::string& to,
                     Span at, const MotionResult& result, const Joints& q_target,
                     const ObjectLayout& layout, const std::vector<WitnessStep>& witness);
@@ -108,6 +111,7 @@ class Machine {
   Statechart chart_;
   std::map<std::pair<int, std::string>, int> transition_of_;  // (source state, outcome) → index
   std::set<std::string> reported_;                            // findings already given
+  std::set<std::string> unchecked_;                           // rows of unchecked motions
   std::map<std::string, MotionResult> motions_;               // checked motions by key
   Joints start_q_;
 };

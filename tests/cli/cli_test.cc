@@ -171,7 +171,11 @@ TEST(CliReports, SarifValidatesAgainstTheSchema) {
   const auto& run = sarif["runs"][0];
   EXPECT_EQ(run["tool"]["driver"]["name"], "lightrocks");
   const auto& rules = run["tool"]["driver"]["rules"];
-  EXPECT_EQ(rules.size(), 59u);  // every code of frontend/diagnostic_codes.def
+  // One rule per code of frontend/diagnostic_codes.def.
+  std::size_t codes = 0;
+  std::istringstream registry(Read(LR_SOURCE_DIR "/frontend/diagnostic_codes.def"));
+  for (std::string line; std::getline(registry, line);) codes += line.rfind("LR_DIAGNOSTIC(LR", 0) == 0;
+  EXPECT_EQ(rules.size(), codes);
   for (const auto& rule : rules) {
     EXPECT_FALSE(rule["fullDescription"]["text"].get<std::string>().empty()) << rule["id"];
     EXPECT_NE(rule["help"]["text"].get<std::string>().find("## Erroneous example"),

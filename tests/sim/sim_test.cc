@@ -2,6 +2,7 @@
 // attach and detach in the collision world, run-time stops, and deterministic traces.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -214,7 +215,7 @@ TEST(Simulation, HeldObjectCollidesWhereTheEmptyGripperDoesNot) {
   // Above the fixture, 10 mm lower than `thread`: the fingers are clear, the screw is not.
   const auto thread = cell.Solve("thread", grasp.q, held);
   ASSERT_TRUE(thread.reachable && thread.collision_free);
-  const MotionResult down = cell.Compliant(thread.q, 0.012, 0, empty);
+  const MotionResult down = cell.Compliant(thread.q, 0.012, 0, 2, empty);
   ASSERT_EQ(down.verdict, MotionResult::Verdict::kFree);
   EXPECT_FALSE(down.stopped);
   const Joints& low = down.q_end;
@@ -224,7 +225,7 @@ TEST(Simulation, HeldObjectCollidesWhereTheEmptyGripperDoesNot) {
   EXPECT_EQ(std::set<std::string>({with_screw.body_a, with_screw.body_b}),
             std::set<std::string>({"screw", "fixture"}));
   // The same push holding the screw ends at the contact the workcell allows.
-  const MotionResult push = cell.Compliant(thread.q, 0.012, 0, held);
+  const MotionResult push = cell.Compliant(thread.q, 0.012, 0, 2, held);
   EXPECT_EQ(push.verdict, MotionResult::Verdict::kFree);
   EXPECT_TRUE(push.stopped);
   EXPECT_NE(push.stop_reason.find("fixture"), std::string::npos) << push.stop_reason;
@@ -259,6 +260,42 @@ TEST(Simulation, WithoutHomeTheFirstMotionIsNotCheckedLR611) {
   EXPECT_EQ(bench.Codes(), std::vector<std::string>{"LR611"});
   EXPECT_EQ(report.motions_unknown, 1u);
   EXPECT_EQ(report.paths, 3u);
+}
+
+TEST(Simulation, OutcomeNoPathReachesIsLR401AndUnknownTargetsAreLR616) {
+  Bench bench("models/cells/LightbulbCell.workcell");
+  ASSERT_TRUE(bench.ready());
+  const SimulationReport twice = bench.Run("PickBulbTwice", SimOptions{});
+  EXPECT_EQ(twice.outcomes, std::vector<std::string>{"failed"});
+  EXPECT_EQ(bench.Codes(), std::vector<std::string>{"LR401"});
+  // A skill whose poses only a caller assigns: its motions cannot be checked on their own.
+  const SimulationReport alone = bench.Run("PlaceOverThread", SimOptions{});
+  EXPECT_EQ(bench.Codes(), (std::vector<std::string>{"LR401", "LR616"}));
+  EXPECT_EQ(alone.motions_checked, 0u);
+  EXPECT_GT(alone.motions_unknown, 0u);
+}
+
+TEST(Simulation, CompliantMotionTurnsAboutTheAxisItsStereotypeNames) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  KinematicCell& cell = bench.cell();
+  const ObjectLayout empty = cell.InitialLayout();
+  const auto above = cell.Solve("aboveScrew", *cell.home(), empty);
+  ASSERT_TRUE(above.reachable);
+  const Placement start = cell.Tcp(above.q);
+  const double angle = 10 * M_PI / 180;
+  const Placement about_z = cell.Tcp(cell.Compliant(above.q, 0, angle, 2, empty).q_end);
+  const Placement about_x = cell.Tcp(cell.Compliant(above.q, 0, angle, 0, empty).q_end);
+  // The TCP stays where it is and turns by the angle, about different axes.
+  for (const Placement& turned : {about_z, about_x}) {
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(turned.position[k], start.position[k], 2e-4);
+    double dot = 0;
+    for (int k = 0; k < 4; ++k) dot += turned.rotation[k] * start.rotation[k];
+    EXPECT_NEAR(2 * std::acos(std::min(1.0, std::abs(dot))), angle, 1e-3);
+  }
+  double dot = 0;
+  for (int k = 0; k < 4; ++k) dot += about_z.rotation[k] * about_x.rotation[k];
+  EXPECT_LT(std::abs(dot), 0.9999);
 }
 
 std::string SimulateToTrace(const std::string& trace_path) {

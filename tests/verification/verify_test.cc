@@ -90,6 +90,34 @@ TEST(Verify, BrokenRobotDescriptionIsLR610AtTheUrdfLine) {
       << outcome.findings;
 }
 
+// Faults only a path across the layers shows: each case study with one change, and the one
+// finding it causes (models/examples/faulty/README.md, "Cross-layer findings").
+TEST(Verify, CrossLayerFaultsAreFoundOnTheirPaths) {
+  const struct {
+    const char* cell;
+    const char* models;
+    const char* finding;
+  } variants[] = {
+      {"models/examples/faulty/crosslayer/cells/ScrewCellLowBar.workcell", "models/assembly/screwing",
+       "models/assembly/screwing/ScrewAssembly.process:15:84: error[LR603]\n"
+       "models/assembly/screwing/ScrewAssembly.process:17:94: error[LR603]\n"
+       "models/assembly/screwing/Screwing.skill:20:3: note[LR409]\n"},
+      {"models/examples/faulty/crosslayer/cells/StackCellLowTower4.workcell", "models/assembly/stacking",
+       "models/assembly/stacking/StackTower.task:38:61: error[LR602]\n"},
+      {"models/cells/SocketCell.workcell",
+       "models/examples/faulty/crosslayer/PlugSafetySocketsCopied.process",
+       "models/examples/faulty/crosslayer/PlugSafetySocketsCopied.process:21:138: error[LR602]\n"},
+      {"models/cells/LightbulbCell.workcell",
+       "models/examples/faulty/crosslayer/ScrewInLightbulbReseat.process",
+       "models/assembly/common/GraspPart.action:16:3: error[LR612]\n"},
+  };
+  for (const auto& variant : variants) {
+    const Outcome outcome = Verify(variant.cell, variant.models);
+    EXPECT_EQ(outcome.status, 1) << variant.cell;
+    EXPECT_EQ(outcome.findings, variant.finding) << variant.cell << "\n" << outcome.text;
+  }
+}
+
 TEST(Verify, EveryLbrCaseStudyVerifiesCleanInItsCell) {
   const std::pair<const char*, const char*> studies[] = {
       {"models/cells/ScrewCell.workcell", "models/assembly/screwing"},

@@ -42,14 +42,14 @@ MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
                      const Eigen::VectorXd& q0, const Eigen::Isometry3d& X_WT_target,
                      const MotionOptions& options = {});
 
-/// A compliant motion: the TCP moves `translation` along its own z axis while it turns by
-/// `rotation` about that axis, followed with IK. A motion with a translation (a push) ends early,
+/// A compliant motion: the TCP moves `translation` along `axis` (in its own frame) while it
+/// turns by `rotation` about that axis, followed with IK. A motion with a translation (a push) ends early,
 /// in contact, at the last state before a pair the workcell allows to touch would touch; a pure
 /// rotation turns on through allowed contacts. Any motion ends where no configuration within the
 /// joint limits follows the path. A pair that touches without being allowed is a collision.
 MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinematics,
                            const Eigen::VectorXd& q0, double translation, double rotation,
-                           const MotionOptions& options = {});
+                           const Eigen::Vector3d& axis, const MotionOptions& options = {});
 
 struct PlanOptions {
   double time_budget = 1.0;  // s
