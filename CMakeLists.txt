@@ -26,6 +26,9 @@ endif()
 if(LR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan Eigen would align its heap blocks by hand, while the prebuilt OMPL frees the ones
+  # of the template instances it shares with us with plain `free`: keep Eigen's default.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(fmt REQUIRED)

@@ -11,3 +11,7 @@ if(orocos_kdl_FOUND)
   target_include_directories(lr_bench_verification PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(lr_bench_verification PRIVATE lr_verification Eigen3::Eigen ${orocos_kdl_LIBRARIES})
 endif()
+
+# Exhaustive verification of the shipped case studies (issue 5's 2 s goal).
+add_executable(lr_bench_simulation bench_simulation.cc)
+target_link_libraries(lr_bench_simulation PRIVATE lr_driver lr_sim lr_verification)

@@ -59,4 +59,4 @@ add_executable(lr_sim_tests sim/sim_test.cc)
 target_link_libraries(lr_sim_tests PRIVATE lr_verify_driver lr_sim GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(lr_sim_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(lr_sim_tests PROPERTIES LABELS sim DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(lr_sim_tests PROPERTIES LABELS "sim;sanitize" DISCOVERY_TIMEOUT 60)

@@ -7,9 +7,9 @@ cd "$(dirname "$0")/.."
 # ccache hits across checkouts in other folders (CI clones afresh): paths relative to here.
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 
-echo "== frontend and analysis tests under AddressSanitizer and UBSan"
+echo "== frontend, analysis and simulation tests under AddressSanitizer and UBSan"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLR_SANITIZE=ON -DLR_WERROR=ON
-cmake --build build-asan --target lr_frontend_tests lr_analysis_tests
+cmake --build build-asan --target lr_frontend_tests lr_analysis_tests lr_sim_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --test-dir build-asan -L sanitize --no-tests=error --output-on-failure -j 2
 
