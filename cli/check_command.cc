@@ -45,7 +45,7 @@ int RunCheckCommand(const CheckCommandOptions& options, std::ostream& out, std::
 }
 
 int EmitRun(CheckRun& run_ref, const CheckCommandOptions& options, const std::string& tables,
-            std::ostream& out, std::ostream& err) {
+            std::ostream& out, std::ostream& err, const std::string& json_results) {
   CheckRun* run = &run_ref;
 
   if (!options.write_baseline.empty()) {
@@ -84,7 +84,14 @@ int EmitRun(CheckRun& run_ref, const CheckCommandOptions& options, const std::st
              << "\n";
       break;
     case OutputFormat::kJson:
-      report << RenderJson(run->diagnostics, run->models.sources, run->requested_files);
+      if (json_results.empty()) {
+        report << RenderJson(run->diagnostics, run->models.sources, run->requested_files);
+      } else {
+        auto json = nlohmann::ordered_json::parse(
+            RenderJson(run->diagnostics, run->models.sources, run->requested_files));
+        json["results"] = nlohmann::ordered_json::parse(json_results);
+        report << json.dump(2) << "\n";
+      }
       break;
     case OutputFormat::kSarif: {
       std::vector<RuleHelp> help;

@@ -23,10 +23,10 @@ struct CheckCommandOptions {
 };
 
 int RunCheckCommand(const CheckCommandOptions& options, std::ostream& out, std::ostream& err);
-/// Renders a finished run in the chosen format (with `tables` after the text findings) and
-/// returns the exit code.
+/// Renders a finished run in the chosen format (with `tables` after the text findings, and the
+/// JSON object `json_results` as the report's `results` member) and returns the exit code.
 int EmitRun(CheckRun& run, const CheckCommandOptions& options, const std::string& tables,
-            std::ostream& out, std::ostream& err);
+            std::ostream& out, std::ostream& err, const std::string& json_results = {});
 
 struct VerifyCommandOptions {
   CheckCommandOptions check;  // check.check.workcell is the workcell

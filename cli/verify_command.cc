@@ -1,6 +1,8 @@
 // `lightrocks verify` and `lightrocks simulate`: the workcell is built once; `Verify` checks
 // the taught poses and bindings, and the simulation checks every motion on every path.
+#include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <fstream>
 #include <numbers>
 #include <ostream>
@@ -103,6 +105,39 @@ void Merge(CheckRun& run, DiagnosticSink& sink, const CheckOptions& check) {
   SortDiagnostics(run.diagnostics, run.models.sources);
 }
 
+// The tables of `verify` and `simulate` for `--format json` (docs/json-format.md).
+std::string ResultsJson(const VerifyReport& verify, const std::vector<SimulationReport>& simulations) {
+  using Json = nlohmann::ordered_json;
+  Json poses = Json::array();
+  for (const PoseRow& row : verify.poses) {
+    poses.push_back(Json{{"pose", row.pose}, {"verdict", row.verdict}, {"joints", row.joints},
+                         {"clearance", std::isfinite(row.clearance) ? Json(row.clearance) : Json()},
+                         {"closest", row.closest}});
+  }
+  Json motions = Json::array();
+  for (const MotionRow& row : verify.motions) {
+    motions.push_back(Json{{"action", row.where}, {"from", row.from}, {"to", row.to},
+                           {"kind", row.kind}, {"held", row.held.empty() ? Json() : Json(row.held)},
+                           {"verdict", row.verdict}, {"states_checked", row.samples},
+                           {"duration", row.duration}});
+  }
+  Json sims = Json::array();
+  for (const SimulationReport& r : simulations) {
+    sims.push_back(Json{{"model", r.root},
+                        {"outcomes_reached", r.outcomes},
+                        {"paths", r.paths},
+                        {"cut_by_cycle_limit", r.cut_paths},
+                        {"stopped", r.stopped_paths},
+                        {"states", r.states},
+                        {"motions_checked", r.motions_checked},
+                        {"motions_not_checked", r.motions_unknown},
+                        {"complete", r.complete},
+                        {"cycle_time", {{"min", r.min_cycle ? Json(*r.min_cycle) : Json()},
+                                        {"max", r.max_cycle ? Json(*r.max_cycle) : Json()}}}});
+  }
+  return Json{{"poses", poses}, {"motions", motions}, {"simulations", sims}}.dump();
+}
+
 }  // namespace
 
 int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
@@ -123,7 +158,8 @@ int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std
   }
   Merge(*k.run, sink, options.check.check);
   return EmitRun(*k.run, options.check,
-                 RenderVerifyTables(report) + RenderSimulationTable(simulations), out, err);
+                 RenderVerifyTables(report) + RenderSimulationTable(simulations), out, err,
+                 ResultsJson(report, simulations));
 }
 
 int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
@@ -173,7 +209,9 @@ int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
     trace << TraceJsonLines(report, cell->joint_names());
   }
   Merge(*k.run, sink, options.verify.check.check);
-  return EmitRun(*k.run, options.verify.check, tables, out, err);
+  VerifyReport motions;
+  motions.motions = report.motions;
+  return EmitRun(*k.run, options.verify.check, tables, out, err, ResultsJson(motions, {report}));
 }
 
 }  // namespace lr

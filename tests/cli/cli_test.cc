@@ -302,6 +302,16 @@ TEST(CliVerify, ExitCodesAndTables) {
             std::string::npos)
       << clean.out;
   EXPECT_NE(clean.out.find("| aboveScrew | ok |"), std::string::npos) << clean.out;
+  // The cycle time per simulated process, also for CI in JSON.
+  Result json = Lightrocks("verify --workcell models/cells/ScrewCell.workcell models/assembly/screwing "
+                           "--format json");
+  const nlohmann::json results = nlohmann::json::parse(json.out)["results"];
+  ASSERT_EQ(results["simulations"].size(), 1u) << json.out;
+  const auto& screwing = results["simulations"][0];
+  EXPECT_EQ(screwing["model"], "ScrewAssembly");
+  EXPECT_EQ(screwing["outcomes_reached"], nlohmann::json({"assembled", "failed"}));
+  EXPECT_GT(screwing["cycle_time"]["max"].get<double>(), screwing["cycle_time"]["min"].get<double>());
+  EXPECT_GT(screwing["motions_checked"].get<int>(), 10);
   Result faulty = Lightrocks(
       "verify --workcell models/examples/faulty/cells/FaultyCell.workcell "
       "models/examples/faulty/motions/Sweep.skill --format sarif");
