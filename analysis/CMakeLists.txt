@@ -1,5 +1,8 @@
 add_library(lr_analysis
   internal/expr_checker.cc
+  markov_chain.cc
+  outcome_stats.cc
+  probability.cc
   net_analysis.cc
   program.cc
   resolve.cc
@@ -12,3 +15,9 @@ add_library(lr_analysis
   types.cc
 )
 target_link_libraries(lr_analysis PUBLIC lr_frontend)
+
+# SuiteSparse's KLU for the sparse LU of the probabilistic analysis (Debian libsuitesparse-dev).
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+target_include_directories(lr_analysis PRIVATE ${KLU_INCLUDE_DIR})
+target_link_libraries(lr_analysis PRIVATE ${KLU_LIBRARY})

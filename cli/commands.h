@@ -2,10 +2,13 @@
 /// The sub-commands behind `lightrocks`, callable in-process (tests use them directly).
 /// Each returns the process exit code: 0 no errors, 1 errors found, 2 usage or I/O error.
 
+#include <functional>
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "cli/config.h"
 #include "cli/driver.h"
 
 namespace lr {
@@ -50,6 +53,26 @@ struct SimulateCommandOptions {
 
 int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
                        std::ostream& err);
+
+struct AnalyzeCommandOptions {
+  CheckCommandOptions check;
+  std::string outcome_stats;  // CSV `path,outcome,count`
+  Thresholds thresholds;      // lightrocks.toml [thresholds]
+  std::map<std::string, Thresholds> process_thresholds;
+  std::size_t failure_paths = 3;
+};
+
+/// Mean action durations by instance path (`Root/task/skill/action`), measured by simulating
+/// the requested models in a workcell; `lightrocks-verify` provides it for `--workcell`.
+using DurationProvider =
+    std::function<std::map<std::string, double>(CheckRun& run, DiagnosticSink& sink, bool& ok)>;
+
+int RunAnalyzeCommand(const AnalyzeCommandOptions& options, std::ostream& out, std::ostream& err,
+                      const DurationProvider& durations = {});
+
+/// For `analyze --workcell`: simulates the requested nets exhaustively in the workcell and
+/// gives the mean duration of every action instance it ran (lr_verify_driver).
+DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::ostream& err);
 
 struct FmtCommandOptions {
   std::vector<std::string> paths;

@@ -1,7 +1,10 @@
 #include "cli/config.h"
 
 #include <filesystem>
+#include <stdexcept>
 #include <toml++/toml.h>
+
+#include "frontend/units.h"
 
 namespace lr {
 namespace {
@@ -32,7 +35,24 @@ bool ReadThresholds(const toml::table& table, Thresholds& out, std::string& erro
       error = "`max_expected_cycle_time` must be a duration string such as \"10 s\"";
       return false;
     }
+    // A number, optional white space, and a unit of time, as in a model.
+    std::size_t used = 0;
+    double number = 0;
+    try {
+      number = std::stod(*text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    std::string unit = text->substr(used);
+    unit.erase(0, unit.find_first_not_of(' '));
+    const Unit* found = used > 0 ? FindUnit(unit) : nullptr;
+    if (found == nullptr || found->dimension != Dimension::Of(0, 0, 1, 0) || number < 0) {
+      error = "`max_expected_cycle_time` must be a duration such as \"10 s\" or \"500 ms\", not \"" +
+              *text + "\"";
+      return false;
+    }
     out.max_expected_cycle_time = *text;
+    out.max_expected_cycle_seconds = number * found->to_si;
   }
   if (const toml::array* list = table["success_outcomes"].as_array()) {
     for (const auto& item : *list) {

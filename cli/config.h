@@ -24,6 +24,7 @@ namespace lr {
 struct Thresholds {
   std::optional<double> min_success_probability;
   std::optional<std::string> max_expected_cycle_time;  // a Duration literal, e.g. "10 s"
+  std::optional<double> max_expected_cycle_seconds;     // the same in seconds
   std::vector<std::string> success_outcomes;
 };
 

@@ -41,6 +41,13 @@ int main(int argc, char** argv) {
   if (argc > 1 && (std::string_view(argv[1]) == "verify" || std::string_view(argv[1]) == "simulate")) {
     return ExecVerify(argc, argv);
   }
+  // `analyze --workcell` takes its durations from the simulation, in the kinematic executable.
+  if (argc > 1 && std::string_view(argv[1]) == "analyze") {
+    for (int i = 2; i < argc; ++i) {
+      const std::string_view arg = argv[i];
+      if (arg == "--workcell" || arg.rfind("--workcell=", 0) == 0) return ExecVerify(argc, argv);
+    }
+  }
   CLI::App app{kDescription, "lightrocks"};
   app.set_version_flag("--version", std::string("lightrocks ") + LR_VERSION);
   app.require_subcommand(1);
@@ -96,6 +103,13 @@ int main(int argc, char** argv) {
   statechart_cmd->add_option("--format", statechart.format, "output format")
       ->check(CLI::IsMember({"json", "dot"}));
 
+  lr::AnalyzeCommandOptions analyze;
+  std::string analyze_format = "text", analyze_config;
+  CLI::App* analyze_cmd = app.add_subcommand(
+      "analyze", "outcome probabilities, expected cycle time and expected action runs of every "
+                 "net (exact, sparse LU); gates LR502/LR503 from lightrocks.toml [thresholds]");
+  lr::AddAnalyzeOptions(*analyze_cmd, analyze, analyze_format, analyze_config);
+
   std::string code;
   bool all = false;
   CLI::App* explain_cmd = app.add_subcommand("explain", "explain a diagnostic code");
@@ -135,6 +149,10 @@ int main(int argc, char** argv) {
     if (!lr::ApplyConfig("", from_config)) return 2;
     for (const std::string& root : from_config.roots) statechart.roots.push_back(root);
     return lr::RunStatechartCommand(statechart, std::cout, std::cerr);
+  }
+  if (analyze_cmd->parsed()) {
+    if (!lr::FinishAnalyzeOptions(analyze, analyze_format, analyze_config)) return 2;
+    return lr::RunAnalyzeCommand(analyze, std::cout, std::cerr);
   }
   if (explain_cmd->parsed()) {
     if (code.empty() && !all) {

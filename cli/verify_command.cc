@@ -140,6 +140,46 @@ std::string ResultsJson(const VerifyReport& verify, const std::vector<Simulation
 
 }  // namespace
 
+DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::ostream& err) {
+  return [options, &err](CheckRun& run, DiagnosticSink& sink, bool& ok) {
+    std::map<std::string, double> durations;
+    const fs::path wanted = fs::absolute(options.check.check.workcell).lexically_normal();
+    const ModelSymbol* workcell = nullptr;
+    for (std::size_t i = 0; i < run.models.files.size(); ++i) {
+      if (fs::absolute(run.models.files[i].display_path).lexically_normal() == wanted) {
+        const ModelSymbol* model = run.symbols->ModelOfFile(i);
+        if (model && model->kind == ast::ModelKind::kWorkcell) workcell = model;
+      }
+    }
+    if (workcell == nullptr) {
+      err << "lightrocks: error: `" << options.check.check.workcell
+          << "` holds no workcell (give it among the paths too)\n";
+      ok = false;
+      return durations;
+    }
+    VerifyOptions verify;
+    std::unique_ptr<KinematicCell> cell =
+        BuildKinematicCell(*run.program, *workcell, run.models.sources, sink, verify);
+    if (!cell->usable()) return durations;
+    SimOptions sim;
+    sim.max_cycles = std::max(1, options.max_cycles);
+    // Findings of the simulation belong to `verify`; here only the durations are wanted.
+    DiagnosticSink scratch;
+    for (const ModelSymbol& model : run.symbols->models()) {
+      const bool net = model.kind == ast::ModelKind::kSkill || model.kind == ast::ModelKind::kTask ||
+                       model.kind == ast::ModelKind::kProcess;
+      if (!net || !run.models.files[model.file_index].requested) continue;
+      const SimulationReport report = Simulate(*run.program, model, *cell, scratch, sim);
+      for (const auto& [path, measured] : report.action_durations) {
+        if (measured.second > 0) {
+          durations[model.name + "/" + path] = measured.first / static_cast<double>(measured.second);
+        }
+      }
+    }
+    return durations;
+  };
+}
+
 int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
   KinematicRun k;
   DiagnosticSink sink;

@@ -83,6 +83,18 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"exhaustive", "first"}));
   simulate_cmd->add_option("--trace", simulate.trace, "write the JSON-lines trace to FILE");
 
+  lr::AnalyzeCommandOptions analyze;
+  lr::VerifyCommandOptions analyze_verify;  // the workcell and tolerances of the simulation
+  std::string analyze_format = "text", analyze_config;
+  CLI::App* analyze_cmd = app.add_subcommand(
+      "analyze", "outcome probabilities and expected cycle time, with action durations from "
+                 "simulating the models in the workcell");
+  lr::AddAnalyzeOptions(*analyze_cmd, analyze, analyze_format, analyze_config);
+  analyze_cmd->add_option("--workcell", analyze_verify.check.check.workcell, "the workcell")
+      ->required();
+  analyze_cmd->add_option("--max-cycles", analyze_verify.max_cycles,
+                          "cycle bound K of the simulation that measures the durations");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -90,6 +102,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "lightrocks: error: " << e.what() << " (see `lightrocks --help`)\n";
     return 2;
+  }
+  if (analyze_cmd->parsed()) {
+    if (!lr::FinishAnalyzeOptions(analyze, analyze_format, analyze_config)) return 2;
+    analyze.check.check.workcell = analyze_verify.check.check.workcell;
+    analyze_verify.check.check = analyze.check.check;
+    return lr::RunAnalyzeCommand(analyze, std::cout, std::cerr,
+                                 lr::SimulatedDurations(analyze_verify, std::cerr));
   }
   if (verify_cmd->parsed()) {
     if (const int code = Finish(verify, verify_format, verify_config); code != 0) return code;

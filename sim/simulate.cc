@@ -53,6 +53,9 @@ class Explorer {
     }
     ++report_.steps;
     const Execution execution = machine_.Execute(state, witness_);
+    auto& measured = report_.action_durations[machine_.PathOf(state)];
+    measured.first += execution.duration;
+    ++measured.second;
     if (execution.stopped) {
       summary.stopped = 1;
       if (options_.record_paths) Record(PathEnd{PathEnd::Kind::kStopped, {}});
@@ -149,6 +152,9 @@ void RunOnce(Machine& machine, KinematicCell& cell, State state, const SimOption
     }
     ++report.steps;
     const Execution execution = machine.Execute(state, witness);
+    auto& measured = report.action_durations[machine.PathOf(state)];
+    measured.first += execution.duration;
+    ++measured.second;
     const std::vector<std::string> chain = machine.ChainOf(state);
     const std::string path = machine.PathOf(state);
     TraceStep step;

@@ -6,6 +6,7 @@
 /// explored path is checked in the workcell; findings carry the path that leads to them.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,9 @@ struct SimulationReport {
   std::optional<double> min_cycle, max_cycle;  // s over complete paths
   std::vector<std::string> outcomes;  // root outcomes reached, in declaration order
   std::vector<MotionRow> motions;
+  /// Per action instance (path below the root): total duration and number of distinct states
+  /// that ran it, for the mean durations of the probabilistic analysis.
+  std::map<std::string, std::pair<double, std::uint64_t>> action_durations;
   std::vector<TraceStep> trace;       // scenario and first modes with `trace`
   PathEnd end;                        // scenario and first modes
   std::vector<ExploredPath> explored;  // `record_paths`

@@ -18,6 +18,7 @@ add_executable(lr_analysis_tests
   analysis/resolve_test.cc
   analysis/net_property_test.cc
   analysis/statechart_test.cc
+  analysis/probability_test.cc
 )
 target_link_libraries(lr_analysis_tests PRIVATE lr_driver lr_analysis lr_verification lr_sim GTest::gtest_main)
 target_compile_definitions(lr_analysis_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

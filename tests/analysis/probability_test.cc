@@ -1,0 +1,327 @@
+// The probabilistic analysis against closed forms (Knuth–Yao's die, geometric retries), against
+// the flattened chain of the statechart, and against a seeded Monte Carlo run on random nets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+
+#include "analysis/markov_chain.h"
+#include "analysis/probability.h"
+#include "analysis/statechart.h"
+#include "cli/driver.h"
+
+namespace lr {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kModels = std::string(LR_SOURCE_DIR) + "/tests/analysis/models";
+
+struct Loaded {
+  std::unique_ptr<CheckRun> run;
+  const ModelSymbol* Model(const std::string& name) const {
+    for (const ModelSymbol& model : run->symbols->models()) {
+      if (model.name == name) return &model;
+    }
+    return nullptr;
+  }
+};
+
+Loaded Load(const std::string& folder, const std::string& root) {
+  return Loaded{RunCheck(CheckOptionsFor({folder}, {root}))};
+}
+
+double Outcome(const NetProbabilities& r, const std::string& name) {
+  for (const auto& [outcome, p] : r.outcomes) {
+    if (outcome == name) return p;
+  }
+  return -1;
+}
+
+double Runs(const NetProbabilities& r, const std::string& action) {
+  for (const auto& [name, count] : r.executions) {
+    if (name == action) return count;
+  }
+  return 0;
+}
+
+TEST(Probability, KnuthYaoDieIsExactlyFair) {
+  const Loaded loaded = Load(kModels + "/prob", kModels);
+  DiagnosticSink sink;
+  ProbabilityAnalysis analysis(*loaded.run->program, sink, {});
+  const NetProbabilities& die = analysis.Analyze(*loaded.Model("Die"));
+  ASSERT_TRUE(die.solved) << die.error;
+  for (const char* face : {"one", "two", "three", "four", "five", "six"}) {
+    // PRISM's iterative default gives 0.16666650772 (an error of 1.6e-7); the LU is exact.
+    EXPECT_NEAR(Outcome(die, face), 1.0 / 6, 1e-12) << face;
+  }
+  EXPECT_NEAR(Runs(die, "prob.Flip"), 11.0 / 3, 1e-12);  // expected coin flips
+  EXPECT_NEAR(die.expected_time, 11.0 / 3, 1e-12);       // one second per flip
+  EXPECT_EQ(die.stuck, 0);
+  EXPECT_EQ(die.livelock, 0);
+}
+
+TEST(Probability, GeometricRetryTakesOneOverPTries) {
+  const Loaded loaded = Load(kModels + "/prob", kModels);
+  DiagnosticSink sink;
+  ProbabilityAnalysis analysis(*loaded.run->program, sink, {});
+  const NetProbabilities& retry = analysis.Analyze(*loaded.Model("Retry"));
+  EXPECT_NEAR(Outcome(retry, "done"), 1, 1e-12);
+  EXPECT_NEAR(Runs(retry, "prob.Try"), 1 / 0.3, 1e-12);
+  EXPECT_NEAR(retry.expected_time, 2 / 0.3, 1e-12);
+}
+
+TEST(Probability, UnhandledOutcomesAndLivelocksAreMassThatNeverFinishes) {
+  const Loaded loaded = Load(kModels + "/prob", kModels);
+  DiagnosticSink sink;
+  ProbabilityAnalysis analysis(*loaded.run->program, sink, {});
+  const NetProbabilities& leaky = analysis.Analyze(*loaded.Model("Leaky"));
+  ASSERT_TRUE(leaky.solved);
+  EXPECT_NEAR(Outcome(leaky, "done"), 0.25, 1e-12);
+  EXPECT_NEAR(leaky.stuck, 0.25, 1e-12);     // drop:tails (LR404)
+  EXPECT_NEAR(leaky.livelock, 0.5, 1e-12);  // spin (LR407)
+  EXPECT_TRUE(std::isinf(leaky.expected_time));
+}
+
+// The flattened chain: one state per action instance of the statechart, outcomes followed up
+// through final states, solved as one chain.
+struct Flattened {
+  std::map<std::string, double> outcomes;
+  double stuck = 0, time = 0, runs = 0;
+};
+
+Flattened Flatten(const Program& program, const ModelSymbol& root, ProbabilityAnalysis& analysis) {
+  const Statechart chart = BuildStatechart(program, root);
+  std::map<int, std::uint32_t> index;
+  std::vector<int> simple;
+  for (std::size_t s = 0; s < chart.states.size(); ++s) {
+    if (chart.states[s].kind == StatechartState::Kind::kSimple) {
+      index[static_cast<int>(s)] = static_cast<std::uint32_t>(simple.size());
+      simple.push_back(static_cast<int>(s));
+    }
+  }
+  auto path_of = [&](int s) {
+    std::string path;
+    for (; s >= 0; s = chart.states[s].parent) path = chart.states[s].name + (path.empty() ? "" : "/") + path;
+    return path;
+  };
+  auto descend = [&](int s) {
+    while (chart.states[s].kind == StatechartState::Kind::kComposite) s = chart.states[s].initial;
+    return s;
+  };
+  const ModelInfo& root_info = program.info(&root);
+  AbsorbingChain chain;
+  chain.transient = static_cast<std::uint32_t>(simple.size());
+  chain.absorbing = static_cast<std::uint32_t>(root_info.outcomes.size()) + 1;  // + stuck
+  chain.start = index.at(descend(0));
+  for (const int s : simple) {
+    const auto& action = *chart.states[s].model;
+    const auto& action_ast = std::get<ast::Action>(action.file->model);
+    chain.cost.resize(simple.size());
+    chain.cost[index[s]] = action_ast.duration ? std::get<ast::QuantityLiteral>(action_ast.duration->node).value_in_si : 0;
+    for (const auto& [outcome, p] : analysis.ActionDistribution(action, path_of(s))) {
+      int from = s;
+      std::string o = outcome;
+      bool done = false;
+      while (!done) {
+        const StatechartTransition* taken = nullptr;
+        for (const auto& t : chart.transitions) {
+          if (t.source == from && t.outcome == o && taken == nullptr) taken = &t;
+        }
+        if (taken == nullptr) {
+          chain.edges.push_back({index[s], chain.absorbing - 1, true, p});
+          done = true;
+        } else if (chart.states[taken->target].kind == StatechartState::Kind::kFinal) {
+          from = chart.states[taken->target].parent;
+          o = chart.states[taken->target].name;
+          if (from == 0) {
+            const auto k = std::find(root_info.outcomes.begin(), root_info.outcomes.end(), o) -
+                           root_info.outcomes.begin();
+            chain.edges.push_back({index[s], static_cast<std::uint32_t>(k), true, p});
+            done = true;
+          }
+        } else {
+          chain.edges.push_back({index[s], index.at(descend(taken->target)), false, p});
+          done = true;
+        }
+      }
+    }
+  }
+  const ChainSolution solution = SolveChain(chain);
+  Flattened flat;
+  for (std::size_t k = 0; k < root_info.outcomes.size(); ++k) {
+    flat.outcomes[root_info.outcomes[k]] = solution.absorption[k];
+  }
+  flat.stuck = solution.absorption.back();
+  flat.time = solution.expected_cost;
+  for (double v : solution.visits) flat.runs += v;
+  return flat;
+}
+
+TEST(Probability, CompositionAcrossLayersEqualsTheFlattenedChain) {
+  const std::pair<std::string, std::string> cases[] = {
+      {kModels + "/prob", "TwoDice"},
+      {std::string(LR_SOURCE_DIR) + "/models/assembly", "ScrewAssembly"},
+      {std::string(LR_SOURCE_DIR) + "/models/assembly", "PlugSafetySockets"},
+  };
+  for (const auto& [folder, name] : cases) {
+    const Loaded loaded = Load(folder, folder == kModels + "/prob" ? kModels : std::string(LR_SOURCE_DIR) + "/models");
+    const ModelSymbol* root = loaded.Model(name);
+    ASSERT_NE(root, nullptr) << name;
+    DiagnosticSink sink;
+    ProbabilityAnalysis analysis(*loaded.run->program, sink, {});
+    const NetProbabilities& composed = analysis.Analyze(*root);
+    ASSERT_TRUE(composed.solved) << name << ": " << composed.error;
+    const Flattened flat = Flatten(*loaded.run->program, *root, analysis);
+    for (const auto& [outcome, p] : composed.outcomes) EXPECT_NEAR(p, flat.outcomes.at(outcome), 1e-12) << name;
+    EXPECT_NEAR(composed.stuck, flat.stuck, 1e-12) << name;
+    EXPECT_NEAR(composed.expected_time, flat.time, 1e-9) << name;
+    double runs = 0;
+    for (const auto& [action, count] : composed.executions) runs += count;
+    EXPECT_NEAR(runs, flat.runs, 1e-9) << name;
+  }
+}
+
+// Random nets, written as models: the solution against a seeded Monte Carlo run of the net.
+TEST(Probability, RandomNetsAgreeWithMonteCarloWithinFourStandardErrors) {
+  const fs::path dir = fs::temp_directory_path() / "lr-probability-random";
+  std::mt19937_64 rng(20261214);
+  for (int net_index = 0; net_index < 12; ++net_index) {
+    fs::remove_all(dir);
+    fs::create_directories(dir / "rnd");
+    std::ofstream(dir / "rnd" / "Api.cd") << "package rnd;\n\n<<robot>> classdiagram Api {\n"
+                                          << "  interface Dev {\n    void act();\n  }\n}\n";
+    // Three actions with 1–3 exits and random likelihoods.
+    std::vector<std::vector<double>> likelihoods;
+    for (int a = 0; a < 3; ++a) {
+      const int exits = 1 + static_cast<int>(rng() % 3);
+      std::vector<double> p(exits);
+      double sum = 0;
+      for (double& x : p) sum += (x = 0.05 + static_cast<double>(rng() % 1000) / 1000.0);
+      std::ofstream file(dir / "rnd" / ("A" + std::to_string(a) + ".action"));
+      file << "package rnd;\n\naction A" << a << " {\n  parameters {\n    Dev dev;\n  }\n"
+           << "  execution {\n    dev.act();\n  }\n";
+      double written = 0;
+      for (int e = 0; e < exits; ++e) {
+        p[e] /= sum;
+        char buffer[64];
+        // The last likelihood takes the rest, so that the written values sum to 1 exactly.
+        std::snprintf(buffer, sizeof buffer, "%.17g", e + 1 == exits ? 1 - written : p[e]);
+        written += std::stod(buffer);
+        p[e] = std::stod(buffer);
+        file << "  exit o" << e << " (p = " << buffer << "): true;\n";
+      }
+      file << "  duration " << (a + 1) << " s;\n}\n";
+      likelihoods.push_back(p);
+    }
+    const int nodes = 3 + static_cast<int>(rng() % 6);
+    std::vector<int> model(nodes);
+    std::ofstream net(dir / "rnd" / "Net.skill");
+    net << "package rnd;\n\nskill Net {\n  outcomes win, lose;\n\n";
+    for (int n = 0; n < nodes; ++n) {
+      model[n] = static_cast<int>(rng() % 3);
+      net << "  A" << model[n] << " n" << n << ";\n";
+    }
+    net << "\n  start -> n0;\n";
+    // Targets: another node (index), or win (-1) / lose (-2); some outcomes left unhandled (-3).
+    std::vector<std::vector<int>> target(nodes);
+    for (int n = 0; n < nodes; ++n) {
+      for (std::size_t e = 0; e < likelihoods[model[n]].size(); ++e) {
+        const int roll = static_cast<int>(rng() % 10);
+        const int t = roll < 6 ? static_cast<int>(rng() % nodes) : roll < 8 ? -1 : roll < 9 ? -2 : -3;
+        target[n].push_back(t);
+        if (t == -3) continue;
+        net << "  n" << n << ":o" << e << " -> " << (t == -1 ? "win" : t == -2 ? "lose" : "n" + std::to_string(t))
+            << ";\n";
+      }
+    }
+    net << "}\n";
+    net.close();
+    const Loaded loaded = Load(dir.string(), dir.string());
+    DiagnosticSink sink;
+    ProbabilityAnalysis analysis(*loaded.run->program, sink, {});
+    const NetProbabilities& exact = analysis.Analyze(*loaded.Model("Net"));
+    ASSERT_TRUE(exact.solved) << exact.error;
+    // Monte Carlo: walk the net, sampling each action's outcome.
+    constexpr int kSamples = 20000;
+    int win = 0, lose = 0, stuck = 0, forever = 0;
+    for (int s = 0; s < kSamples; ++s) {
+      int at = 0;
+      for (int step = 0;; ++step) {
+        if (step == 5000) {
+          ++forever;
+          break;
+        }
+        const auto& p = likelihoods[model[at]];
+        double u = std::uniform_real_distribution<double>(0, 1)(rng);
+        std::size_t e = 0;
+        while (e + 1 < p.size() && u >= p[e]) u -= p[e++];
+        const int t = target[at][e];
+        if (t == -1) { ++win; break; }
+        if (t == -2) { ++lose; break; }
+        if (t == -3) { ++stuck; break; }
+        at = t;
+      }
+    }
+    auto agrees = [&](double p, int count, const char* what) {
+      const double estimate = static_cast<double>(count) / kSamples;
+      const double se = std::sqrt(std::max(p * (1 - p), 1e-12) / kSamples);
+      EXPECT_LE(std::abs(estimate - p), 4 * se + 1e-9)
+          << "net " << net_index << " " << what << ": exact " << p << ", Monte Carlo " << estimate;
+    };
+    agrees(Outcome(exact, "win"), win, "win");
+    agrees(Outcome(exact, "lose"), lose, "lose");
+    agrees(exact.stuck, stuck, "stuck");
+    agrees(exact.livelock, forever, "never finishes");
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Probability, OutcomeStatisticsAreLaplaceSmoothed) {
+  const Loaded loaded = Load(kModels + "/prob", kModels);
+  SourceManager& sources = loaded.run->models.sources;
+  const FileId file = sources.Add("stats.csv",
+                                  "path,outcome,count\n"
+                                  "Retry/attempt,ok,8\n"
+                                  "Retry/attempt,fail,0\n"
+                                  "Retry/attempt,nonsense,3\n"
+                                  "not a line\n");
+  DiagnosticSink sink;
+  const OutcomeStats stats = ParseOutcomeStats(sources, file, sink);
+  ProbabilityOptions options;
+  options.stats = &stats;
+  ProbabilityAnalysis analysis(*loaded.run->program, sink, options);
+  const NetProbabilities& retry = analysis.Analyze(*loaded.Model("Retry"));
+  // p(ok) = (8 + 1) / (8 + 2): nine tries of ten succeed, so 10/9 tries are expected.
+  EXPECT_NEAR(Runs(retry, "prob.Try"), 10.0 / 9, 1e-12);
+  std::vector<std::string> codes;
+  for (const Diagnostic& d : sink.diagnostics()) codes.emplace_back(Info(d.code).name);
+  EXPECT_EQ(codes, (std::vector<std::string>{"LR504", "LR504"}));  // the bad line, `nonsense`
+  // Another instance of the same model keeps the declared likelihoods.
+  const NetProbabilities& twice = analysis.Analyze(*loaded.Model("TwoDice"));
+  EXPECT_NEAR(Runs(twice, "prob.Try"), 1 / 0.3, 1e-12);
+}
+
+TEST(Probability, ChainSolverHandlesAMillionStates) {
+  // A long chain with a retry at every state: every state is visited 1 / 0.9 times.
+  AbsorbingChain chain;
+  chain.transient = 1'000'000;
+  chain.absorbing = 1;
+  chain.cost.assign(chain.transient, 1.0);
+  for (std::uint32_t s = 0; s < chain.transient; ++s) {
+    const bool last = s + 1 == chain.transient;
+    chain.edges.push_back({s, last ? 0u : s + 1, last, 0.9});
+    chain.edges.push_back({s, s, false, 0.1});
+  }
+  const ChainSolution solution = SolveChain(chain);
+  ASSERT_TRUE(solution.solved) << solution.error;
+  EXPECT_NEAR(solution.absorption[0], 1, 1e-9);
+  EXPECT_NEAR(solution.visits[0], 1 / 0.9, 1e-12);
+  EXPECT_NEAR(solution.visits.back(), 1 / 0.9, 1e-9);
+  EXPECT_NEAR(solution.expected_cost, 1e6 / 0.9, 1e-3);
+}
+
+}  // namespace
+}  // namespace lr
