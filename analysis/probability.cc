@@ -437,7 +437,7 @@ void CheckGate(const NetProbabilities& result, const Gate& gate, DiagnosticSink&
                     *gate.max_expected_time);
     } else {
       std::snprintf(buffer, sizeof buffer,
-                    "the expected cycle time of `%s` is %.3g s, above the budget of %.3g s",
+                    "the expected cycle time of `%s` is %.5g s, above the budget of %.5g s",
                     result.model->name.c_str(), result.expected_time, *gate.max_expected_time);
     }
     Diagnostic& d = sink.Report(Code::LR503, at, buffer);

@@ -105,6 +105,50 @@ std::string RenderJson(const std::vector<NetProbabilities>& results) {
 
 }  // namespace
 
+std::vector<NetProbabilities> RunProbabilityAnalysis(const CheckRun& run_ref,
+                                                     const AnalyzeCommandOptions& options,
+                                                     const OutcomeStats* stats,
+                                                     const std::map<std::string, double>* durations,
+                                                     DiagnosticSink& sink) {
+  const CheckRun* run = &run_ref;
+  ProbabilityOptions probability;
+  probability.stats = stats;
+  probability.simulated_durations = durations;
+  probability.default_success = options.thresholds.success_outcomes;
+  for (const auto& [name, t] : options.process_thresholds) {
+    if (!t.success_outcomes.empty()) probability.success_by_model[name] = t.success_outcomes;
+  }
+  probability.failure_paths = options.failure_paths;
+  ProbabilityAnalysis analysis(*run->program, sink, probability);
+  std::vector<NetProbabilities> results;
+  // The gates apply to the requested nets no other requested net uses (the processes of a
+  // library), and to every net with its own `[thresholds.NAME]` table.
+  std::set<const ModelSymbol*> used;
+  for (const ModelSymbol& model : run->symbols->models()) {
+    if (!run->models.files[model.file_index].requested) continue;
+    for (const ModelSymbol* node : run->program->info(&model).node_models) {
+      if (node != nullptr && node != &model) used.insert(node);
+    }
+  }
+  for (const ModelSymbol& model : run->symbols->models()) {
+    const bool net = model.kind == ast::ModelKind::kSkill || model.kind == ast::ModelKind::kTask ||
+                     model.kind == ast::ModelKind::kProcess;
+    if (!net || !run->models.files[model.file_index].requested) continue;
+    results.push_back(analysis.Analyze(model));
+    auto own = options.process_thresholds.find(model.name);
+    if (used.contains(&model) && own == options.process_thresholds.end()) continue;
+    Gate gate;
+    gate.min_success_probability = options.thresholds.min_success_probability;
+    gate.max_expected_time = options.thresholds.max_expected_cycle_seconds;
+    if (own != options.process_thresholds.end()) {
+      if (own->second.min_success_probability) gate.min_success_probability = own->second.min_success_probability;
+      if (own->second.max_expected_cycle_seconds) gate.max_expected_time = own->second.max_expected_cycle_seconds;
+    }
+    CheckGate(results.back(), gate, sink);
+  }
+  return results;
+}
+
 int RunAnalyzeCommand(const AnalyzeCommandOptions& options, std::ostream& out, std::ostream& err,
                       const DurationProvider& durations) {
   std::unique_ptr<CheckRun> run = RunCheck(options.check.check);
@@ -130,36 +174,8 @@ int RunAnalyzeCommand(const AnalyzeCommandOptions& options, std::ostream& out, s
     simulated = durations(*run, sink, ok);
     if (!ok) return 2;
   }
-  ProbabilityOptions probability;
-  probability.stats = stats ? &*stats : nullptr;
-  probability.simulated_durations = durations ? &simulated : nullptr;
-  probability.default_success = options.thresholds.success_outcomes;
-  for (const auto& [name, t] : options.process_thresholds) {
-    if (!t.success_outcomes.empty()) probability.success_by_model[name] = t.success_outcomes;
-  }
-  probability.failure_paths = options.failure_paths;
-  ProbabilityAnalysis analysis(*run->program, sink, probability);
-  std::vector<NetProbabilities> results;
-  std::set<std::string> used_roots;
-  for (const ModelSymbol& model : run->symbols->models()) {
-    const FileId id = run->models.files[model.file_index].id;
-    const bool net = model.kind == ast::ModelKind::kSkill || model.kind == ast::ModelKind::kTask ||
-                     model.kind == ast::ModelKind::kProcess;
-    if (!net || !run->models.files[model.file_index].requested) continue;
-    (void)id;
-    results.push_back(analysis.Analyze(model));
-    used_roots.insert(model.name);
-    if (model.kind != ast::ModelKind::kProcess) continue;
-    // Gates: the process's own table, else the global values.
-    Gate gate;
-    gate.min_success_probability = options.thresholds.min_success_probability;
-    gate.max_expected_time = options.thresholds.max_expected_cycle_seconds;
-    if (auto it = options.process_thresholds.find(model.name); it != options.process_thresholds.end()) {
-      if (it->second.min_success_probability) gate.min_success_probability = it->second.min_success_probability;
-      if (it->second.max_expected_cycle_seconds) gate.max_expected_time = it->second.max_expected_cycle_seconds;
-    }
-    CheckGate(results.back(), gate, sink);
-  }
+  std::vector<NetProbabilities> results = RunProbabilityAnalysis(
+      *run, options, stats ? &*stats : nullptr, durations ? &simulated : nullptr, sink);
   std::sort(results.begin(), results.end(), [](const NetProbabilities& a, const NetProbabilities& b) {
     return a.model->qualified_name < b.model->qualified_name;
   });

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/outcome_stats.h"
+#include "analysis/probability.h"
 #include "cli/config.h"
 #include "cli/driver.h"
 
@@ -69,6 +71,14 @@ using DurationProvider =
 
 int RunAnalyzeCommand(const AnalyzeCommandOptions& options, std::ostream& out, std::ostream& err,
                       const DurationProvider& durations = {});
+
+/// The analysis behind `analyze` on a finished check run: every requested net, and the gates
+/// (LR502, LR503) into `sink`.
+std::vector<NetProbabilities> RunProbabilityAnalysis(const CheckRun& run,
+                                                     const AnalyzeCommandOptions& options,
+                                                     const OutcomeStats* stats,
+                                                     const std::map<std::string, double>* durations,
+                                                     DiagnosticSink& sink);
 
 /// For `analyze --workcell`: simulates the requested nets exhaustively in the workcell and
 /// gives the mean duration of every action instance it ran (lr_verify_driver).

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 // Examples that need a phase this build does not run from `check` and `verify`: the
 // probabilistic gates (LR502, LR503) and the simulation, which starts at `home` and so checks
 // the motion to a skill's first target (the LR603–LR605 examples, LR611).
-const std::set<std::string> kNotFromCheck = {"LR502", "LR503", "LR614", "LR615"};
+const std::set<std::string> kNotFromCheck = {"LR614", "LR615"};
 
 struct ExampleFile {
   std::string path;
@@ -48,14 +48,37 @@ std::vector<ExampleFile> Blocks(const std::string& section) {
 }
 
 std::vector<Diagnostic> RunExample(const std::vector<ExampleFile>& files, const fs::path& dir) {
-  std::string workcell;
+  std::string workcell, config, stats_file;
   for (const ExampleFile& file : files) {
     fs::create_directories((dir / file.path).parent_path());
     std::ofstream(dir / file.path, std::ios::binary) << file.text;
     if (file.workcell) workcell = (dir / file.path).string();
+    if (file.path == "lightrocks.toml") config = (dir / file.path).string();
+    if (file.path.ends_with(".csv")) stats_file = file.text;
   }
   auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}, workcell));
   std::vector<Diagnostic> diagnostics = run->diagnostics;
+  // With thresholds or outcome statistics the example is also analysed, as `lightrocks analyze`.
+  if (!config.empty() || !stats_file.empty()) {
+    AnalyzeCommandOptions analyze;
+    if (!config.empty()) {
+      std::string error;
+      const std::optional<Config> loaded = LoadConfig(config, error);
+      EXPECT_TRUE(loaded.has_value()) << error;
+      if (loaded) {
+        analyze.thresholds = loaded->thresholds;
+        analyze.process_thresholds = loaded->process_thresholds;
+      }
+    }
+    DiagnosticSink sink;
+    std::optional<OutcomeStats> stats;
+    if (!stats_file.empty()) {
+      const FileId file = run->models.sources.Add((dir / "outcome-stats.csv").string(), stats_file);
+      stats = ParseOutcomeStats(run->models.sources, file, sink);
+    }
+    RunProbabilityAnalysis(*run, analyze, stats ? &*stats : nullptr, nullptr, sink);
+    for (const Diagnostic& d : sink.diagnostics()) diagnostics.push_back(d);
+  }
   // With a workcell the example is also verified, as `lightrocks verify` does.
   if (!workcell.empty()) {
     for (std::size_t i = 0; i < run->models.files.size(); ++i) {

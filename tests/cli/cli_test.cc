@@ -295,6 +295,51 @@ TEST(CliSimulate, PrintsStepsAndWritesTheTrace) {
             2);
 }
 
+TEST(CliAnalyze, ProbabilitiesGatesAndFormats) {
+  const fs::path dir = fs::path(testing::TempDir()) / "lr-cli-analyze";
+  fs::create_directories(dir);
+  {
+    std::ofstream config(dir / "gates.toml");
+    config << "[thresholds]\nmin_success_probability = 0.99\nmax_expected_cycle_time = \"1 s\"\n"
+              "[thresholds.ScrewAssembly]\nsuccess_outcomes = [\"assembled\"]\n";
+  }
+  Result text = Lightrocks("analyze -I models models/assembly/screwing models/assembly/common --config " +
+                           (dir / "gates.toml").string());
+  EXPECT_EQ(text.status, 0) << text.out;  // the gates are warnings
+  EXPECT_NE(text.out.find("process assembly.screwing.ScrewAssembly"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("warning[LR502]"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("warning[LR503]"), std::string::npos) << text.out;
+  Result json = Lightrocks("analyze models/assembly/screwing models/assembly/common --format json");
+  EXPECT_EQ(json.status, 0);
+  const nlohmann::json report = nlohmann::json::parse(json.out);
+  bool screwing = false;
+  for (const auto& net : report["results"]["nets"]) {
+    if (net["model"] != "assembly.screwing.Screwing") continue;
+    screwing = true;
+    EXPECT_NEAR(net["outcomes"]["fixed"].get<double>(), 0.7 / 0.82, 1e-12);
+    EXPECT_NEAR(net["expected_runs"]["assembly.screwing.Spin"].get<double>(), 1 / 0.82, 1e-12);
+  }
+  EXPECT_TRUE(screwing) << json.out;
+  // Statistics with a line that names nothing: LR504, an error.
+  {
+    std::ofstream stats(dir / "stats.csv");
+    stats << "path,outcome,count\nScrewing/spin,tightened,99\nScrewing/nowhere,done,1\n";
+  }
+  Result stats = Lightrocks("analyze models/assembly/screwing models/assembly/common --outcome-stats " +
+                            (dir / "stats.csv").string() + " --format sarif");
+  EXPECT_EQ(stats.status, 1) << stats.out;
+  EXPECT_NE(stats.out.find("\"ruleId\": \"LR504\""), std::string::npos) << stats.out;
+  // Durations from the simulation in the workcell.
+  Result simulated = Lightrocks("analyze --workcell models/cells/ScrewCell.workcell "
+                                "models/assembly/screwing models/assembly/common "
+                                "models/cells/ScrewCell.workcell");
+  EXPECT_EQ(simulated.status, 0) << simulated.out;
+  EXPECT_NE(simulated.out.find("simulated, 0 from `duration`, 0 zero"), std::string::npos)
+      << simulated.out;
+  EXPECT_EQ(Lightrocks("analyze models --outcome-stats /does/not/exist.csv").status, 2);
+  fs::remove_all(dir);
+}
+
 TEST(CliVerify, ExitCodesAndTables) {
   Result clean = Lightrocks("verify --workcell models/cells/ScrewCell.workcell models/assembly/screwing");
   EXPECT_EQ(clean.status, 0) << clean.out;
