@@ -131,6 +131,8 @@ ChainSolution SolveChain(const AbsorbingChain& chain) {
   }
   klu_common common;
   klu_defaults(&common);
+  // The defaults (BTF, then AMD per block, maximum-row scaling) were the fastest of the
+  // orderings and scalings tried on generated nets (bench/README.md).
   klu_symbolic* symbolic = klu_analyze(m, Ap.data(), Ai.data(), &common);
   klu_numeric* numeric = symbolic ? klu_factor(Ap.data(), Ai.data(), Ax.data(), symbolic, &common)
                                   : nullptr;

@@ -3,14 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <limits>
 #include <queue>
 #include <set>
+#include <unordered_map>
 
 #include "analysis/markov_chain.h"
 
 namespace lr {
 namespace {
+
+using OutcomeList = std::vector<std::pair<std::string, double>>;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -60,6 +64,8 @@ struct ProbabilityAnalysis::Impl {
   std::map<std::string, NetProbabilities> by_path;
   std::set<const ModelSymbol*> in_progress;
   std::set<std::string> reported;
+  AbsorbingChain* capture = nullptr;  // ChainOf: where the root's chain goes
+  std::string capture_path;
 
   Impl(const Program& p, DiagnosticSink& s, ProbabilityOptions o)
       : program(p), sink(s), options(std::move(o)) {
@@ -81,10 +87,12 @@ struct ProbabilityAnalysis::Impl {
   std::vector<std::pair<std::string, double>> Distribution(const ModelSymbol& action,
                                                            const std::string& path, bool* uniform);
   const NetProbabilities& Solve(const ModelSymbol& model, const std::string& path);
-  void FailurePaths(NetProbabilities& result, const ast::Net& net,
-                    const std::vector<std::vector<std::pair<std::string, double>>>& dist,
-                    const std::map<std::pair<std::size_t, std::string>, std::string>& labels_to,
-                    int start);
+  void FailurePaths(NetProbabilities& result, const ast::Net& net, const ModelInfo& info,
+                    const std::vector<const OutcomeList*>& dist,
+                    const std::vector<std::vector<std::int64_t>>& target_of, int start);
+  // Distributions of action models without statistics, computed once per model.
+  std::unordered_map<const ModelSymbol*, std::pair<std::vector<std::pair<std::string, double>>, bool>>
+      declared;
 };
 
 std::vector<std::pair<std::string, double>> ProbabilityAnalysis::Impl::Distribution(
@@ -174,32 +182,50 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
     return finish();
   }
   const std::size_t n = net->nodes.size();
-  std::map<std::string, std::size_t> node_of;
+  std::unordered_map<std::string_view, std::size_t> node_of;
+  node_of.reserve(n);
   for (std::size_t i = 0; i < n; ++i) node_of.try_emplace(net->nodes[i].name.name, i);
   std::map<std::string, std::size_t> outcome_of;
   for (std::size_t k = 0; k < info.outcomes.size(); ++k) outcome_of.try_emplace(info.outcomes[k], k);
 
   // Each node: its outcome distribution, time, and what it runs.
-  std::vector<std::vector<std::pair<std::string, double>>> dist(n);
+  static const OutcomeList kNone;
+  std::vector<const OutcomeList*> dist(n, &kNone);
+  std::deque<OutcomeList> owned;  // distributions from statistics, per instance
   std::vector<double> stuck(n, 0), livelock(n, 0), time(n, 0);
   std::vector<std::vector<std::pair<std::string, double>>> runs(n);
+  std::vector<const ModelSymbol*> action_of(n, nullptr);  // action nodes run their model once
   std::set<std::string> uniform;
+  // Instance paths matter only when statistics or simulated durations name some.
+  const bool by_instance = !specific.empty();
   for (std::size_t i = 0; i < n; ++i) {
     const ModelSymbol* child = i < info.node_models.size() ? info.node_models[i] : nullptr;
-    const std::string child_path = path + "/" + net->nodes[i].name.name;
+    const std::string child_path = by_instance ? path + "/" + net->nodes[i].name.name : std::string();
     if (child == nullptr) {
       stuck[i] = 1;  // unresolved (LR101): the run cannot go on
       continue;
     }
     if (child->kind == ast::ModelKind::kAction) {
       bool assumed = false;
-      dist[i] = Distribution(*child, child_path, &assumed);
+      if (by_instance && options.stats && options.stats->by_path.contains(child_path)) {
+        owned.push_back(Distribution(*child, child_path, &assumed));
+        dist[i] = &owned.back();
+      } else {
+        auto cached = declared.find(child);
+        if (cached == declared.end()) {
+          bool flat = false;
+          auto d = Distribution(*child, {}, &flat);
+          cached = declared.emplace(child, std::make_pair(std::move(d), flat)).first;
+        }
+        dist[i] = &cached->second.first;
+        assumed = cached->second.second;
+      }
       if (assumed) uniform.insert(child->qualified_name);
-      if (dist[i].empty()) stuck[i] = 1;
-      runs[i] = {{child->qualified_name, 1.0}};
+      if (dist[i]->empty()) stuck[i] = 1;
+      action_of[i] = child;
       const auto& action = std::get<ast::Action>(child->file->model);
       std::optional<double> seconds;
-      if (options.simulated_durations) {
+      if (by_instance && options.simulated_durations) {
         if (auto it = options.simulated_durations->find(child_path);
             it != options.simulated_durations->end()) {
           seconds = it->second;
@@ -214,7 +240,7 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
       continue;
     }
     const NetProbabilities& sub = Solve(*child, child_path);
-    dist[i] = sub.outcomes;
+    dist[i] = &sub.outcomes;
     stuck[i] = sub.solved ? sub.stuck : 1;
     livelock[i] = sub.livelock;
     time[i] = sub.expected_time;
@@ -226,25 +252,27 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
   }
   result.uniform_actions.assign(uniform.begin(), uniform.end());
 
-  // Where each (node, outcome) leads: a node, an outcome of the net, or nowhere (stuck).
-  constexpr std::size_t kOutcome = 1u << 31;
-  std::map<std::pair<std::size_t, std::string>, std::size_t> next;
-  std::map<std::pair<std::size_t, std::string>, std::string> labels_to;
+  // Where each (node, outcome) leads: a node, an outcome of the net (kOutcome | k), or
+  // nowhere (-1, stuck); parallel to `dist`.
+  constexpr std::int64_t kOutcome = std::int64_t{1} << 40;
+  std::vector<std::vector<std::int64_t>> target_of(n);
+  for (std::size_t i = 0; i < n; ++i) target_of[i].assign(dist[i]->size(), -1);
   int start = -1;
   std::optional<std::size_t> start_outcome;
   for (const ast::Transition& t : net->transitions) {
-    std::optional<std::size_t> target;
-    if (auto it = node_of.find(t.target.name); it != node_of.end()) target = it->second;
-    if (auto it = outcome_of.find(t.target.name); !target && it != outcome_of.end()) {
-      target = kOutcome | it->second;
+    std::int64_t target = -1;
+    if (auto it = node_of.find(t.target.name); it != node_of.end()) {
+      target = static_cast<std::int64_t>(it->second);
+    } else if (auto o = outcome_of.find(t.target.name); o != outcome_of.end()) {
+      target = kOutcome | static_cast<std::int64_t>(o->second);
     }
-    if (!target) continue;  // LR104
+    if (target < 0) continue;  // LR104
     if (t.from_start) {
       if (start < 0 && !start_outcome) {
-        if (*target & kOutcome) {
-          start_outcome = *target & ~kOutcome;
+        if (target & kOutcome) {
+          start_outcome = static_cast<std::size_t>(target & ~kOutcome);
         } else {
-          start = static_cast<int>(*target);
+          start = static_cast<int>(target);
         }
       }
       continue;
@@ -253,15 +281,9 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
       auto it = node_of.find(s.node.name);
       if (it == node_of.end()) continue;
       const std::size_t i = it->second;
-      std::vector<std::string> outcomes;
-      if (s.outcome) {
-        outcomes.push_back(s.outcome->name);
-      } else {
-        for (const auto& [o, p] : dist[i]) outcomes.push_back(o);
-      }
-      for (const std::string& o : outcomes) {
-        next.try_emplace({i, o}, *target);  // the first wins (LR405)
-        labels_to.try_emplace({i, o}, t.target.name);
+      for (std::size_t k = 0; k < dist[i]->size(); ++k) {
+        if (s.outcome && (*dist[i])[k].first != s.outcome->name) continue;
+        if (target_of[i][k] == -1) target_of[i][k] = target;  // the first wins (LR405)
       }
     }
   }
@@ -289,23 +311,28 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
     const auto outcomes = static_cast<std::uint32_t>(info.outcomes.size());
     chain.absorbing = outcomes + 2;  // the outcomes, stuck, and a child's livelock
     chain.start = static_cast<std::uint32_t>(start);
+    std::size_t edges = 0;
+    for (std::size_t i = 0; i < n; ++i) edges += dist[i]->size() + 2;
+    chain.edges.reserve(edges);
     for (std::size_t i = 0; i < n; ++i) {
       const auto from = static_cast<std::uint32_t>(i);
-      for (const auto& [o, p] : dist[i]) {
+      for (std::size_t k = 0; k < dist[i]->size(); ++k) {
+        const double p = (*dist[i])[k].second;
         if (p <= 0) continue;
-        auto it = next.find({i, o});
-        if (it == next.end()) {
+        const std::int64_t to = target_of[i][k];
+        if (to < 0) {
           chain.edges.push_back({from, outcomes, true, p});
-        } else if (it->second & kOutcome) {
-          chain.edges.push_back({from, static_cast<std::uint32_t>(it->second & ~kOutcome), true, p});
+        } else if (to & kOutcome) {
+          chain.edges.push_back({from, static_cast<std::uint32_t>(to & ~kOutcome), true, p});
         } else {
-          chain.edges.push_back({from, static_cast<std::uint32_t>(it->second), false, p});
+          chain.edges.push_back({from, static_cast<std::uint32_t>(to), false, p});
         }
       }
       if (stuck[i] > 0) chain.edges.push_back({from, outcomes, true, stuck[i]});
       if (livelock[i] > 0) chain.edges.push_back({from, outcomes + 1, true, livelock[i]});
     }
     const ChainSolution solution = SolveChain(chain);
+    if (capture != nullptr && path == capture_path) *capture = chain;
     result.system_size = solution.system_size;
     if (!solution.solved) {
       result.error = solution.error;
@@ -316,12 +343,15 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
       result.livelock = solution.livelock + solution.absorption[outcomes + 1];
       double expected = 0;
       std::map<std::string, double> executions;
+      std::unordered_map<const ModelSymbol*, double> direct;
       for (std::size_t i = 0; i < n; ++i) {
         const double v = solution.visits[i];
         if (v <= 0) continue;
         expected += v * time[i];
+        if (action_of[i] != nullptr) direct[action_of[i]] += v;
         for (const auto& [action, count] : runs[i]) executions[action] += v * count;
       }
+      for (const auto& [action, count] : direct) executions[action->qualified_name] += count;
       result.expected_time = result.livelock > 1e-12 ? kInfinity : expected;
       result.executions.assign(executions.begin(), executions.end());
     }
@@ -331,30 +361,36 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
       result.success_probability += p;
     }
   }
-  if (result.solved && start >= 0) FailurePaths(result, *net, dist, labels_to, start);
+  if (result.solved && start >= 0) FailurePaths(result, *net, info, dist, target_of, start);
   in_progress.erase(&model);
   return finish();
 }
 
 void ProbabilityAnalysis::Impl::FailurePaths(
-    NetProbabilities& result, const ast::Net& net,
-    const std::vector<std::vector<std::pair<std::string, double>>>& dist,
-    const std::map<std::pair<std::size_t, std::string>, std::string>& labels_to, int start) {
+    NetProbabilities& result, const ast::Net& net, const ModelInfo& info,
+    const std::vector<const OutcomeList*>& dist,
+    const std::vector<std::vector<std::int64_t>>& target_of, int start) {
+  constexpr std::int64_t kOutcome = std::int64_t{1} << 40;
   // Best-first over partial paths: they leave the queue in order of decreasing probability, so
   // the first failure ends found are the most likely failure paths.
+  // A record is one step: from node `from` with its outcome `k`, to `node` (or an end).
   struct Record {
-    int node;
-    int parent;
-    std::string step;
+    int node;    // the node reached, -1 at an end
+    int parent;  // the record before, -1 at the start
+    int from;    // the node whose outcome was taken
+    int k;       // that outcome's index
+    std::int64_t end;  // at an end: -1 stuck, else the outcome index
     double p;
   };
-  std::vector<Record> records{{start, -1, {}, 1.0}};
+  std::vector<Record> records{{start, -1, -1, -1, 0, 1.0}};
   auto cmp = [&](int a, int b) { return records[a].p < records[b].p; };
   std::priority_queue<int, std::vector<int>, decltype(cmp)> queue(cmp);
   queue.push(0);
-  std::map<std::string, std::size_t> node_of;
-  for (std::size_t i = 0; i < net.nodes.size(); ++i) node_of.try_emplace(net.nodes[i].name.name, i);
-  constexpr std::size_t kMaxRecords = 100'000;
+  auto label = [&](const Record& r) {
+    return net.nodes[static_cast<std::size_t>(r.from)].name.name + ":" +
+           (*dist[static_cast<std::size_t>(r.from)])[static_cast<std::size_t>(r.k)].first;
+  };
+  constexpr std::size_t kMaxRecords = 20'000;
   while (!queue.empty() && result.failure_paths.size() < options.failure_paths &&
          records.size() < kMaxRecords) {
     const int r = queue.top();
@@ -363,31 +399,29 @@ void ProbabilityAnalysis::Impl::FailurePaths(
     if (record.node < 0) {
       FailurePath path;
       path.probability = record.p;
-      path.end = record.step.substr(record.step.rfind(' ') + 1);
-      for (int k = record.parent; k > 0; k = records[k].parent) path.steps.push_back(records[k].step);
+      path.end = record.end < 0 ? "stuck" : info.outcomes[static_cast<std::size_t>(record.end)];
+      for (int k = r; k > 0; k = records[k].parent) path.steps.push_back(label(records[k]));
       std::reverse(path.steps.begin(), path.steps.end());
-      path.steps.push_back(record.step.substr(0, record.step.rfind(' ')));
       result.failure_paths.push_back(std::move(path));
       continue;
     }
     const auto i = static_cast<std::size_t>(record.node);
-    for (const auto& [o, p] : dist[i]) {
+    for (std::size_t k = 0; k < dist[i]->size(); ++k) {
+      const double p = (*dist[i])[k].second;
       if (p <= 0) continue;
-      const std::string step = net.nodes[i].name.name + ":" + o;
-      auto to = labels_to.find({i, o});
-      if (to == labels_to.end()) {
-        records.push_back({-1, r, step + " stuck", record.p * p});
-        queue.push(static_cast<int>(records.size() - 1));
-        continue;
+      const std::int64_t to = target_of[i][k];
+      Record next{-1, r, record.node, static_cast<int>(k), -1, record.p * p};
+      if (to >= 0 && !(to & kOutcome)) {
+        next.node = static_cast<int>(to);
+      } else if (to >= 0) {
+        next.end = to & ~kOutcome;
+        const std::string& outcome = info.outcomes[static_cast<std::size_t>(next.end)];
+        if (std::find(result.success.begin(), result.success.end(), outcome) != result.success.end()) {
+          continue;  // a success: not a failure path
+        }
       }
-      if (auto node = node_of.find(to->second); node != node_of.end()) {
-        records.push_back({static_cast<int>(node->second), r, step, record.p * p});
-        queue.push(static_cast<int>(records.size() - 1));
-      } else if (std::find(result.success.begin(), result.success.end(), to->second) ==
-                 result.success.end()) {
-        records.push_back({-1, r, step + " " + to->second, record.p * p});
-        queue.push(static_cast<int>(records.size() - 1));
-      }
+      records.push_back(next);
+      queue.push(static_cast<int>(records.size() - 1));
     }
   }
 }
@@ -400,6 +434,17 @@ ProbabilityAnalysis::~ProbabilityAnalysis() = default;
 
 const NetProbabilities& ProbabilityAnalysis::Analyze(const ModelSymbol& model) {
   return impl_->Solve(model, model.name);
+}
+
+AbsorbingChain ProbabilityAnalysis::ChainOf(const ModelSymbol& model) {
+  AbsorbingChain chain;
+  impl_->by_model.erase(&model);
+  impl_->by_path.erase(model.name);
+  impl_->capture = &chain;
+  impl_->capture_path = model.name;
+  impl_->Solve(model, model.name);
+  impl_->capture = nullptr;
+  return chain;
 }
 
 std::vector<std::pair<std::string, double>> ProbabilityAnalysis::ActionDistribution(

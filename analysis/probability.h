@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/markov_chain.h"
 #include "analysis/outcome_stats.h"
 #include "analysis/program.h"
 #include "frontend/diagnostic.h"
@@ -63,6 +64,9 @@ class ProbabilityAnalysis {
 
   /// `model` (a skill, task or process) analysed as the root of its runs.
   const NetProbabilities& Analyze(const ModelSymbol& model);
+
+  /// The chain the analysis solves for `model` as a root (for benchmarks and cross-checks).
+  AbsorbingChain ChainOf(const ModelSymbol& model);
 
   /// The outcome distribution of one action instance (exits' `p`, statistics, or uniform).
   std::vector<std::pair<std::string, double>> ActionDistribution(const ModelSymbol& action,

@@ -15,3 +15,8 @@ endif()
 # Exhaustive verification of the shipped case studies (issue 5's 2 s goal).
 add_executable(lr_bench_simulation bench_simulation.cc)
 target_link_libraries(lr_bench_simulation PRIVATE lr_driver lr_sim lr_verification)
+
+# The probabilistic analysis at scale, with a dense Eigen LU beside KLU (issue 6).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_executable(lr_bench_probability bench_probability.cc)
+target_link_libraries(lr_bench_probability PRIVATE lr_driver lr_analysis Eigen3::Eigen)
