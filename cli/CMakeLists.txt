@@ -16,10 +16,11 @@ add_library(lr_driver
   config.cc
   statechart_command.cc
   analyze_command.cc
+  generate_command.cc
   "${LR_EXPLANATIONS_CC}"
 )
 target_include_directories(lr_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lr_driver PUBLIC lr_analysis lr_reports lr_frontend CLI11::CLI11
+target_link_libraries(lr_driver PUBLIC lr_analysis lr_codegen lr_reports lr_frontend CLI11::CLI11
                       PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_compile_definitions(lr_driver PUBLIC LR_VERSION="${PROJECT_VERSION}")
 

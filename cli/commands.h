@@ -84,6 +84,15 @@ std::vector<NetProbabilities> RunProbabilityAnalysis(const CheckRun& run,
 /// gives the mean duration of every action instance it ran (lr_verify_driver).
 DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::ostream& err);
 
+struct GenerateCommandOptions {
+  CheckCommandOptions check;
+  std::string target;  // a generator's name
+  std::string output;  // the folder
+  bool list = false;   // list the targets
+};
+
+int RunGenerateCommand(const GenerateCommandOptions& options, std::ostream& out, std::ostream& err);
+
 struct FmtCommandOptions {
   std::vector<std::string> paths;
   bool check = false;  // report files whose layout differs; change nothing

@@ -110,6 +110,18 @@ int main(int argc, char** argv) {
                  "net (exact, sparse LU); gates LR502/LR503 from lightrocks.toml [thresholds]");
   lr::AddAnalyzeOptions(*analyze_cmd, analyze, analyze_format, analyze_config);
 
+  lr::GenerateCommandOptions generate;
+  std::string generate_config;
+  CLI::App* generate_cmd = app.add_subcommand(
+      "generate", "generate code from the statecharts of the given models (`--list` the targets)");
+  generate_cmd->add_option("paths", generate.check.check.paths, "model files or folders");
+  generate_cmd->add_option("-I,--include", generate.check.check.roots, "model-path root (repeatable)")
+      ->allow_extra_args(false);
+  generate_cmd->add_option("--target", generate.target, "the target (see --list)");
+  generate_cmd->add_option("-o,--output", generate.output, "the folder to write to");
+  generate_cmd->add_flag("--list", generate.list, "list the targets");
+  generate_cmd->add_option("--config", generate_config, "configuration file");
+
   std::string code;
   bool all = false;
   CLI::App* explain_cmd = app.add_subcommand("explain", "explain a diagnostic code");
@@ -149,6 +161,13 @@ int main(int argc, char** argv) {
     if (!lr::ApplyConfig("", from_config)) return 2;
     for (const std::string& root : from_config.roots) statechart.roots.push_back(root);
     return lr::RunStatechartCommand(statechart, std::cout, std::cerr);
+  }
+  if (generate_cmd->parsed()) {
+    if (!generate.list) {
+      if (!lr::ApplyConfig(generate_config, generate.check.check)) return 2;
+      if (generate.check.check.paths.empty()) generate.check.check.paths.push_back(".");
+    }
+    return lr::RunGenerateCommand(generate, std::cout, std::cerr);
   }
   if (analyze_cmd->parsed()) {
     if (!lr::FinishAnalyzeOptions(analyze, analyze_format, analyze_config)) return 2;

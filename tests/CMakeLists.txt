@@ -61,3 +61,10 @@ target_link_libraries(lr_sim_tests PRIVATE lr_verify_driver lr_sim GTest::gtest_
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(lr_sim_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_sim_tests PROPERTIES LABELS "sim;sanitize" DISCOVERY_TIMEOUT 60)
+
+# Code generation: registry, determinism, hostile names, SCXML through Qt's compiler.
+find_package(pugixml REQUIRED)
+add_executable(lr_codegen_tests codegen/codegen_test.cc)
+target_link_libraries(lr_codegen_tests PRIVATE lr_driver lr_codegen pugixml::pugixml GTest::gtest_main)
+target_compile_definitions(lr_codegen_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_codegen_tests PROPERTIES LABELS codegen DISCOVERY_TIMEOUT 60)

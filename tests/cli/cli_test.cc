@@ -295,6 +295,25 @@ TEST(CliSimulate, PrintsStepsAndWritesTheTrace) {
             2);
 }
 
+TEST(CliGenerate, ListsTargetsWritesFilesAndRefusesBrokenModels) {
+  Result list = Lightrocks("generate --list");
+  EXPECT_EQ(list.status, 0);
+  EXPECT_NE(list.out.find("scxml\t"), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find("dot\t"), std::string::npos) << list.out;
+  const fs::path dir = fs::path(testing::TempDir()) / "lr-cli-generate";
+  fs::remove_all(dir);
+  Result scxml = Lightrocks("generate --target scxml -o " + dir.string() + " models/assembly/screwing");
+  EXPECT_EQ(scxml.status, 0) << scxml.out;
+  EXPECT_TRUE(fs::exists(dir / "assembly/screwing/ScrewAssembly.scxml"));
+  EXPECT_EQ(Lightrocks("generate --target cobol -o " + dir.string() + " models").status, 2);
+  fs::remove_all(dir);
+  // Models with errors: the findings, and nothing written.
+  Result broken = Lightrocks("generate --target dot -o " + dir.string() +
+                             " models/examples/faulty/NoStart.skill -I models");
+  EXPECT_EQ(broken.status, 1) << broken.out;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
 TEST(CliAnalyze, ProbabilitiesGatesAndFormats) {
   const fs::path dir = fs::path(testing::TempDir()) / "lr-cli-analyze";
   fs::create_directories(dir);

@@ -1,0 +1,10 @@
+# Generators from the statechart IR (ARCHITECTURE.md): one target per file, listed in
+# generators.cc.
+add_library(lr_codegen
+  dot_target.cc
+  generators.cc
+  names.cc
+  scxml_target.cc
+)
+target_include_directories(lr_codegen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lr_codegen PUBLIC lr_analysis)

@@ -1,0 +1,140 @@
+// Generators: the registry, deterministic output, names that cannot break the output, and the
+// SCXML accepted by Qt's SCXML compiler when it is installed.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <pugixml.hpp>
+#include <set>
+
+#include "cli/driver.h"
+#include "codegen/generator.h"
+
+namespace lr {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = LR_SOURCE_DIR;
+
+std::vector<const ModelSymbol*> Requested(const CheckRun& run) {
+  std::vector<const ModelSymbol*> models;
+  for (const ModelSymbol& model : run.symbols->models()) {
+    if (run.models.files[model.file_index].requested) models.push_back(&model);
+  }
+  return models;
+}
+
+TEST(Codegen, TargetsAreRegisteredByName) {
+  std::vector<std::string> names;
+  for (const Generator* generator : Generators()) names.emplace_back(generator->name());
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  for (const char* name : {"dot", "scxml"}) {
+    ASSERT_NE(FindGenerator(name), nullptr) << name;
+    EXPECT_FALSE(FindGenerator(name)->description().empty());
+  }
+  EXPECT_EQ(FindGenerator("cobol"), nullptr);
+}
+
+// Every state id is unique and every transition targets one; the document is well-formed.
+void ExpectSoundScxml(const std::string& text, const std::string& what) {
+  pugi::xml_document document;
+  const pugi::xml_parse_result parsed = document.load_string(text.c_str());
+  ASSERT_TRUE(parsed) << what << ": " << parsed.description();
+  std::set<std::string> ids;
+  std::vector<std::string> targets;
+  std::function<void(const pugi::xml_node&)> walk = [&](const pugi::xml_node& node) {
+    if (const auto id = node.attribute("id")) {
+      EXPECT_TRUE(ids.insert(id.value()).second) << what << ": " << id.value();
+    }
+    if (const auto target = node.attribute("target")) targets.push_back(target.value());
+    if (const auto initial = node.attribute("initial")) targets.push_back(initial.value());
+    for (const pugi::xml_node& child : node.children()) walk(child);
+  };
+  walk(document.child("scxml"));
+  for (const std::string& target : targets) EXPECT_TRUE(ids.contains(target)) << what << ": " << target;
+}
+
+TEST(Codegen, ShippedModelsGiveDeterministicSoundScxmlAndDot) {
+  auto run = RunCheck(CheckOptionsFor({kSource + "/models/assembly", kSource + "/models/nxt"},
+                                      {kSource + "/models"}));
+  ASSERT_EQ(run->error_count(), 0u);
+  const auto models = Requested(*run);
+  for (const char* target : {"scxml", "dot"}) {
+    const auto first = FindGenerator(target)->Generate(*run->program, models);
+    const auto second = FindGenerator(target)->Generate(*run->program, models);
+    ASSERT_EQ(first.size(), second.size());
+    EXPECT_GE(first.size(), 20u) << target;
+    for (std::size_t f = 0; f < first.size(); ++f) {
+      EXPECT_EQ(first[f].path, second[f].path);
+      EXPECT_EQ(first[f].text, second[f].text) << first[f].path;
+      if (std::string(target) == "scxml") ExpectSoundScxml(first[f].text, first[f].path);
+    }
+  }
+}
+
+TEST(Codegen, HostileNamesAreMangledAndEscaped) {
+  const fs::path dir = fs::temp_directory_path() / "lr-codegen-hostile";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "h");
+  std::ofstream(dir / "h" / "Api.cd") << "package h;\n\n<<robot>> classdiagram Api {\n"
+                                      << "  interface Dev {\n    void act(String text);\n  }\n}\n";
+  std::ofstream(dir / "h" / "Say.action")
+      << "package h;\n\naction Say {\n  parameters {\n    Dev dev;\n    String text = \"\";\n  }\n"
+      << "  execution {\n    dev.act(text);\n  }\n  exit done: true;\n}\n";
+  // Node names that are SCXML's own ids, clash once joined with their parents, or are C++ and
+  // Java keywords; a string with markup in it.
+  std::ofstream(dir / "h" / "scxml.skill")
+      << "package h;\n\nskill scxml {\n  outcomes done, error;\n\n  Say class;\n  Say done_x;\n"
+      << "  Say new;\n\n  start -> class (text = \"<script>alert('&')</script>\\\"\");\n"
+      << "  class -> done_x;\n  done_x -> new;\n  new -> done;\n}\n";
+  std::ofstream(dir / "h" / "Outer.task")
+      << "package h;\n\ntask Outer {\n  outcomes done;\n\n  scxml class;\n  scxml class_done_x;\n\n"
+      << "  start -> class;\n  class:done, class:error -> class_done_x;\n  class_done_x:done, "
+         "class_done_x:error -> done;\n}\n";
+  auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}));
+  for (const Diagnostic& d : run->diagnostics) {
+    ASSERT_NE(d.severity, Severity::kError) << Info(d.code).name << " " << d.message;
+  }
+  const auto models = Requested(*run);
+  for (const GeneratedFile& file : FindGenerator("scxml")->Generate(*run->program, models)) {
+    ExpectSoundScxml(file.text, file.path);
+    EXPECT_EQ(file.text.find("<script>"), std::string::npos);
+  }
+  for (const GeneratedFile& file : FindGenerator("dot")->Generate(*run->program, models)) {
+    if (file.path != "h/scxml.dot") continue;
+    // The string is inside a DOT string: its quote is escaped, nothing ends the label early.
+    EXPECT_NE(file.text.find("text = \\\"<script>alert('&')</script>\\\\\\\"\\\""), std::string::npos)
+        << file.text;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Codegen, QtScxmlCompilerAcceptsEveryShippedModel) {
+  const char* qscxmlc = "/usr/lib/qt6/libexec/qscxmlc";
+  if (!fs::exists(qscxmlc)) {
+    GTEST_SKIP() << "Qt's SCXML compiler is not installed (Debian libqt6scxml6-bin; .ci/run installs it)";
+  }
+  auto run = RunCheck(CheckOptionsFor({kSource + "/models/assembly", kSource + "/models/nxt"},
+                                      {kSource + "/models"}));
+  const fs::path dir = fs::temp_directory_path() / "lr-codegen-qscxmlc";
+  fs::remove_all(dir);
+  std::size_t accepted = 0;
+  for (const GeneratedFile& file : FindGenerator("scxml")->Generate(*run->program, Requested(*run))) {
+    const fs::path path = dir / file.path;
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << file.text;
+    const std::string command = std::string(qscxmlc) + " '" + path.string() + "' -o '" +
+                                (dir / "out").string() + "' > '" + (dir / "log").string() + "' 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream log(dir / "log");
+    const std::string output((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(status, 0) << file.path << ": " << output;
+    accepted += status == 0;
+  }
+  EXPECT_GE(accepted, 20u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lr
