@@ -24,6 +24,14 @@ Adjacency BySource(const AbsorbingChain& chain) {
   for (const auto& e : chain.edges) ++out.begin[e.from + 1];
   std::partial_sum(out.begin.begin(), out.begin.end(), out.begin.begin());
   out.order.resize(chain.edges.size());
+  // Edges usually come grouped by source already (one net node after the other): then the
+  // order is the identity and every pass walks the edges sequentially.
+  const bool grouped = std::is_sorted(chain.edges.begin(), chain.edges.end(),
+                                      [](const auto& a, const auto& b) { return a.from < b.from; });
+  if (grouped) {
+    std::iota(out.order.begin(), out.order.end(), 0u);
+    return out;
+  }
   std::vector<std::uint32_t> next(out.begin.begin(), out.begin.end() - 1);
   for (std::uint32_t i = 0; i < chain.edges.size(); ++i) out.order[next[chain.edges[i].from]++] = i;
   return out;
