@@ -1,6 +1,7 @@
 # Generators from the statechart IR (ARCHITECTURE.md): one target per file, listed in
 # generators.cc.
 add_library(lr_codegen
+  cpp_target.cc
   dot_target.cc
   generators.cc
   names.cc

@@ -7,6 +7,7 @@
 
 namespace lr {
 
+const Generator& CppGenerator();
 const Generator& DotGenerator();
 const Generator& ScxmlGenerator();
 

@@ -29,7 +29,7 @@ TEST(Codegen, TargetsAreRegisteredByName) {
   std::vector<std::string> names;
   for (const Generator* generator : Generators()) names.emplace_back(generator->name());
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
-  for (const char* name : {"dot", "scxml"}) {
+  for (const char* name : {"cpp", "dot", "scxml"}) {
     ASSERT_NE(FindGenerator(name), nullptr) << name;
     EXPECT_FALSE(FindGenerator(name)->description().empty());
   }
@@ -107,6 +107,79 @@ TEST(Codegen, HostileNamesAreMangledAndEscaped) {
     EXPECT_NE(file.text.find("text = \\\"<script>alert('&')</script>\\\\\\\"\\\""), std::string::npos)
         << file.text;
   }
+  fs::remove_all(dir);
+}
+
+// Writes `files` under `dir`.
+void Write(const fs::path& dir, const std::vector<GeneratedFile>& files) {
+  for (const GeneratedFile& file : files) {
+    fs::create_directories((dir / file.path).parent_path());
+    std::ofstream(dir / file.path, std::ios::binary) << file.text;
+  }
+}
+
+int Compile(const fs::path& dir, const std::string& main_text, std::string& log) {
+  std::ofstream(dir / "main.cc") << main_text;
+  const std::string command = "g++ -std=c++20 -Wall -Wextra -Werror -I '" + kSource + "/runtime' -I '" +
+                              dir.string() + "' '" + (dir / "main.cc").string() + "' -o '" +
+                              (dir / "run").string() + "' > '" + (dir / "log").string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(dir / "log");
+  log.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return status;
+}
+
+TEST(Codegen, CppOfEveryShippedModelCompilesWithoutWarnings) {
+  auto run = RunCheck(CheckOptionsFor({kSource + "/models/assembly", kSource + "/models/nxt"},
+                                      {kSource + "/models"}));
+  const fs::path dir = fs::temp_directory_path() / "lr-codegen-cpp";
+  fs::remove_all(dir);
+  Write(dir, FindGenerator("cpp")->Generate(*run->program, Requested(*run)));
+  std::string log;
+  EXPECT_EQ(Compile(dir, "#include \"lightrocks_models.h\"\nint main() { return 0; }\n", log), 0) << log;
+  fs::remove_all(dir);
+}
+
+TEST(Codegen, GeneratedCppRunsTheKnuthYaoDie) {
+  auto run = RunCheck(CheckOptionsFor({kSource + "/tests/analysis/models/prob"},
+                                      {kSource + "/tests/analysis/models"}));
+  const fs::path dir = fs::temp_directory_path() / "lr-codegen-die";
+  fs::remove_all(dir);
+  Write(dir, FindGenerator("cpp")->Generate(*run->program, Requested(*run)));
+  // A coin that comes up as scripted; the tracer prints each finished instance.
+  const std::string main_text = R"(#include <cstdio>
+#include "lightrocks_models.h"
+struct Scripted : lightrocks_models::prob::Toss::Coin {
+  const char* script;
+  void flip() override {}
+  bool heads() override { return *script++ == 'h'; }
+};
+struct Print : lightrocks::Tracer {
+  void Finished(const std::vector<std::string_view>& chain, std::string_view outcome) override {
+    std::printf("%.*s:%.*s ", static_cast<int>(chain.back().size()), chain.back().data(),
+                static_cast<int>(outcome.size()), outcome.data());
+  }
+};
+int main(int argc, char** argv) {
+  Scripted coin;
+  coin.script = argc > 1 ? argv[1] : "";
+  lightrocks_models::Devices devices;
+  devices.prob_Toss_Coin = &coin;
+  Print print;
+  lightrocks::Engine engine(&print);
+  const std::string_view face = engine.Run("Die", [&] { return lightrocks_models::prob::Die{}.Run(engine, devices); });
+  std::printf("\n%.*s\n", static_cast<int>(face.size()), face.data());
+}
+)";
+  std::string log;
+  ASSERT_EQ(Compile(dir, main_text, log), 0) << log;
+  // Each exit evaluates heads() once more when the first is false: `h` decides heads, `t` then
+  // `t` decides tails. s0:heads, s1:tails (t t), s4:heads -> face two.
+  const std::string command = "'" + (dir / "run").string() + "' httht > '" + (dir / "out").string() + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::ifstream in(dir / "out");
+  const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(out, "s0:heads s1:tails s4:heads Die:two \ntwo\n");
   fs::remove_all(dir);
 }
 

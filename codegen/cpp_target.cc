@@ -1,0 +1,410 @@
+// C++20 of the requested models on the run-time system in runtime/lightrocks/runtime.h: an
+// abstract interface per robot API interface (one pure virtual method per API method, SI
+// doubles with the unit in the parameter name), a struct per action that checks its entry
+// rules, makes its call and picks its outcome by its exits, and a struct per net that is a
+// switch-based state machine with the parameter bindings of each transition. One header,
+// `lightrocks_models.h`, in dependency order.
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "codegen/generator.h"
+#include "codegen/names.h"
+#include "codegen/targets.h"
+
+namespace lr {
+namespace {
+
+const std::set<std::string, std::less<>>& CppKeywords() {
+  static const std::set<std::string, std::less<>> kWords = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
+      "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
+      "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
+      "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
+      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
+      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
+      "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
+      "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
+      "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq", "std", "lightrocks",
+      "lightrocks_models", "Devices", "Run", "at", "via", "outcome", "engine", "devices", "node"};
+  return kWords;
+}
+
+// One identifier part (package, model or interface name): keywords get `_`.
+std::string Part(std::string_view name) {
+  std::string id(name);
+  if (CppKeywords().contains(id)) id += "_";
+  return id;
+}
+
+std::string Qualified(std::string_view qualified) {
+  std::string out = "::lightrocks_models";
+  std::size_t begin = 0;
+  while (begin <= qualified.size()) {
+    const std::size_t dot = qualified.find('.', begin);
+    out += "::" + Part(qualified.substr(begin, dot == std::string_view::npos ? std::string_view::npos : dot - begin));
+    if (dot == std::string_view::npos) break;
+    begin = dot + 1;
+  }
+  return out;
+}
+
+std::string Flat(std::string_view qualified) {
+  std::string out(qualified);
+  std::replace(out.begin(), out.end(), '.', '_');
+  return Part(out);
+}
+
+std::string UnitSuffix(const Type& type) {
+  if (type.kind != Type::Kind::kQuantity) return {};
+  std::string unit;
+  for (char c : DimensionString(type.dimension)) {
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) {
+      unit += c;
+    } else if (c == '/') {
+      unit += "_per_";
+    } else if (!unit.empty() && unit.back() != '_') {
+      unit += '_';
+    }
+  }
+  return unit.empty() ? std::string() : "_" + unit;
+}
+
+std::string CppType(const Type& type) {
+  switch (type.kind) {
+    case Type::Kind::kVoid: return "void";
+    case Type::Kind::kBoolean: return "bool";
+    case Type::Kind::kInt: return "std::int64_t";
+    case Type::Kind::kString: return "std::string";
+    case Type::Kind::kPose: return "::lightrocks::Pose";
+    case Type::Kind::kInterface:
+      return type.is_robot_api() ? Qualified(type.interface->qualified_name) + "*" : "::lightrocks::Object";
+    default: return "double";
+  }
+}
+
+std::string Number(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  std::string text = buffer;
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string StringLiteral(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\%03o", static_cast<unsigned char>(c));
+      out += buffer;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+class CppTarget final : public Generator {
+ public:
+  std::string_view name() const override { return "cpp"; }
+  std::string_view description() const override {
+    return "C++20 on runtime/lightrocks/runtime.h: robot API interfaces, actions, nets as state "
+           "machines (one header, lightrocks_models.h)";
+  }
+  std::vector<GeneratedFile> Generate(const Program& program,
+                                      const std::vector<const ModelSymbol*>& models) const override;
+
+ private:
+  struct Scope {
+    const ModelInfo* info = nullptr;
+    const std::map<std::string, std::string>* members = nullptr;
+  };
+  static std::string Expr(const Program& program, const ast::Expr& expr, const Scope& scope);
+};
+
+std::string CppTarget::Expr(const Program& program, const ast::Expr& expr, const Scope& scope) {
+  return std::visit(
+      [&](const auto& node) -> std::string {
+        using T = std::decay_t<decltype(node)>;
+        if constexpr (std::is_same_v<T, ast::IntLiteral>) {
+          return "std::int64_t{" + std::to_string(node.value) + "}";
+        } else if constexpr (std::is_same_v<T, ast::DoubleLiteral>) {
+          return Number(node.value);
+        } else if constexpr (std::is_same_v<T, ast::QuantityLiteral>) {
+          return Number(node.value_in_si);
+        } else if constexpr (std::is_same_v<T, ast::StringLiteral>) {
+          return "std::string(" + StringLiteral(node.value) + ")";
+        } else if constexpr (std::is_same_v<T, ast::BoolLiteral>) {
+          return node.value ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, ast::PoseRef>) {
+          return "::lightrocks::Pose{" + StringLiteral(node.name.name) + "}";
+        } else if constexpr (std::is_same_v<T, ast::NameRef>) {
+          if (scope.members != nullptr) {
+            if (auto it = scope.members->find(node.name.name); it != scope.members->end()) return it->second;
+          }
+          return "0.0";
+        } else if constexpr (std::is_same_v<T, ast::MemberExpr>) {
+          const CallSite* site = nullptr;
+          if (scope.info != nullptr) {
+            for (const auto* calls : {&scope.info->execution_calls, &scope.info->rule_calls}) {
+              for (const CallSite& c : *calls) {
+                if (c.call == &node) site = &c;
+              }
+            }
+          }
+          if (site == nullptr || !site->robot_api || !node.is_call) return "false";
+          std::string out = "(" + Expr(program, *node.base, scope) + ")->" + Part(node.member.name) + "(";
+          for (std::size_t a = 0; a < node.arguments.size(); ++a) {
+            out += (a ? ", " : "") + Expr(program, *node.arguments[a], scope);
+          }
+          return out + ")";
+        } else if constexpr (std::is_same_v<T, ast::UnaryExpr>) {
+          return std::string(node.op == ast::UnaryOp::kNot ? "!" : "-") + "(" +
+                 Expr(program, *node.operand, scope) + ")";
+        } else if constexpr (std::is_same_v<T, ast::BinaryExpr>) {
+          return "(" + Expr(program, *node.lhs, scope) + " " + std::string(Spelling(node.op)) + " " +
+                 Expr(program, *node.rhs, scope) + ")";
+        } else {
+          return "false";
+        }
+      },
+      expr.node);
+}
+
+std::vector<GeneratedFile> CppTarget::Generate(const Program& program,
+                                               const std::vector<const ModelSymbol*>& requested) const {
+  // Everything the requested models use, in layer order: diagrams, actions, skills, tasks,
+  // processes; within a layer by qualified name.
+  std::set<const ModelSymbol*> all;
+  std::function<void(const ModelSymbol*)> add = [&](const ModelSymbol* model) {
+    if (model == nullptr || !all.insert(model).second) return;
+    for (const ModelSymbol* node : program.info(model).node_models) add(node);
+  };
+  for (const ModelSymbol* model : requested) add(model);
+  std::vector<const ModelSymbol*> models(all.begin(), all.end());
+  auto layer = [](const ModelSymbol* m) {
+    switch (m->kind) {
+      case ast::ModelKind::kAction: return 1;
+      case ast::ModelKind::kSkill: return 2;
+      case ast::ModelKind::kTask: return 3;
+      case ast::ModelKind::kProcess: return 4;
+      default: return 9;
+    }
+  };
+  std::sort(models.begin(), models.end(), [&](const ModelSymbol* a, const ModelSymbol* b) {
+    return std::make_pair(layer(a), a->qualified_name) < std::make_pair(layer(b), b->qualified_name);
+  });
+  std::string out = "// generated by lightrocks; do not edit\n#pragma once\n\n#include <cstdint>\n"
+                    "#include <string>\n#include <string_view>\n\n#include <lightrocks/runtime.h>\n\n";
+  // Robot API interfaces used by the actions, bases first.
+  std::vector<const InterfaceSymbol*> interfaces;
+  std::set<const InterfaceSymbol*> seen;
+  std::function<void(const InterfaceSymbol*)> use = [&](const InterfaceSymbol* interface) {
+    if (interface == nullptr || !seen.insert(interface).second) return;
+    auto& bases = const_cast<Program&>(program).bases(interface);
+    for (const InterfaceSymbol* base : bases) use(base);
+    interfaces.push_back(interface);
+  };
+  for (const ModelSymbol* model : models) {
+    for (const ParamInfo& param : program.info(model).params) {
+      if (param.type.is_robot_api()) use(param.type.interface);
+    }
+    for (const CallSite& call : program.info(model).execution_calls) use(call.robot_api ? call.interface : nullptr);
+    for (const CallSite& call : program.info(model).rule_calls) use(call.robot_api ? call.interface : nullptr);
+  }
+  auto open = [&](std::string_view qualified) {
+    // `namespace lightrocks_models::a::b {` for the package of `qualified`.
+    const std::string q = Qualified(qualified);
+    const std::size_t last = q.rfind("::");
+    return "namespace " + q.substr(2, last - 2) + " {\n";
+  };
+  auto leaf = [](std::string_view qualified) {
+    return Part(qualified.substr(qualified.rfind('.') + 1));
+  };
+  for (const InterfaceSymbol* interface : interfaces) {
+    out += open(interface->qualified_name);
+    out += "struct " + leaf(interface->qualified_name);
+    const auto& bases = const_cast<Program&>(program).bases(interface);
+    for (std::size_t b = 0; b < bases.size(); ++b) {
+      out += std::string(b ? ", " : " : ") + "virtual public " + Qualified(bases[b]->qualified_name);
+    }
+    out += " {\n  virtual ~" + leaf(interface->qualified_name) + "() = default;\n";
+    NameScope methods(CppKeywords());
+    for (const ast::Method& method : interface->decl->methods) {
+      const MethodSignature* signature = program.FindSignature(&method);
+      if (signature == nullptr) continue;
+      out += "  virtual " + CppType(signature->result) + " " + Part(method.name.name) + "(";
+      NameScope params(CppKeywords());
+      for (std::size_t p = 0; p < method.params.size() && p < signature->params.size(); ++p) {
+        const Type& type = signature->params[p];
+        const std::string cpp = CppType(type);
+        const bool by_reference = type.kind == Type::Kind::kString || type.kind == Type::Kind::kPose ||
+                                  (type.kind == Type::Kind::kInterface && !type.is_robot_api());
+        out += (p ? ", " : "") + (by_reference ? "const " + cpp + "&" : cpp) + " " +
+               params.Get(method.params[p].name.name + UnitSuffix(type));
+      }
+      out += ") = 0;\n";
+    }
+    out += "};\n}  // namespace\n\n";
+  }
+  out += "namespace lightrocks_models {\n\n/// The devices the workcell binds the robot API interfaces to.\nstruct Devices {\n";
+  for (const InterfaceSymbol* interface : interfaces) {
+    out += "  " + Qualified(interface->qualified_name) + "* " + Flat(interface->qualified_name) + " = nullptr;\n";
+  }
+  out += "};\n\n}  // namespace lightrocks_models\n\n";
+
+  for (const ModelSymbol* model : models) {
+    if (model->kind == ast::ModelKind::kClassDiagram || model->kind == ast::ModelKind::kWorkcell) continue;
+    const ModelInfo& info = program.info(model);
+    NameScope names(CppKeywords());
+    std::map<std::string, std::string> members;
+    for (const ParamInfo& param : info.params) members[param.decl->name.name] = names.Get(param.decl->name.name);
+    const Scope scope{&info, &members};
+    out += open(model->qualified_name);
+    out += "struct " + leaf(model->qualified_name) + " {\n";
+    for (const ParamInfo& param : info.params) {
+      out += "  " + CppType(param.type) + " " + members[param.decl->name.name];
+      if (param.decl->default_value) {
+        out += " = " + Expr(program, *param.decl->default_value, scope);
+      } else if (param.type.kind == Type::Kind::kInterface && param.type.is_robot_api()) {
+        out += " = nullptr";
+      } else {
+        out += "{}";
+      }
+      out += ";" + (UnitSuffix(param.type).empty() ? std::string() : "  // " + DimensionString(param.type.dimension)) + "\n";
+    }
+    out += "\n  std::string_view Run(::lightrocks::Engine& engine, const ::lightrocks_models::Devices& devices) const {\n";
+    if (const auto* action = std::get_if<ast::Action>(&model->file->model)) {
+      out += "    static_cast<void>(engine);\n    static_cast<void>(devices);\n";
+      for (const ast::EntryRule& entry : action->entries) {
+        out += "    if (!(" + Expr(program, *entry.condition, scope) + ")) throw ::lightrocks::Stopped(" +
+               StringLiteral("precondition failed in " + model->name) + ");\n";
+      }
+      for (const ast::Statement& statement : action->execution) {
+        out += "    " + Expr(program, *statement.expr, scope) + ";\n";
+      }
+      for (const ast::ExitRule& exit : action->exits) {
+        out += "    if (" + Expr(program, *exit.condition, scope) + ") return " + StringLiteral(exit.outcome.name) + ";\n";
+      }
+      out += "    throw ::lightrocks::Stopped(" + StringLiteral("no exit condition held in " + model->name) + ");\n";
+    } else {
+      const auto& net = std::get<ast::Net>(model->file->model);
+      std::map<std::string, std::size_t> node_of;
+      for (std::size_t n = 0; n < net.nodes.size(); ++n) node_of.try_emplace(net.nodes[n].name.name, n);
+      std::set<std::string> outcomes;
+      for (const ast::Identifier& o : net.outcomes) outcomes.insert(o.name);
+      int start = -1;
+      int start_transition = -1;
+      for (std::size_t t = 0; t < net.transitions.size(); ++t) {
+        const ast::Transition& transition = net.transitions[t];
+        if (!transition.from_start || start_transition >= 0) continue;
+        start_transition = static_cast<int>(t);
+        if (auto it = node_of.find(transition.target.name); it != node_of.end()) start = static_cast<int>(it->second);
+        if (outcomes.contains(transition.target.name)) {
+          out += "    static_cast<void>(engine);\n    static_cast<void>(devices);\n    return " +
+                 StringLiteral(transition.target.name) + ";\n  }\n};\n}  // namespace\n\n";
+        }
+      }
+      if (start_transition >= 0 && start < 0 && outcomes.contains(net.transitions[start_transition].target.name)) {
+        continue;  // written above
+      }
+      // `via`: the transition that entered `at`, for its bindings (unread in nets without any).
+      out += "    int at = " + std::to_string(start) + ";\n    int via = " + std::to_string(start_transition) +
+             ";\n    static_cast<void>(via);\n";
+      out += "    for (;;) {\n      std::string_view outcome;\n      switch (at) {\n";
+      for (std::size_t n = 0; n < net.nodes.size(); ++n) {
+        const ModelSymbol* child = n < info.node_models.size() ? info.node_models[n] : nullptr;
+        if (child == nullptr) continue;
+        const ModelInfo& child_info = program.info(child);
+        out += "        case " + std::to_string(n) + ": {\n          " + Qualified(child->qualified_name) + " node;\n";
+        NameScope child_names(CppKeywords());
+        std::map<std::string, std::string> child_members;
+        for (const ParamInfo& param : child_info.params) {
+          child_members[param.decl->name.name] = child_names.Get(param.decl->name.name);
+        }
+        for (const ParamInfo& param : child_info.params) {
+          if (param.type.is_robot_api()) {
+            out += "          node." + child_members[param.decl->name.name] + " = devices." +
+                   Flat(param.type.interface->qualified_name) + ";\n";
+          }
+        }
+        // Bindings of the transition that entered the node.
+        std::string cases;
+        for (std::size_t t = 0; t < net.transitions.size(); ++t) {
+          const ast::Transition& transition = net.transitions[t];
+          if (transition.target.name != net.nodes[n].name.name) continue;
+          std::string body;
+          for (const ParamInfo& param : child_info.params) {
+            if (param.type.is_robot_api()) continue;
+            const std::string& member = child_members[param.decl->name.name];
+            const ast::Assignment* assigned = nullptr;
+            for (const ast::Assignment& a : transition.assignments) {
+              if (a.parameter.name == param.decl->name.name) assigned = &a;
+            }
+            if (assigned != nullptr) {
+              body += "node." + member + " = " + Expr(program, *assigned->value, scope) + "; ";
+            } else if (members.contains(param.decl->name.name)) {
+              body += "node." + member + " = " + members[param.decl->name.name] + "; ";
+            }
+          }
+          if (!body.empty()) cases += "            case " + std::to_string(t) + ": " + body + "break;\n";
+        }
+        if (!cases.empty()) {
+          out += "          switch (via) {\n" + cases + "            default: break;\n          }\n";
+        }
+        out += "          outcome = engine.Run(" + StringLiteral(net.nodes[n].name.name) +
+               ", [&] { return node.Run(engine, devices); });\n          break;\n        }\n";
+      }
+      out += "        default: throw ::lightrocks::Stopped(" + StringLiteral("no start in " + model->name) + ");\n      }\n";
+      // Where each outcome leads.
+      out += "      switch (at) {\n";
+      for (std::size_t n = 0; n < net.nodes.size(); ++n) {
+        std::string body;
+        std::set<std::string> done;
+        for (std::size_t t = 0; t < net.transitions.size(); ++t) {
+          const ast::Transition& transition = net.transitions[t];
+          if (transition.from_start) continue;
+          for (const ast::TransitionSource& source : transition.sources) {
+            if (source.node.name != net.nodes[n].name.name) continue;
+            std::vector<std::string> taken;
+            if (source.outcome) {
+              taken.push_back(source.outcome->name);
+            } else if (n < info.node_models.size() && info.node_models[n] != nullptr) {
+              taken = program.info(info.node_models[n]).outcomes;
+            }
+            for (const std::string& o : taken) {
+              if (!done.insert(o).second) continue;  // the first wins (LR405)
+              body += "          if (outcome == " + StringLiteral(o) + ") ";
+              if (auto it = node_of.find(transition.target.name); it != node_of.end()) {
+                body += "{ at = " + std::to_string(it->second) + "; via = " + std::to_string(t) + "; continue; }\n";
+              } else {
+                body += "return " + StringLiteral(transition.target.name) + ";\n";
+              }
+            }
+          }
+        }
+        if (!body.empty()) out += "        case " + std::to_string(n) + ":\n" + body + "          break;\n";
+      }
+      out += "        default: break;\n      }\n";
+      out += "      throw ::lightrocks::Stopped(\"unhandled outcome `\" + std::string(outcome) + " +
+             StringLiteral("` in " + model->name) + ");\n    }\n";
+    }
+    out += "  }\n};\n}  // namespace\n\n";
+  }
+  return {{"lightrocks_models.h", out}};
+}
+
+}  // namespace
+
+const Generator& CppGenerator() {
+  static const CppTarget target;
+  return target;
+}
+
+}  // namespace lr
