@@ -1,4 +1,5 @@
 add_library(lr_analysis
+  constant.cc
   internal/expr_checker.cc
   markov_chain.cc
   outcome_stats.cc

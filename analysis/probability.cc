@@ -9,6 +9,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "analysis/constant.h"
 #include "analysis/markov_chain.h"
 
 namespace lr {
@@ -17,35 +18,6 @@ namespace {
 using OutcomeList = std::vector<std::pair<std::string, double>>;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// A constant `duration` clause in seconds (literals and arithmetic), or nullopt.
-std::optional<double> Constant(const ast::Expr* expr) {
-  if (expr == nullptr) return std::nullopt;
-  if (const auto* q = std::get_if<ast::QuantityLiteral>(&expr->node)) {
-    if (q->unit == nullptr) return std::nullopt;
-    return q->value_in_si;
-  }
-  if (const auto* i = std::get_if<ast::IntLiteral>(&expr->node)) return static_cast<double>(i->value);
-  if (const auto* d = std::get_if<ast::DoubleLiteral>(&expr->node)) return d->value;
-  if (const auto* u = std::get_if<ast::UnaryExpr>(&expr->node)) {
-    const auto value = Constant(u->operand.get());
-    if (!value || u->op != ast::UnaryOp::kNegate) return std::nullopt;
-    return -*value;
-  }
-  if (const auto* b = std::get_if<ast::BinaryExpr>(&expr->node)) {
-    const auto l = Constant(b->lhs.get());
-    const auto r = Constant(b->rhs.get());
-    if (!l || !r) return std::nullopt;
-    switch (b->op) {
-      case ast::BinaryOp::kAdd: return *l + *r;
-      case ast::BinaryOp::kSubtract: return *l - *r;
-      case ast::BinaryOp::kMultiply: return *l * *r;
-      case ast::BinaryOp::kDivide: return *r == 0 ? std::nullopt : std::optional<double>(*l / *r);
-      default: return std::nullopt;
-    }
-  }
-  return std::nullopt;
-}
 
 std::string Percent(double p) {
   char buffer[32];
@@ -233,7 +205,7 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
         }
       }
       if (!seconds) {
-        seconds = Constant(action.duration.get());
+        seconds = ConstantValue(action.duration.get());
         ++(seconds ? result.durations_declared : result.durations_zero);
       }
       time[i] = seconds.value_or(0);

@@ -19,13 +19,7 @@ using verification::MotionCheck;
 using verification::TaughtPose;
 
 std::string Degrees(const Eigen::VectorXd& q) {
-  std::string out = "(";
-  char buffer[32];
-  for (Eigen::Index j = 0; j < q.size(); ++j) {
-    std::snprintf(buffer, sizeof buffer, "%s%.1f", j ? ", " : "", q[j] * 180 / M_PI);
-    out += buffer;
-  }
-  return out + ") deg";
+  return KinematicCell::Degrees(Joints(q.data(), q.data() + q.size()));
 }
 
 std::string Meters(double value) {

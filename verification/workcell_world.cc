@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "analysis/constant.h"
+
 namespace lr::verification {
 namespace {
 
@@ -24,35 +26,7 @@ Eigen::Isometry3d Place(const ast::Vec3& at, const std::optional<ast::Vec3>& rpy
 
 }  // namespace
 
-std::optional<double> Evaluate(const ast::Expr* expr) {
-  if (expr == nullptr) return std::nullopt;
-  if (const auto* q = std::get_if<ast::QuantityLiteral>(&expr->node)) {
-    if (q->unit == nullptr) return std::nullopt;
-    return q->value_in_si;
-  }
-  if (const auto* i = std::get_if<ast::IntLiteral>(&expr->node)) return static_cast<double>(i->value);
-  if (const auto* d = std::get_if<ast::DoubleLiteral>(&expr->node)) return d->value;
-  if (const auto* u = std::get_if<ast::UnaryExpr>(&expr->node)) {
-    auto value = Evaluate(u->operand.get());
-    if (!value || u->op != ast::UnaryOp::kNegate) return std::nullopt;
-    return -*value;
-  }
-  if (const auto* b = std::get_if<ast::BinaryExpr>(&expr->node)) {
-    auto l = Evaluate(b->lhs.get());
-    auto r = Evaluate(b->rhs.get());
-    if (!l || !r) return std::nullopt;
-    switch (b->op) {
-      case ast::BinaryOp::kAdd: return *l + *r;
-      case ast::BinaryOp::kSubtract: return *l - *r;
-      case ast::BinaryOp::kMultiply: return *l * *r;
-      case ast::BinaryOp::kDivide:
-        if (*r == 0) return std::nullopt;
-        return *l / *r;
-      default: return std::nullopt;
-    }
-  }
-  return std::nullopt;
-}
+std::optional<double> Evaluate(const ast::Expr* expr) { return ConstantValue(expr); }
 
 std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string& workcell_path,
                                 SourceManager& sources, DiagnosticSink& sink,
