@@ -4,6 +4,7 @@ add_library(lr_codegen
   cpp_target.cc
   dot_target.cc
   generators.cc
+  java_target.cc
   names.cc
   scxml_target.cc
 )

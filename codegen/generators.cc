@@ -7,7 +7,7 @@ namespace lr {
 
 const std::vector<const Generator*>& Generators() {
   static const std::vector<const Generator*> kAll = [] {
-    std::vector<const Generator*> all = {&CppGenerator(), &DotGenerator(), &ScxmlGenerator()};
+    std::vector<const Generator*> all = {&CppGenerator(), &DotGenerator(), &JavaGenerator(), &ScxmlGenerator()};
     std::sort(all.begin(), all.end(), [](const Generator* a, const Generator* b) { return a->name() < b->name(); });
     return all;
   }();

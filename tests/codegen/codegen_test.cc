@@ -29,7 +29,7 @@ TEST(Codegen, TargetsAreRegisteredByName) {
   std::vector<std::string> names;
   for (const Generator* generator : Generators()) names.emplace_back(generator->name());
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
-  for (const char* name : {"cpp", "dot", "scxml"}) {
+  for (const char* name : {"cpp", "dot", "java", "scxml"}) {
     ASSERT_NE(FindGenerator(name), nullptr) << name;
     EXPECT_FALSE(FindGenerator(name)->description().empty());
   }
@@ -73,17 +73,14 @@ TEST(Codegen, ShippedModelsGiveDeterministicSoundScxmlAndDot) {
   }
 }
 
-TEST(Codegen, HostileNamesAreMangledAndEscaped) {
-  const fs::path dir = fs::temp_directory_path() / "lr-codegen-hostile";
-  fs::remove_all(dir);
-  fs::create_directories(dir / "h");
+// Node names that are SCXML's own ids, clash once joined with their parents, or are C++ and
+// Java keywords; a string with markup in it.
+void WriteHostile(const fs::path& dir) {
   std::ofstream(dir / "h" / "Api.cd") << "package h;\n\n<<robot>> classdiagram Api {\n"
                                       << "  interface Dev {\n    void act(String text);\n  }\n}\n";
   std::ofstream(dir / "h" / "Say.action")
       << "package h;\n\naction Say {\n  parameters {\n    Dev dev;\n    String text = \"\";\n  }\n"
       << "  execution {\n    dev.act(text);\n  }\n  exit done: true;\n}\n";
-  // Node names that are SCXML's own ids, clash once joined with their parents, or are C++ and
-  // Java keywords; a string with markup in it.
   std::ofstream(dir / "h" / "scxml.skill")
       << "package h;\n\nskill scxml {\n  outcomes done, error;\n\n  Say class;\n  Say done_x;\n"
       << "  Say new;\n\n  start -> class (text = \"<script>alert('&')</script>\\\"\");\n"
@@ -92,6 +89,13 @@ TEST(Codegen, HostileNamesAreMangledAndEscaped) {
       << "package h;\n\ntask Outer {\n  outcomes done;\n\n  scxml class;\n  scxml class_done_x;\n\n"
       << "  start -> class;\n  class:done, class:error -> class_done_x;\n  class_done_x:done, "
          "class_done_x:error -> done;\n}\n";
+}
+
+TEST(Codegen, HostileNamesAreMangledAndEscaped) {
+  const fs::path dir = fs::temp_directory_path() / "lr-codegen-hostile";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "h");
+  WriteHostile(dir);
   auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}));
   for (const Diagnostic& d : run->diagnostics) {
     ASSERT_NE(d.severity, Severity::kError) << Info(d.code).name << " " << d.message;
@@ -181,6 +185,54 @@ int main(int argc, char** argv) {
   const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(out, "s0:heads s1:tails s4:heads Die:two \ntwo\n");
   fs::remove_all(dir);
+}
+
+TEST(Codegen, HostileNamesCompileInCppAndJava) {
+  const fs::path dir = fs::temp_directory_path() / "lr-codegen-hostile-compile";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "h");
+  WriteHostile(dir);
+  auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}));
+  const fs::path cpp = dir / "cpp";
+  Write(cpp, FindGenerator("cpp")->Generate(*run->program, Requested(*run)));
+  std::string log;
+  EXPECT_EQ(Compile(cpp, "#include \"lightrocks_models.h\"\nint main() { return 0; }\n", log), 0) << log;
+  if (std::system("javac -version > /dev/null 2>&1") == 0) {
+    const auto files = FindGenerator("java")->Generate(*run->program, Requested(*run));
+    Write(dir / "java", files);
+    std::string sources;
+    for (const GeneratedFile& file : files) sources += " '" + (dir / "java" / file.path).string() + "'";
+    EXPECT_EQ(std::system(("javac -Xlint:all -Werror -d '" + (dir / "classes").string() + "'" + sources +
+                           " > /dev/null 2>&1").c_str()),
+              0);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Codegen, CompactJavaOfTheNxtCaseStudyCompiles) {
+  if (std::system("javac -version > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "javac is not installed (Debian default-jdk-headless; .ci/run installs it)";
+  }
+  for (const char* folder : {"/models/nxt", "/models/assembly"}) {
+    auto run = RunCheck(CheckOptionsFor({kSource + folder}, {kSource + "/models"}));
+    const fs::path dir = fs::temp_directory_path() / "lr-codegen-java";
+    fs::remove_all(dir);
+    const auto files = FindGenerator("java")->Generate(*run->program, Requested(*run));
+    Write(dir, files);
+    std::string sources;
+    for (const GeneratedFile& file : files) {
+      sources += " '" + (dir / file.path).string() + "'";
+      // Compact: no reflection, no collections.
+      EXPECT_EQ(file.text.find("java.util"), std::string::npos) << file.path;
+      EXPECT_EQ(file.text.find("reflect"), std::string::npos) << file.path;
+    }
+    const std::string command = "javac -Xlint:all -Werror -d '" + (dir / "classes").string() + "'" +
+                                sources + " > '" + (dir / "log").string() + "' 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream log(dir / "log");
+    EXPECT_EQ(status, 0) << folder << ": " << std::string((std::istreambuf_iterator<char>(log)), {});
+    fs::remove_all(dir);
+  }
 }
 
 TEST(Codegen, QtScxmlCompilerAcceptsEveryShippedModel) {

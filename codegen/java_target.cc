@@ -1,0 +1,375 @@
+// Compact Java for memory-restricted robots (leJOS-style, the NXT case study): one class per
+// action and per net in package `lightrocks.models`, an interface per robot API interface, and
+// a small run-time (Pose, WorkObject, Stopped, Tracer, Engine, Devices). No reflection and no
+// collections: the engine's chain is a fixed array, nets are `switch` state machines.
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "codegen/generator.h"
+#include "codegen/names.h"
+#include "codegen/targets.h"
+
+namespace lr {
+namespace {
+
+const std::set<std::string, std::less<>>& JavaKeywords() {
+  static const std::set<std::string, std::less<>> kWords = {
+      "abstract", "assert", "boolean", "break", "byte", "case", "catch", "char", "class", "const",
+      "continue", "default", "do", "double", "else", "enum", "extends", "final", "finally",
+      "float", "for", "goto", "if", "implements", "import", "instanceof", "int", "interface",
+      "long", "native", "new", "package", "private", "protected", "public", "return", "short",
+      "static", "strictfp", "super", "switch", "synchronized", "this", "throw", "throws",
+      "transient", "try", "void", "volatile", "while", "true", "false", "null", "var", "record",
+      "yield", "Pose", "WorkObject", "Stopped", "Tracer", "Engine", "Devices", "run", "at", "via",
+      "outcome", "engine", "devices", "node", "String", "Object"};
+  return kWords;
+}
+
+std::string Flat(std::string_view qualified) {
+  std::string out(qualified);
+  std::replace(out.begin(), out.end(), '.', '_');
+  if (JavaKeywords().contains(out)) out += "_";
+  return out;
+}
+
+std::string JavaType(const Type& type) {
+  switch (type.kind) {
+    case Type::Kind::kVoid: return "void";
+    case Type::Kind::kBoolean: return "boolean";
+    case Type::Kind::kInt: return "long";
+    case Type::Kind::kString: return "String";
+    case Type::Kind::kPose: return "Pose";
+    case Type::Kind::kInterface: return type.is_robot_api() ? Flat(type.interface->qualified_name) : "WorkObject";
+    default: return "double";
+  }
+}
+
+std::string Number(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  std::string text = buffer;
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string StringLiteral(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\%03o", static_cast<unsigned char>(c));
+      out += buffer;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string UnitSuffix(const Type& type) {
+  if (type.kind != Type::Kind::kQuantity) return {};
+  std::string unit;
+  for (char c : DimensionString(type.dimension)) {
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) {
+      unit += c;
+    } else if (c == '/') {
+      unit += "_per_";
+    } else if (!unit.empty() && unit.back() != '_') {
+      unit += '_';
+    }
+  }
+  return unit.empty() ? std::string() : "_" + unit;
+}
+
+struct Scope {
+  const ModelInfo* info = nullptr;
+  const std::map<std::string, std::string>* members = nullptr;
+};
+
+std::string Expr(const ast::Expr& expr, const Scope& scope) {
+  return std::visit(
+      [&](const auto& node) -> std::string {
+        using T = std::decay_t<decltype(node)>;
+        if constexpr (std::is_same_v<T, ast::IntLiteral>) {
+          return std::to_string(node.value) + "L";
+        } else if constexpr (std::is_same_v<T, ast::DoubleLiteral>) {
+          return Number(node.value);
+        } else if constexpr (std::is_same_v<T, ast::QuantityLiteral>) {
+          return Number(node.value_in_si);
+        } else if constexpr (std::is_same_v<T, ast::StringLiteral>) {
+          return StringLiteral(node.value);
+        } else if constexpr (std::is_same_v<T, ast::BoolLiteral>) {
+          return node.value ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, ast::PoseRef>) {
+          return "new Pose(" + StringLiteral(node.name.name) + ")";
+        } else if constexpr (std::is_same_v<T, ast::NameRef>) {
+          if (scope.members != nullptr) {
+            if (auto it = scope.members->find(node.name.name); it != scope.members->end()) return it->second;
+          }
+          return "0.0";
+        } else if constexpr (std::is_same_v<T, ast::MemberExpr>) {
+          const CallSite* site = nullptr;
+          if (scope.info != nullptr) {
+            for (const auto* calls : {&scope.info->execution_calls, &scope.info->rule_calls}) {
+              for (const CallSite& c : *calls) {
+                if (c.call == &node) site = &c;
+              }
+            }
+          }
+          if (site == nullptr || !site->robot_api || !node.is_call) return "false";
+          std::string name = node.member.name;
+          if (JavaKeywords().contains(name)) name += "_";
+          std::string out = Expr(*node.base, scope) + "." + name + "(";
+          for (std::size_t a = 0; a < node.arguments.size(); ++a) {
+            out += (a ? ", " : "") + Expr(*node.arguments[a], scope);
+          }
+          return out + ")";
+        } else if constexpr (std::is_same_v<T, ast::UnaryExpr>) {
+          return std::string(node.op == ast::UnaryOp::kNot ? "!" : "-") + "(" + Expr(*node.operand, scope) + ")";
+        } else if constexpr (std::is_same_v<T, ast::BinaryExpr>) {
+          return "(" + Expr(*node.lhs, scope) + " " + std::string(Spelling(node.op)) + " " +
+                 Expr(*node.rhs, scope) + ")";
+        } else {
+          return "false";
+        }
+      },
+      expr.node);
+}
+
+constexpr const char* kRuntime = R"(package lightrocks.models;
+
+/** The run-time system of the generated classes: the active chain, and the tracing hook. */
+public final class Engine {
+  private final String[] chain = new String[64];
+  private int depth = 0;
+  private final Tracer tracer;
+  private long steps = 0;
+  private final long maxSteps;
+
+  public Engine(Tracer tracer, long maxSteps) {
+    this.tracer = tracer;
+    this.maxSteps = maxSteps;
+  }
+
+  public void enter(String name) {
+    if (++steps > maxSteps || depth == chain.length) throw new Stopped("step or depth limit reached");
+    chain[depth++] = name;
+    if (tracer != null) tracer.started(chain, depth);
+  }
+
+  public String leave(String outcome) {
+    if (tracer != null) tracer.finished(chain, depth, outcome);
+    --depth;
+    return outcome;
+  }
+}
+)";
+
+class JavaTarget final : public Generator {
+ public:
+  std::string_view name() const override { return "java"; }
+  std::string_view description() const override {
+    return "compact Java (leJOS-style): a class per action and net, interfaces for the robot API";
+  }
+  std::vector<GeneratedFile> Generate(const Program& program,
+                                      const std::vector<const ModelSymbol*>& requested) const override;
+};
+
+std::vector<GeneratedFile> JavaTarget::Generate(const Program& program,
+                                                const std::vector<const ModelSymbol*>& requested) const {
+  std::set<const ModelSymbol*> all;
+  std::function<void(const ModelSymbol*)> add = [&](const ModelSymbol* model) {
+    if (model == nullptr || !all.insert(model).second) return;
+    for (const ModelSymbol* node : program.info(model).node_models) add(node);
+  };
+  for (const ModelSymbol* model : requested) add(model);
+  std::vector<const ModelSymbol*> models(all.begin(), all.end());
+  std::sort(models.begin(), models.end(),
+            [](const ModelSymbol* a, const ModelSymbol* b) { return a->qualified_name < b->qualified_name; });
+  const std::string dir = "lightrocks/models/";
+  const std::string header = "// generated by lightrocks; do not edit\n";
+  std::vector<GeneratedFile> files;
+  files.push_back({dir + "Engine.java", header + kRuntime});
+  files.push_back({dir + "Pose.java", header + "package lightrocks.models;\n\n/** A taught pose, by name. */\npublic final class Pose {\n  public final String name;\n\n  public Pose(String name) {\n    this.name = name;\n  }\n}\n"});
+  files.push_back({dir + "WorkObject.java", header + "package lightrocks.models;\n\n/** A domain object as the robot API knows it. */\npublic final class WorkObject {\n  public final String id;\n\n  public WorkObject(String id) {\n    this.id = id;\n  }\n}\n"});
+  files.push_back({dir + "Stopped.java", header + "package lightrocks.models;\n\n/** The run-time system stops. */\npublic final class Stopped extends RuntimeException {\n  private static final long serialVersionUID = 1L;\n\n  public Stopped(String message) {\n    super(message);\n  }\n}\n"});
+  files.push_back({dir + "Tracer.java", header + "package lightrocks.models;\n\n/** Told when an instance starts and finishes. */\npublic interface Tracer {\n  void started(String[] chain, int depth);\n\n  void finished(String[] chain, int depth, String outcome);\n}\n"});
+  // Robot API interfaces the models use, and the devices that bind them.
+  std::set<const InterfaceSymbol*> interfaces;
+  std::function<void(const InterfaceSymbol*)> use = [&](const InterfaceSymbol* interface) {
+    if (interface == nullptr || !interfaces.insert(interface).second) return;
+    for (const InterfaceSymbol* base : const_cast<Program&>(program).bases(interface)) use(base);
+  };
+  for (const ModelSymbol* model : models) {
+    for (const ParamInfo& param : program.info(model).params) {
+      if (param.type.is_robot_api()) use(param.type.interface);
+    }
+  }
+  std::vector<const InterfaceSymbol*> sorted(interfaces.begin(), interfaces.end());
+  std::sort(sorted.begin(), sorted.end(), [](const InterfaceSymbol* a, const InterfaceSymbol* b) {
+    return a->qualified_name < b->qualified_name;
+  });
+  std::string devices = header + "package lightrocks.models;\n\n/** The devices the workcell binds the robot API to. */\npublic final class Devices {\n";
+  for (const InterfaceSymbol* interface : sorted) {
+    const std::string name = Flat(interface->qualified_name);
+    devices += "  public " + name + " " + name + ";\n";
+    std::string text = header + "package lightrocks.models;\n\n/** Robot API " + interface->qualified_name + ". */\npublic interface " + name;
+    const auto& bases = const_cast<Program&>(program).bases(interface);
+    for (std::size_t b = 0; b < bases.size(); ++b) text += (b ? ", " : " extends ") + Flat(bases[b]->qualified_name);
+    text += " {\n";
+    for (const ast::Method& method : interface->decl->methods) {
+      const MethodSignature* signature = program.FindSignature(&method);
+      if (signature == nullptr) continue;
+      std::string method_name = method.name.name;
+      if (JavaKeywords().contains(method_name)) method_name += "_";
+      text += "  " + JavaType(signature->result) + " " + method_name + "(";
+      NameScope params(JavaKeywords());
+      for (std::size_t p = 0; p < method.params.size() && p < signature->params.size(); ++p) {
+        text += (p ? ", " : "") + JavaType(signature->params[p]) + " " +
+                params.Get(method.params[p].name.name + UnitSuffix(signature->params[p]));
+      }
+      text += ");\n";
+    }
+    files.push_back({dir + name + ".java", text + "}\n"});
+  }
+  files.push_back({dir + "Devices.java", devices + "}\n"});
+
+  for (const ModelSymbol* model : models) {
+    if (model->kind == ast::ModelKind::kClassDiagram || model->kind == ast::ModelKind::kWorkcell) continue;
+    const ModelInfo& info = program.info(model);
+    NameScope names(JavaKeywords());
+    std::map<std::string, std::string> members;
+    for (const ParamInfo& param : info.params) members[param.decl->name.name] = names.Get(param.decl->name.name);
+    const Scope scope{&info, &members};
+    const std::string cls = Flat(model->qualified_name);
+    std::string out = header + "package lightrocks.models;\n\n/** " + std::string(Spelling(model->kind)) + " " +
+                      model->qualified_name + ". */\npublic final class " + cls + " {\n";
+    for (const ParamInfo& param : info.params) {
+      out += "  public " + JavaType(param.type) + " " + members[param.decl->name.name];
+      if (param.decl->default_value) out += " = " + Expr(*param.decl->default_value, scope);
+      out += ";\n";
+    }
+    out += "\n  public String run(Engine engine, Devices devices) {\n";
+    if (const auto* action = std::get_if<ast::Action>(&model->file->model)) {
+      for (const ast::EntryRule& entry : action->entries) {
+        out += "    if (!(" + Expr(*entry.condition, scope) + ")) throw new Stopped(" +
+               StringLiteral("precondition failed in " + model->name) + ");\n";
+      }
+      for (const ast::Statement& statement : action->execution) out += "    " + Expr(*statement.expr, scope) + ";\n";
+      for (const ast::ExitRule& exit : action->exits) {
+        out += "    if (" + Expr(*exit.condition, scope) + ") return " + StringLiteral(exit.outcome.name) + ";\n";
+      }
+      out += "    throw new Stopped(" + StringLiteral("no exit condition held in " + model->name) + ");\n";
+    } else {
+      const auto& net = std::get<ast::Net>(model->file->model);
+      std::map<std::string, std::size_t> node_of;
+      for (std::size_t n = 0; n < net.nodes.size(); ++n) node_of.try_emplace(net.nodes[n].name.name, n);
+      int start = -1, start_transition = -1;
+      std::string start_outcome;
+      for (std::size_t t = 0; t < net.transitions.size(); ++t) {
+        const ast::Transition& transition = net.transitions[t];
+        if (!transition.from_start || start_transition >= 0) continue;
+        start_transition = static_cast<int>(t);
+        if (auto it = node_of.find(transition.target.name); it != node_of.end()) {
+          start = static_cast<int>(it->second);
+        } else {
+          start_outcome = transition.target.name;
+        }
+      }
+      if (!start_outcome.empty()) {
+        out += "    return " + StringLiteral(start_outcome) + ";\n";
+      } else {
+        out += "    int at = " + std::to_string(start) + ";\n    int via = " + std::to_string(start_transition) + ";\n";
+        out += "    while (true) {\n      String outcome;\n      switch (at) {\n";
+        for (std::size_t n = 0; n < net.nodes.size(); ++n) {
+          const ModelSymbol* child = n < info.node_models.size() ? info.node_models[n] : nullptr;
+          if (child == nullptr) continue;
+          const ModelInfo& child_info = program.info(child);
+          NameScope child_names(JavaKeywords());
+          std::map<std::string, std::string> child_members;
+          for (const ParamInfo& param : child_info.params) {
+            child_members[param.decl->name.name] = child_names.Get(param.decl->name.name);
+          }
+          out += "        case " + std::to_string(n) + ": {\n          " + Flat(child->qualified_name) + " node = new " +
+                 Flat(child->qualified_name) + "();\n";
+          for (const ParamInfo& param : child_info.params) {
+            if (param.type.is_robot_api()) {
+              out += "          node." + child_members[param.decl->name.name] + " = devices." +
+                     Flat(param.type.interface->qualified_name) + ";\n";
+            }
+          }
+          std::string cases;
+          for (std::size_t t = 0; t < net.transitions.size(); ++t) {
+            const ast::Transition& transition = net.transitions[t];
+            if (transition.target.name != net.nodes[n].name.name) continue;
+            std::string body;
+            for (const ParamInfo& param : child_info.params) {
+              if (param.type.is_robot_api()) continue;
+              const std::string& member = child_members[param.decl->name.name];
+              const ast::Assignment* assigned = nullptr;
+              for (const ast::Assignment& a : transition.assignments) {
+                if (a.parameter.name == param.decl->name.name) assigned = &a;
+              }
+              if (assigned != nullptr) {
+                body += "node." + member + " = " + Expr(*assigned->value, scope) + "; ";
+              } else if (members.contains(param.decl->name.name)) {
+                body += "node." + member + " = " + members[param.decl->name.name] + "; ";
+              }
+            }
+            if (!body.empty()) cases += "            case " + std::to_string(t) + ": " + body + "break;\n";
+          }
+          if (!cases.empty()) out += "          switch (via) {\n" + cases + "            default: break;\n          }\n";
+          out += "          engine.enter(" + StringLiteral(net.nodes[n].name.name) +
+                 ");\n          outcome = engine.leave(node.run(engine, devices));\n          break;\n        }\n";
+        }
+        out += "        default: throw new Stopped(" + StringLiteral("no start in " + model->name) + ");\n      }\n";
+        out += "      switch (at) {\n";
+        for (std::size_t n = 0; n < net.nodes.size(); ++n) {
+          std::string body;
+          std::set<std::string> done;
+          for (std::size_t t = 0; t < net.transitions.size(); ++t) {
+            const ast::Transition& transition = net.transitions[t];
+            if (transition.from_start) continue;
+            for (const ast::TransitionSource& source : transition.sources) {
+              if (source.node.name != net.nodes[n].name.name) continue;
+              std::vector<std::string> taken;
+              if (source.outcome) {
+                taken.push_back(source.outcome->name);
+              } else if (n < info.node_models.size() && info.node_models[n] != nullptr) {
+                taken = program.info(info.node_models[n]).outcomes;
+              }
+              for (const std::string& o : taken) {
+                if (!done.insert(o).second) continue;
+                body += "          if (outcome.equals(" + StringLiteral(o) + ")) ";
+                if (auto it = node_of.find(transition.target.name); it != node_of.end()) {
+                  body += "{ at = " + std::to_string(it->second) + "; via = " + std::to_string(t) + "; continue; }\n";
+                } else {
+                  body += "return " + StringLiteral(transition.target.name) + ";\n";
+                }
+              }
+            }
+          }
+          if (!body.empty()) out += "        case " + std::to_string(n) + ":\n" + body + "          break;\n";
+        }
+        out += "        default: break;\n      }\n";
+        out += "      throw new Stopped(\"unhandled outcome \" + outcome + " + StringLiteral(" in " + model->name) + ");\n    }\n";
+      }
+    }
+    out += "  }\n}\n";
+    files.push_back({dir + cls + ".java", out});
+  }
+  return files;
+}
+
+}  // namespace
+
+const Generator& JavaGenerator() {
+  static const JavaTarget target;
+  return target;
+}
+
+}  // namespace lr
