@@ -62,6 +62,12 @@ class Program {
   std::vector<const InterfaceSymbol*>& bases(const InterfaceSymbol* interface) {
     return bases_[interface];
   }
+  /// The resolved bases of `interface`, empty when it extends nothing.
+  const std::vector<const InterfaceSymbol*>& BasesOf(const InterfaceSymbol* interface) const {
+    static const std::vector<const InterfaceSymbol*> kNone;
+    auto it = bases_.find(interface);
+    return it == bases_.end() ? kNone : it->second;
+  }
   MethodSignature& signature(const ast::Method* method) { return signatures_[method]; }
   const MethodSignature* FindSignature(const ast::Method* method) const;
 

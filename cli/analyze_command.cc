@@ -214,14 +214,7 @@ int RunAnalyzeCommand(const AnalyzeCommandOptions& options, std::ostream& out, s
       }
     }
   }
-  for (Diagnostic& d : sink.Take()) {
-    if (auto it = options.check.check.severity.find(d.code); it != options.check.check.severity.end()) {
-      if (!it->second) continue;
-      d.severity = *it->second;
-    }
-    run->diagnostics.push_back(std::move(d));
-  }
-  SortDiagnostics(run->diagnostics, run->models.sources);
+  AdoptFindings(*run, sink.Take(), options.check.check);
   return EmitRun(*run, options.check, RenderText(results), out, err, RenderJson(results));
 }
 

@@ -68,16 +68,21 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
       ++run->requested_files;
     }
   }
-  for (Diagnostic& d : sink.Take()) {
-    if (d.span.valid() && !requested[d.span.file]) continue;
+  std::vector<Diagnostic> findings = sink.Take();
+  std::erase_if(findings, [&](const Diagnostic& d) { return d.span.valid() && !requested[d.span.file]; });
+  AdoptFindings(*run, std::move(findings), options);
+  return run;
+}
+
+void AdoptFindings(CheckRun& run, std::vector<Diagnostic> findings, const CheckOptions& options) {
+  for (Diagnostic& d : findings) {
     if (auto it = options.severity.find(d.code); it != options.severity.end()) {
       if (!it->second) continue;  // turned off
       d.severity = *it->second;
     }
-    run->diagnostics.push_back(std::move(d));
+    run.diagnostics.push_back(std::move(d));
   }
-  SortDiagnostics(run->diagnostics, run->models.sources);
-  return run;
+  SortDiagnostics(run.diagnostics, run.models.sources);
 }
 
 }  // namespace lr

@@ -41,6 +41,10 @@ struct CheckRun {
   std::size_t error_count() const;
 };
 
+/// Adds the findings of a later phase (verify, simulate, analyze) to `run` with the configured
+/// severities (a code turned off is dropped), sorted with the rest.
+void AdoptFindings(CheckRun& run, std::vector<Diagnostic> findings, const CheckOptions& options);
+
 /// Runs the check. Never throws on bad input; I/O problems are in `io_problems`.
 std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options);
 

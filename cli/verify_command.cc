@@ -94,16 +94,6 @@ int Prepare(const VerifyCommandOptions& options, KinematicRun& k, DiagnosticSink
   return 0;
 }
 
-void Merge(CheckRun& run, DiagnosticSink& sink, const CheckOptions& check) {
-  for (Diagnostic& d : sink.Take()) {
-    if (auto it = check.severity.find(d.code); it != check.severity.end()) {
-      if (!it->second) continue;
-      d.severity = *it->second;
-    }
-    run.diagnostics.push_back(std::move(d));
-  }
-  SortDiagnostics(run.diagnostics, run.models.sources);
-}
 
 // The tables of `verify` and `simulate` for `--format json` (docs/json-format.md).
 std::string ResultsJson(const VerifyReport& verify, const std::vector<SimulationReport>& simulations) {
@@ -196,7 +186,7 @@ int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std
       for (MotionRow& row : simulations.back().motions) report.motions.push_back(std::move(row));
     }
   }
-  Merge(*k.run, sink, options.check.check);
+  AdoptFindings(*k.run, sink.Take(), options.check.check);
   return EmitRun(*k.run, options.check,
                  RenderVerifyTables(report) + RenderSimulationTable(simulations), out, err,
                  ResultsJson(report, simulations));
@@ -248,7 +238,7 @@ int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
     }
     trace << TraceJsonLines(report, cell->joint_names());
   }
-  Merge(*k.run, sink, options.verify.check.check);
+  AdoptFindings(*k.run, sink.Take(), options.verify.check.check);
   VerifyReport motions;
   motions.motions = report.motions;
   return EmitRun(*k.run, options.verify.check, tables, out, err, ResultsJson(motions, {report}));

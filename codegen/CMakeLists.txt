@@ -5,6 +5,7 @@ add_library(lr_codegen
   dot_target.cc
   generators.cc
   java_target.cc
+  literals.cc
   names.cc
   scxml_target.cc
 )

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "codegen/generator.h"
+#include "codegen/literals.h"
 #include "codegen/names.h"
 #include "codegen/targets.h"
 
@@ -59,20 +60,6 @@ std::string Flat(std::string_view qualified) {
   return Part(out);
 }
 
-std::string UnitSuffix(const Type& type) {
-  if (type.kind != Type::Kind::kQuantity) return {};
-  std::string unit;
-  for (char c : DimensionString(type.dimension)) {
-    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) {
-      unit += c;
-    } else if (c == '/') {
-      unit += "_per_";
-    } else if (!unit.empty() && unit.back() != '_') {
-      unit += '_';
-    }
-  }
-  return unit.empty() ? std::string() : "_" + unit;
-}
 
 std::string CppType(const Type& type) {
   switch (type.kind) {
@@ -87,28 +74,7 @@ std::string CppType(const Type& type) {
   }
 }
 
-std::string Number(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  std::string text = buffer;
-  if (text.find_first_of(".en") == std::string::npos) text += ".0";
-  return text;
-}
 
-std::string StringLiteral(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\%03o", static_cast<unsigned char>(c));
-      out += buffer;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 class CppTarget final : public Generator {
  public:
@@ -207,7 +173,7 @@ std::vector<GeneratedFile> CppTarget::Generate(const Program& program,
   std::set<const InterfaceSymbol*> seen;
   std::function<void(const InterfaceSymbol*)> use = [&](const InterfaceSymbol* interface) {
     if (interface == nullptr || !seen.insert(interface).second) return;
-    auto& bases = const_cast<Program&>(program).bases(interface);
+    auto& bases = program.BasesOf(interface);
     for (const InterfaceSymbol* base : bases) use(base);
     interfaces.push_back(interface);
   };
@@ -230,7 +196,7 @@ std::vector<GeneratedFile> CppTarget::Generate(const Program& program,
   for (const InterfaceSymbol* interface : interfaces) {
     out += open(interface->qualified_name);
     out += "struct " + leaf(interface->qualified_name);
-    const auto& bases = const_cast<Program&>(program).bases(interface);
+    const auto& bases = program.BasesOf(interface);
     for (std::size_t b = 0; b < bases.size(); ++b) {
       out += std::string(b ? ", " : " : ") + "virtual public " + Qualified(bases[b]->qualified_name);
     }

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "codegen/generator.h"
+#include "codegen/literals.h"
 #include "codegen/names.h"
 #include "codegen/targets.h"
 
@@ -47,43 +48,8 @@ std::string JavaType(const Type& type) {
   }
 }
 
-std::string Number(double value) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  std::string text = buffer;
-  if (text.find_first_of(".en") == std::string::npos) text += ".0";
-  return text;
-}
 
-std::string StringLiteral(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\%03o", static_cast<unsigned char>(c));
-      out += buffer;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
-std::string UnitSuffix(const Type& type) {
-  if (type.kind != Type::Kind::kQuantity) return {};
-  std::string unit;
-  for (char c : DimensionString(type.dimension)) {
-    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) {
-      unit += c;
-    } else if (c == '/') {
-      unit += "_per_";
-    } else if (!unit.empty() && unit.back() != '_') {
-      unit += '_';
-    }
-  }
-  return unit.empty() ? std::string() : "_" + unit;
-}
 
 struct Scope {
   const ModelInfo* info = nullptr;
@@ -202,7 +168,7 @@ std::vector<GeneratedFile> JavaTarget::Generate(const Program& program,
   std::set<const InterfaceSymbol*> interfaces;
   std::function<void(const InterfaceSymbol*)> use = [&](const InterfaceSymbol* interface) {
     if (interface == nullptr || !interfaces.insert(interface).second) return;
-    for (const InterfaceSymbol* base : const_cast<Program&>(program).bases(interface)) use(base);
+    for (const InterfaceSymbol* base : program.BasesOf(interface)) use(base);
   };
   for (const ModelSymbol* model : models) {
     for (const ParamInfo& param : program.info(model).params) {
@@ -218,7 +184,7 @@ std::vector<GeneratedFile> JavaTarget::Generate(const Program& program,
     const std::string name = Flat(interface->qualified_name);
     devices += "  public " + name + " " + name + ";\n";
     std::string text = header + "package lightrocks.models;\n\n/** Robot API " + interface->qualified_name + ". */\npublic interface " + name;
-    const auto& bases = const_cast<Program&>(program).bases(interface);
+    const auto& bases = program.BasesOf(interface);
     for (std::size_t b = 0; b < bases.size(); ++b) text += (b ? ", " : " extends ") + Flat(bases[b]->qualified_name);
     text += " {\n";
     for (const ast::Method& method : interface->decl->methods) {
