@@ -22,3 +22,7 @@ find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
 target_include_directories(lr_analysis PRIVATE ${KLU_INCLUDE_DIR})
 target_link_libraries(lr_analysis PRIVATE ${KLU_LIBRARY})
+
+# The components of a large chain are factorised on several threads (markov_chain.cc).
+find_package(Threads REQUIRED)
+target_link_libraries(lr_analysis PRIVATE Threads::Threads)

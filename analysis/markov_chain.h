@@ -2,7 +2,9 @@
 /// An absorbing discrete-time Markov chain and its exact solution with a sparse LU (SuiteSparse
 /// KLU): from the start state, the expected number of visits of every transient state
 /// (N = (I − Q)⁻¹, its start row), the probability of ending in each absorbing state (N R) and
-/// the expected accumulated cost (N c). One factorisation and one solve with Nᵀ give all three.
+/// the expected accumulated cost (N c). One solve with Aᵀ = (I − Q)ᵀ gives all three. It goes
+/// by strongly connected components in topological order (A is block triangular in that order):
+/// a one-state component is a division, larger ones are factorised with KLU, in parallel.
 
 #include <cstdint>
 #include <string>

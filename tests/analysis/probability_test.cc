@@ -304,6 +304,114 @@ TEST(Probability, OutcomeStatisticsAreLaplaceSmoothed) {
   EXPECT_NEAR(Runs(twice, "prob.Try"), 1 / 0.3, 1e-12);
 }
 
+// A random block of `size` states whose edges stay within a window, so it falls into several
+// strongly connected components and singletons. Absorbing state 0 is "pass" (to the next copy,
+// when blocks are put in series), 1 is "fail".
+struct RandomBlock {
+  std::uint32_t size = 0;
+  std::vector<AbsorbingChain::Edge> edges;  // `to` of absorbing edges: 0 pass, 1 fail
+};
+
+RandomBlock MakeRandomBlock(std::uint32_t size, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.05, 1.0);
+  RandomBlock block;
+  block.size = size;
+  for (std::uint32_t s = 0; s < size; ++s) {
+    double w[4] = {unit(rng), unit(rng), unit(rng), unit(rng) * 1e-4};
+    const double total = w[0] + w[1] + w[2] + w[3];
+    // Forward by 1 to 8, back by 1 to 12 (cycles), the pass exit from the last states, and fail.
+    const auto forward = std::min<std::uint32_t>(size - 1, s + 1 + rng() % 8);
+    const std::uint32_t back = s >= 12 ? s - rng() % 12 : s;
+    const bool last = s + 1 == size;
+    block.edges.push_back({s, last ? 0u : forward, last, w[0] / total});
+    block.edges.push_back({s, rng() % 3 == 0 ? s : back, false, w[1] / total});
+    block.edges.push_back({s, s + 9 >= size ? 0u : forward, s + 9 >= size, w[2] / total});
+    block.edges.push_back({s, 1, true, w[3] / total});
+  }
+  return block;
+}
+
+// Dense Gaussian elimination with partial pivoting: (I − Q)ᵀ v = e_0.
+std::vector<double> DenseVisits(const RandomBlock& block) {
+  const std::size_t n = block.size;
+  std::vector<std::vector<double>> a(n, std::vector<double>(n + 1, 0.0));
+  for (std::size_t i = 0; i < n; ++i) a[i][i] = 1;
+  a[0][n] = 1;
+  for (const auto& e : block.edges) {
+    if (!e.to_absorbing) a[e.to][e.from] -= e.p;
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    std::size_t pivot = c;
+    for (std::size_t r = c + 1; r < n; ++r) {
+      if (std::abs(a[r][c]) > std::abs(a[pivot][c])) pivot = r;
+    }
+    std::swap(a[c], a[pivot]);
+    for (std::size_t r = c + 1; r < n; ++r) {
+      const double f = a[r][c] / a[c][c];
+      if (f == 0) continue;
+      for (std::size_t k = c; k <= n; ++k) a[r][k] -= f * a[c][k];
+    }
+  }
+  std::vector<double> v(n);
+  for (std::size_t c = n; c-- > 0;) {
+    double x = a[c][n];
+    for (std::size_t k = c + 1; k < n; ++k) x -= a[c][k] * v[k];
+    v[c] = x / a[c][c];
+  }
+  return v;
+}
+
+TEST(Probability, ChainSolverAgreesWithDenseEliminationAcrossComponents) {
+  const RandomBlock block = MakeRandomBlock(300, 7);
+  const std::vector<double> dense = DenseVisits(block);
+  double pass = 0;
+  for (const auto& e : block.edges) {
+    if (e.to_absorbing && e.to == 0) pass += dense[e.from] * e.p;
+  }
+  AbsorbingChain one;
+  one.transient = block.size;
+  one.absorbing = 2;
+  one.edges = block.edges;
+  const ChainSolution single = SolveChain(one);
+  ASSERT_TRUE(single.solved) << single.error;
+  for (std::uint32_t s = 0; s < block.size; ++s) EXPECT_NEAR(single.visits[s], dense[s], 1e-12) << s;
+  EXPECT_NEAR(single.absorption[0], pass, 1e-12);
+  EXPECT_NEAR(single.absorption[0] + single.absorption[1], 1, 1e-12);
+
+  // 400 copies in series (120,000 states, factorised on several threads where there are
+  // cores): the visits of copy c are those of one copy times pass^c.
+  constexpr std::uint32_t kCopies = 400;
+  AbsorbingChain series;
+  series.transient = block.size * kCopies;
+  series.absorbing = 2;
+  for (std::uint32_t c = 0; c < kCopies; ++c) {
+    const std::uint32_t offset = c * block.size;
+    for (const auto& e : block.edges) {
+      if (e.to_absorbing && e.to == 0 && c + 1 < kCopies) {
+        series.edges.push_back({e.from + offset, offset + block.size, false, e.p});
+      } else if (e.to_absorbing) {
+        series.edges.push_back({e.from + offset, e.to, true, e.p});
+      } else {
+        series.edges.push_back({e.from + offset, e.to + offset, false, e.p});
+      }
+    }
+  }
+  const ChainSolution solution = SolveChain(series);
+  ASSERT_TRUE(solution.solved) << solution.error;
+  double worst = 0;
+  for (std::uint32_t c = 0; c < kCopies; ++c) {
+    const double scale = std::pow(pass, c);
+    for (std::uint32_t s = 0; s < block.size; ++s) {
+      const double expected = dense[s] * scale;
+      worst = std::max(worst, std::abs(solution.visits[c * block.size + s] - expected) / expected);
+    }
+  }
+  EXPECT_GT(pass, 0.5);  // the copies far down the series still get visits to compare
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(solution.absorption[0], std::pow(pass, kCopies), 1e-9 * std::pow(pass, kCopies));
+}
+
 TEST(Probability, ChainSolverHandlesAMillionStates) {
   // A long chain with a retry at every state: every state is visited 1 / 0.9 times.
   AbsorbingChain chain;
