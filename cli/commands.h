@@ -84,6 +84,19 @@ std::vector<NetProbabilities> RunProbabilityAnalysis(const CheckRun& run,
 /// gives the mean duration of every action instance it ran (lr_verify_driver).
 DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::ostream& err);
 
+/// `lightrocks report` (lightrocks-verify): check, analyze and, with a workcell, verify and
+/// simulate, written as one self-contained HTML page (docs/report.md).
+struct ReportCommandOptions {
+  VerifyCommandOptions verify;    // models, roots, severities; the workcell is optional here
+  AnalyzeCommandOptions analyze;  // thresholds and failure paths (its `check` is not used)
+  std::string output = "report.html";
+  std::string title;              // default: "LightRocks report: " and the models
+  bool timestamp = false;         // write the time into the page (otherwise byte-deterministic)
+  std::string config_path;        // the configuration file used, for the summary
+};
+
+int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std::ostream& err);
+
 struct GenerateCommandOptions {
   CheckCommandOptions check;
   std::string target;  // a generator's name

@@ -38,7 +38,8 @@ int ExecVerify(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && (std::string_view(argv[1]) == "verify" || std::string_view(argv[1]) == "simulate")) {
+  if (argc > 1 && (std::string_view(argv[1]) == "verify" || std::string_view(argv[1]) == "simulate" ||
+                   std::string_view(argv[1]) == "report")) {
     return ExecVerify(argc, argv);
   }
   // `analyze --workcell` takes its durations from the simulation, in the kinematic executable.
@@ -93,6 +94,10 @@ int main(int argc, char** argv) {
   app.add_subcommand("simulate",
                      "run a process, task or skill in a workcell and print its steps and trace; "
                      "`lightrocks simulate --help`");
+
+  app.add_subcommand("report",
+                     "check, analyze and (with --workcell) verify and simulate, as one "
+                     "self-contained HTML page; `lightrocks report --help`");
 
   lr::StatechartCommandOptions statechart;
   CLI::App* statechart_cmd =

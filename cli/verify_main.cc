@@ -1,5 +1,5 @@
-// `lightrocks verify` and `lightrocks simulate` (run as `lightrocks-verify verify|simulate …` by
-// `lightrocks`): the kinematic commands. A separate executable, so that the other sub-commands
+// `lightrocks verify`, `simulate` and `report` (run as `lightrocks-verify verify|simulate|report …`
+// by `lightrocks`): the kinematic commands. A separate executable, so that the other sub-commands
 // do not load the robot libraries.
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -95,6 +95,33 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--max-cycles", analyze_verify.max_cycles,
                           "cycle bound K of the simulation that measures the durations");
 
+  lr::ReportCommandOptions report;
+  std::string report_config;
+  CLI::App* report_cmd = app.add_subcommand(
+      "report", "check, analyze and (with --workcell) verify and simulate, written as one "
+                "self-contained HTML page (docs/report.md)");
+  report_cmd->add_option("paths", report.verify.check.check.paths, "model files or folders");
+  report_cmd->add_option("-I,--include", report.verify.check.check.roots, "model-path root (repeatable)")
+      ->allow_extra_args(false);
+  report_cmd->add_option("--workcell", report.verify.check.check.workcell,
+                         "the workcell (without it: check and analyze only)");
+  report_cmd->add_option("-o,--output", report.output, "the HTML file (default report.html)");
+  report_cmd->add_option("--title", report.title, "the page title");
+  report_cmd->add_flag("--timestamp", report.timestamp,
+                       "write the time into the page (otherwise the same inputs give the same bytes)");
+  report_cmd->add_flag("--werror", report.verify.check.werror, "warnings fail the gate too (exit 1)");
+  report_cmd->add_option("--scenario", report.verify.scenario,
+                         "replay the outcomes this file names (for the first simulated model)");
+  report_cmd->add_option("--max-cycles", report.verify.max_cycles, "cycle bound K (default 2)");
+  report_cmd->add_option("--min-clearance-mm", report.verify.min_clearance, "minimum clearance in mm")
+      ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
+  report_cmd->add_option("--joint-margin-deg", report.verify.joint_limit_margin_deg,
+                         "joint-limit margin in degrees");
+  report_cmd->add_option("--plan-budget", report.verify.plan_budget, "seconds of motion planning per motion");
+  report_cmd->add_option("--package", report.verify.packages, "NAME=DIR for package:// meshes")
+      ->allow_extra_args(false);
+  report_cmd->add_option("--config", report_config, "configuration file");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -109,6 +136,14 @@ int main(int argc, char** argv) {
     analyze_verify.check.check = analyze.check.check;
     return lr::RunAnalyzeCommand(analyze, std::cout, std::cerr,
                                  lr::SimulatedDurations(analyze_verify, std::cerr));
+  }
+  if (report_cmd->parsed()) {
+    report.analyze.check.check = report.verify.check.check;
+    if (!lr::FinishAnalyzeOptions(report.analyze, "text", report_config)) return 2;
+    report.verify.check.check = report.analyze.check.check;
+    std::string config_error;
+    if (const auto config = lr::LoadConfig(report_config, config_error)) report.config_path = config->path;
+    return lr::RunReportCommand(report, std::cout, std::cerr);
   }
   if (verify_cmd->parsed()) {
     if (const int code = Finish(verify, verify_format, verify_config); code != 0) return code;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "verification/internal/motion.h"
 #include "verification/internal/workcell_world.h"
@@ -51,6 +52,52 @@ MotionResult FromCheck(const MotionCheck& check) {
   result.stop_reason = check.stop_reason;
   for (const Eigen::VectorXd& q : check.path) result.path.push_back(FromEigen(q));
   return result;
+}
+
+// The oriented bounding box of a primitive placed at `X_WG`; false for a mesh.
+bool BoxCorners(const verification::CollisionShape& shape, const Eigen::Isometry3d& X_WG,
+                std::array<std::array<double, 3>, 8>& corners) {
+  using Kind = verification::CollisionShape::Kind;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  switch (shape.kind) {
+    case Kind::kBox: half = shape.size / 2; break;
+    case Kind::kCylinder: half = {shape.radius, shape.radius, shape.length / 2}; break;
+    case Kind::kSphere: half = Eigen::Vector3d::Constant(shape.radius); break;
+    case Kind::kMesh: return false;
+  }
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d local((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                                (c & 4 ? 1 : -1) * half.z());
+    const Eigen::Vector3d p = X_WG * local;
+    corners[c] = {p.x(), p.y(), p.z()};
+  }
+  return true;
+}
+
+// The primitive of a workcell shape item in its own frame (the item's placement is applied by
+// the caller: objects move); mirrors verification::BuildCell, which keeps no such list.
+std::optional<verification::CollisionShape> ShapeOf(const ast::ShapeItem& item) {
+  using verification::Evaluate;
+  verification::CollisionShape shape;
+  auto value = [](const ast::ExprPtr& expr) { return Evaluate(expr.get()).value_or(0); };
+  switch (item.kind) {
+    case ast::ShapeKind::kBox:
+      if (!item.size) return std::nullopt;
+      shape.kind = verification::CollisionShape::Kind::kBox;
+      shape.size = {value(item.size->x), value(item.size->y), value(item.size->z)};
+      return shape;
+    case ast::ShapeKind::kCylinder:
+      shape.kind = verification::CollisionShape::Kind::kCylinder;
+      shape.radius = value(item.radius);
+      shape.length = value(item.length);
+      return shape;
+    case ast::ShapeKind::kSphere:
+      shape.kind = verification::CollisionShape::Kind::kSphere;
+      shape.radius = value(item.radius);
+      return shape;
+    case ast::ShapeKind::kMesh: return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -304,6 +351,92 @@ ClearanceResult KinematicCell::Clearance(const Joints& q, const ObjectLayout& la
   result.body_a = check.in_collision ? check.body_a : check.closest_a;
   result.body_b = check.in_collision ? check.body_b : check.closest_b;
   return result;
+}
+
+std::vector<ClearanceSample> KinematicCell::ClearanceAlong(const std::vector<Joints>& path,
+                                                          const ObjectLayout& layout,
+                                                          std::size_t samples) {
+  if (samples < 2 || path.empty()) {
+    throw std::invalid_argument("KinematicCell::ClearanceAlong: needs a path and two samples");
+  }
+  // Cumulative joint-space arc length, so that samples are spread along the motion however
+  // unevenly its states are.
+  std::vector<double> length(path.size(), 0);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    double d = 0;
+    for (std::size_t j = 0; j < path[i].size() && j < path[i - 1].size(); ++j) {
+      d += (path[i][j] - path[i - 1][j]) * (path[i][j] - path[i - 1][j]);
+    }
+    length[i] = length[i - 1] + std::sqrt(d);
+  }
+  const double total = length.back();
+  std::vector<ClearanceSample> out;
+  std::size_t segment = 1;
+  for (std::size_t s = 0; s < samples; ++s) {
+    const double fraction = static_cast<double>(s) / static_cast<double>(samples - 1);
+    Joints q = path.front();
+    if (path.size() > 1 && total > 0) {
+      const double at = fraction * total;
+      while (segment + 1 < path.size() && length[segment] < at) ++segment;
+      const double span = length[segment] - length[segment - 1];
+      const double t = span > 0 ? std::clamp((at - length[segment - 1]) / span, 0.0, 1.0) : 1.0;
+      q = path[segment - 1];
+      for (std::size_t j = 0; j < q.size() && j < path[segment].size(); ++j) {
+        q[j] += t * (path[segment][j] - q[j]);
+      }
+    } else if (path.size() > 1 && fraction == 1) {
+      q = path.back();
+    }
+    out.push_back({fraction, Clearance(q, layout)});
+  }
+  return out;
+}
+
+std::vector<BodyOutline> KinematicCell::Outlines(const Joints& q, const ObjectLayout& layout) const {
+  std::vector<BodyOutline> out;
+  if (!usable()) return out;
+  const Eigen::VectorXd qe = ToEigen(q);
+  const auto& robot = cell_->kinematics->robot();
+  const std::vector<Eigen::Isometry3d> X_WL = cell_->kinematics->X_WL(qe);
+  for (std::size_t l = 0; l < robot.links.size() && l < X_WL.size(); ++l) {
+    for (const auto& shape : robot.links[l].shapes) {
+      BodyOutline body{robot.links[l].name, BodyOutline::Kind::kRobotLink, {}};
+      if (BoxCorners(shape, X_WL[l] * shape.X_LG, body.corners)) out.push_back(body);
+    }
+  }
+  const Eigen::Isometry3d X_WM = cell_->world->MountPose(qe);
+  if (cell_->tool) {
+    const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(cell_->tool->dof()));
+    const std::vector<Eigen::Isometry3d> X_ToolL = cell_->tool->LinkPoses(none);
+    for (std::size_t l = 0; l < cell_->tool->links.size() && l < X_ToolL.size(); ++l) {
+      for (const auto& shape : cell_->tool->links[l].shapes) {
+        BodyOutline body{cell_->tool->links[l].name, BodyOutline::Kind::kToolLink, {}};
+        if (BoxCorners(shape, X_WM * X_ToolL[l] * shape.X_LG, body.corners)) out.push_back(body);
+      }
+    }
+  }
+  for (const ast::WorkcellItem& item : cell_->ast->items) {
+    const auto* shape_item = std::get_if<ast::ShapeItem>(&item.item);
+    if (shape_item == nullptr) continue;
+    const std::optional<verification::CollisionShape> shape = ShapeOf(*shape_item);
+    if (!shape) continue;
+    BodyOutline body{shape_item->name.name, BodyOutline::Kind::kObstacle, {}};
+    Eigen::Isometry3d X_WO = cell_->world->BodyPose(body.name);
+    if (shape_item->movable) {
+      body.kind = BodyOutline::Kind::kObject;
+      for (std::size_t i = 0; i < object_names_.size(); ++i) {
+        if (object_names_[i] != body.name) continue;
+        if (static_cast<int>(i) == layout.held) {
+          body.kind = BodyOutline::Kind::kHeldObject;
+          X_WO = X_WM * FromPlacement(layout.held_in_mount);
+        } else if (i < layout.poses.size()) {
+          X_WO = FromPlacement(layout.poses[i]);
+        }
+      }
+    }
+    if (BoxCorners(*shape, X_WO, body.corners)) out.push_back(body);
+  }
+  return out;
 }
 
 std::string KinematicCell::Degrees(const Joints& q) {

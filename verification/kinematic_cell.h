@@ -64,6 +64,21 @@ struct ClearanceResult {
   std::string body_a, body_b;
 };
 
+/// The clearance at one point along a joint path (for clearance-along-the-path plots).
+struct ClearanceSample {
+  double fraction = 0;  // 0 at the start, 1 at the end, by joint-space arc length
+  ClearanceResult clearance;
+};
+
+/// A body of the workcell at one configuration, as the 8 corners of its oriented bounding box in
+/// the world (m): enough for top and side projections in reports.
+struct BodyOutline {
+  enum class Kind { kRobotLink, kToolLink, kObstacle, kObject, kHeldObject };
+  std::string name;
+  Kind kind = Kind::kObstacle;
+  std::array<std::array<double, 3>, 8> corners{};
+};
+
 class KinematicCell {
  public:
   /// Reads the robot and tool and builds the world; problems are LR610 findings. `usable()` is
@@ -127,6 +142,15 @@ class KinematicCell {
   std::optional<std::vector<Joints>> Detour(const Joints& q0, const Joints& q1,
                                             const ObjectLayout& layout);
   ClearanceResult Clearance(const Joints& q, const ObjectLayout& layout);
+  /// The clearance at `samples` points evenly spaced by joint-space arc length along the
+  /// piecewise-linear joint path through `path` (a PTP is `{q0, q1}`, a LIN the `path` of its
+  /// MotionResult), both ends included. @pre `samples >= 2`, `path` not empty.
+  std::vector<ClearanceSample> ClearanceAlong(const std::vector<Joints>& path,
+                                              const ObjectLayout& layout, std::size_t samples = 24);
+  /// Every collision body of the robot, the tool, the fixed obstacles and the movable objects at
+  /// configuration `q` in `layout`, in that order (meshes are left out: their extent is not known
+  /// without reading the file again).
+  std::vector<BodyOutline> Outlines(const Joints& q, const ObjectLayout& layout) const;
 
   /// "(0.0, 30.0, …) deg"
   static std::string Degrees(const Joints& q);
