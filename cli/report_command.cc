@@ -189,10 +189,10 @@ void AttachFinding(const std::vector<const ModelSymbol*>& nets,
         if (Inside(span, net->nodes[i].span)) mark(static_cast<int>(k), static_cast<int>(i) + 1);
       }
       for (std::size_t e = 0; e < edge_spans[k].size(); ++e) {
-        if (d.code == Code::LR402 && Inside(span, edge_spans[k][e])) {
-          graphs[k].edges[e].dead = true;
-          mark(static_cast<int>(k), graphs[k].edges[e].from);
-        }
+        // A finding at a transition (LR402, LR405, LR409) is about its source node.
+        if (!Inside(span, edge_spans[k][e])) continue;
+        if (d.code == Code::LR402) graphs[k].edges[e].dead = true;
+        mark(static_cast<int>(k), graphs[k].edges[e].from);
       }
     }
   }

@@ -62,9 +62,45 @@ target_link_libraries(lr_sim_tests PRIVATE lr_verify_driver lr_sim GTest::gtest_
 target_compile_definitions(lr_sim_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_sim_tests PROPERTIES LABELS "sim;sanitize" DISCOVERY_TIMEOUT 60)
 
+# Generated C++ on the simulation: the C++ of the LBR case studies is generated at build time
+# and compiled into the test, which runs it through lr::SimulatedRobot against the interpreter.
+file(GLOB_RECURSE LR_LBR_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/assembly/*
+     ${PROJECT_SOURCE_DIR}/models/lbr/* ${PROJECT_SOURCE_DIR}/models/domain/*)
+set(LR_GENERATED_LBR ${CMAKE_CURRENT_BINARY_DIR}/generated/lbr)
+add_custom_command(
+  OUTPUT ${LR_GENERATED_LBR}/lightrocks_models.h ${LR_GENERATED_LBR}/lightrocks_robot_api.h
+  COMMAND lightrocks generate --target cpp -o ${LR_GENERATED_LBR} -I ${PROJECT_SOURCE_DIR}/models
+          ${PROJECT_SOURCE_DIR}/models/assembly ${PROJECT_SOURCE_DIR}/models/lbr ${PROJECT_SOURCE_DIR}/models/domain
+  DEPENDS lightrocks ${LR_LBR_MODELS} ${PROJECT_SOURCE_DIR}/codegen/cpp_target.cc
+  COMMENT "Generating C++ of the LBR case studies"
+  VERBATIM)
+add_executable(lr_generated_sim_tests codegen/generated_on_sim_test.cc ${LR_GENERATED_LBR}/lightrocks_models.h
+               ${LR_GENERATED_LBR}/lightrocks_robot_api.h)
+target_include_directories(lr_generated_sim_tests PRIVATE ${LR_GENERATED_LBR} ${PROJECT_SOURCE_DIR}/runtime)
+target_link_libraries(lr_generated_sim_tests PRIVATE lr_driver lr_sim GTest::gtest_main)
+target_compile_definitions(lr_generated_sim_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_generated_sim_tests PROPERTIES LABELS "codegen;sim" DISCOVERY_TIMEOUT 60)
+
 # Code generation: registry, determinism, hostile names, SCXML through Qt's compiler.
 find_package(pugixml REQUIRED)
 add_executable(lr_codegen_tests codegen/codegen_test.cc)
 target_link_libraries(lr_codegen_tests PRIVATE lr_driver lr_codegen pugixml::pugixml GTest::gtest_main)
 target_compile_definitions(lr_codegen_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_codegen_tests PROPERTIES LABELS codegen DISCOVERY_TIMEOUT 60)
+
+# The Promela target cross-checked with SPIN (skips when `spin` is not on PATH).
+add_executable(lr_promela_tests codegen/promela_test.cc)
+target_link_libraries(lr_promela_tests PRIVATE lr_driver lr_codegen GTest::gtest_main)
+target_compile_definitions(lr_promela_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_promela_tests PROPERTIES LABELS codegen DISCOVERY_TIMEOUT 60)
+
+# The HTML report: structure tests (parsed with pugixml) and the end-to-end test in headless
+# Chromium, whose screenshot stays in report-artifacts/ of the build folder for CI.
+add_executable(lr_report_tests reports/html_report_test.cc reports/report_browser_test.cc)
+target_link_libraries(lr_report_tests PRIVATE lr_verify_driver lr_html_report pugixml::pugixml
+                      GTest::gtest_main)
+target_compile_definitions(lr_report_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LR_BINARY="$<TARGET_FILE:lightrocks>"
+                           LR_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/report-artifacts")
+add_dependencies(lr_report_tests lightrocks lightrocks-verify)
+gtest_discover_tests(lr_report_tests PROPERTIES LABELS report DISCOVERY_TIMEOUT 60)

@@ -59,7 +59,10 @@ std::string NetSvg(const NetGraph& net, int net_index, std::string_view id_prefi
         classes += " kind-start";
         break;
       case NetNode::Kind::kOutcome:
-        Set(n, "shape", "doublecircle");
+        // An outcome ends the net: a double border, like a final state.
+        Set(n, "shape", "box");
+        Set(n, "style", "rounded");
+        Set(n, "peripheries", "2");
         Set(n, "label", Label(node.name));
         classes += " kind-outcome";
         break;

@@ -19,6 +19,7 @@ th, td { border: 1px solid #ccc; padding: 3px 7px; text-align: left; vertical-al
 th { background: #eef1f4; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .hidden { display: none !important; }
+body.test-view section:not(#execution) { display: none; }
 .empty { color: #666; font-style: italic; }
 #verdict { display: inline-block; padding: 4px 12px; border-radius: 4px; font-weight: bold; }
 #verdict.pass { background: #d5f0d5; color: #145214; }
@@ -43,7 +44,7 @@ pre.excerpt mark { background: #ffe08a; }
 .node.kind-skill path, .node.kind-skill polygon { fill: #e6f0fa; }
 .node.kind-task path, .node.kind-task polygon { fill: #ebe6fa; }
 .node.kind-process path, .node.kind-process polygon { fill: #f7e9f2; }
-.node.kind-outcome ellipse { fill: #f0f0f0; }
+.node.kind-outcome path, .node.kind-outcome polygon { fill: #f0f0f0; }
 .node.sev-note path, .node.sev-note polygon, .node.sev-note ellipse { fill: #d6e8fa; stroke: #3a7bd5; stroke-width: 2; }
 .node.sev-warning path, .node.sev-warning polygon, .node.sev-warning ellipse { fill: #fde8b0; stroke: #c08000; stroke-width: 2; }
 .node.sev-error path, .node.sev-error polygon, .node.sev-error ellipse { fill: #f8c8c8; stroke: #c62828; stroke-width: 2; }
@@ -172,7 +173,7 @@ std::string_view PageScript() {
     var shown = {};
     step.active.forEach(function (a, level) {
       if (a[0] < 0) return;
-      shown[a[0]] = true;
+      shown[a[0]] = level + 1;
       var cls = level === step.active.length - 1 ? 'active' : 'active-parent';
       ['d-' + a[0] + '-' + a[1], 'x' + t + '-' + a[0] + '-' + a[1]].forEach(function (id) {
         var e = document.getElementById(id);
@@ -181,8 +182,11 @@ std::string_view PageScript() {
     });
     var diagrams = document.getElementById('exec-diagrams-' + t);
     if (diagrams) {
+      // The process on top, then the task, the skill: the chain's order.
       diagrams.querySelectorAll('.exec-net').forEach(function (d) {
-        d.classList.toggle('hidden', !shown[d.getAttribute('data-net')]);
+        var level = shown[d.getAttribute('data-net')];
+        d.classList.toggle('hidden', !level);
+        d.style.order = String(level || 0);
       });
     }
     document.querySelectorAll('#trace-' + t + ' ol.steps li').forEach(function (li) {
@@ -241,6 +245,9 @@ std::string_view PageScript() {
       var which = t ? Number(t[1]) : 0;
       if (which !== current) selectTrace(which);
       render(which, Number(test[1]));
+      // Screenshots of the hook show the execution view first (headless Chromium captures the
+      // top of the page).
+      document.body.classList.add('test-view');
     }
   }
   window.addEventListener('hashchange', onHash);

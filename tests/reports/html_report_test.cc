@@ -1,0 +1,340 @@
+// Structure tests of the HTML report: the page is parsed as XML (it is written XHTML-compatible)
+// and its elements are checked, not its bytes.
+#include "reports/html/html_report.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <pugixml.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "cli/commands.h"
+#include "reports/html/charts.h"
+#include "reports/html/execution_view.h"
+#include "reports/html/html_writer.h"
+
+namespace lr {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kRoot = LR_SOURCE_DIR;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Writes the report of `paths` (with `workcell` when given) and returns the page.
+std::string Report(std::vector<std::string> paths, const std::string& workcell,
+                   const std::string& name, int* exit_code = nullptr) {
+  ReportCommandOptions options;
+  options.verify.check.check.paths = std::move(paths);
+  options.verify.check.check.roots = {kRoot + "/models"};
+  options.verify.check.check.workcell = workcell;
+  options.output = (fs::temp_directory_path() / ("lr_report_test_" + name + ".html")).string();
+  std::ostringstream out, err;
+  const int code = RunReportCommand(options, out, err);
+  if (exit_code != nullptr) *exit_code = code;
+  EXPECT_TRUE(err.str().empty()) << err.str();
+  return Slurp(options.output);
+}
+
+struct Page {
+  pugi::xml_document doc;
+  pugi::xml_parse_result parsed;
+  explicit Page(const std::string& html) { parsed = doc.load_string(html.c_str()); }
+  pugi::xpath_node_set All(const char* xpath) const { return doc.select_nodes(xpath); }
+  pugi::xml_node One(const char* xpath) const { return doc.select_node(xpath).node(); }
+};
+
+std::size_t Count(const Page& page, const std::string& xpath) {
+  return page.All(xpath.c_str()).size();
+}
+
+bool HasClass(pugi::xml_node node, const std::string& cls) {
+  std::istringstream classes(node.attribute("class").value());
+  for (std::string c; classes >> c;) {
+    if (c == cls) return true;
+  }
+  return false;
+}
+
+// The diagram node (a Graphviz `g.node`) of `net` whose label's first line is `name`.
+pugi::xml_node DiagramNode(const Page& page, const std::string& net_id, const std::string& name) {
+  for (const pugi::xpath_node& n :
+       page.All(("//div[@id='" + net_id + "']//*[local-name()='g' and contains(@class,'node')]")
+                    .c_str())) {
+    for (const pugi::xpath_node text : n.node().select_nodes(".//*[local-name()='text']")) {
+      if (std::string(text.node().text().get()) == name) return n.node();
+    }
+  }
+  return {};
+}
+
+std::string NetId(const Page& page, const std::string& qualified_name) {
+  return page
+      .One(("//div[@class='net' or @class='net hidden'][@data-name='" + qualified_name + "']")
+               .c_str())
+      .attribute("id")
+      .value();
+}
+
+class ScrewingReport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    html_ = new std::string(
+        Report({kRoot + "/models/assembly/screwing", kRoot + "/models/cells/ScrewCell.workcell"},
+               kRoot + "/models/cells/ScrewCell.workcell", "screwing", &exit_code_));
+  }
+  static void TearDownTestSuite() { delete html_; }
+  static std::string* html_;
+  static int exit_code_;
+};
+std::string* ScrewingReport::html_ = nullptr;
+int ScrewingReport::exit_code_ = -1;
+
+TEST_F(ScrewingReport, IsWellFormedAndSelfContained) {
+  Page page(*html_);
+  ASSERT_TRUE(page.parsed) << page.parsed.description() << " at " << page.parsed.offset;
+  EXPECT_EQ(exit_code_, 0);
+  // Nothing is loaded from elsewhere: no external scripts, styles, images or frames, and every
+  // link stays inside the page.
+  EXPECT_EQ(Count(page, "//*[@src]"), 0u);
+  EXPECT_EQ(Count(page, "//*[local-name()='link']"), 0u);
+  EXPECT_EQ(
+      Count(page, "//*[local-name()='img' or local-name()='iframe' or local-name()='object']"), 0u);
+  for (const pugi::xpath_node& a : page.All("//*[@href or @*[local-name()='href']]")) {
+    std::string href = a.node().attribute("href").value();
+    if (href.empty()) href = a.node().attribute("xlink:href").value();
+    EXPECT_EQ(href.rfind('#', 0), 0u) << href;
+  }
+  EXPECT_EQ(html_->find("https://"), std::string::npos);
+}
+
+TEST_F(ScrewingReport, SummaryCountsTheFindings) {
+  Page page(*html_);
+  const std::size_t findings = Count(page, "//article[contains(@class,'finding')]");
+  EXPECT_EQ(std::to_string(findings),
+            page.One("//section[@id='findings']").attribute("data-count").value());
+  std::size_t counted = 0;
+  for (const char* id : {"count-errors", "count-warnings", "count-notes"}) {
+    counted += std::stoul(page.One(("//td[@id='" + std::string(id) + "']").c_str()).text().get());
+  }
+  EXPECT_EQ(counted, findings);
+  EXPECT_STREQ(page.One("//span[@id='verdict']").text().get(), "passed");
+  // The screwing skill's unbounded retry loop is the one note of the case study.
+  const pugi::xml_node lr409 = page.One("//article[@data-code='LR409']");
+  ASSERT_TRUE(lr409);
+  EXPECT_TRUE(lr409.select_node(".//pre[@class='excerpt']/mark"));
+  EXPECT_GE(lr409.select_nodes(".//ol[@class='witness-path']/li").size(), 3u);
+  EXPECT_TRUE(lr409.select_node(".//p[@class='help']"));
+  // The configuration used is listed.
+  bool clearance = false;
+  for (const pugi::xpath_node& row : page.All("//table[@class='config']//tr")) {
+    if (std::string(row.node().child("th").text().get()) == "minimum clearance") {
+      clearance = std::string(row.node().child("td").text().get()) == "10 mm";
+    }
+  }
+  EXPECT_TRUE(clearance);
+}
+
+TEST_F(ScrewingReport, DrawsEveryNetWithDrillDown) {
+  Page page(*html_);
+  // The four nets of the screwing package and the two skills of assembly.common they use.
+  EXPECT_EQ(Count(page, "//section[@id='diagrams']/div[contains(@class,'net')]"), 6u);
+  const std::string process = NetId(page, "assembly.screwing.ScrewAssembly");
+  const std::string task = NetId(page, "assembly.screwing.GraspAndScrew");
+  ASSERT_FALSE(process.empty());
+  ASSERT_FALSE(task.empty());
+  const pugi::xml_node first = DiagramNode(page, process, "first");
+  ASSERT_TRUE(first);
+  EXPECT_TRUE(HasClass(first, "kind-task"));
+  // Clicking `first` opens the task's diagram.
+  const pugi::xml_node link = first.select_node(".//*[local-name()='a']").node();
+  EXPECT_EQ(std::string(link.attribute("xlink:href").value()), "#" + task);
+  // start, two nodes, two outcomes; four transitions plus the start transition.
+  EXPECT_EQ(
+      page.All(("//div[@id='" + process + "']//*[local-name()='g' and contains(@class,'node')]")
+                   .c_str())
+          .size(),
+      5u);
+  EXPECT_EQ(
+      page.All(("//div[@id='" + process + "']//*[local-name()='g' and contains(@class,'edge')]")
+                   .c_str())
+          .size(),
+      5u);
+  // The LR409 note is at the transition `regrasp:closed -> spin`; its source node shows it.
+  const pugi::xml_node regrasp =
+      DiagramNode(page, NetId(page, "assembly.screwing.Screwing"), "regrasp");
+  ASSERT_TRUE(regrasp);
+  EXPECT_TRUE(HasClass(regrasp, "sev-note"));
+}
+
+TEST_F(ScrewingReport, PoseAndMotionTablesWithClearancePlots) {
+  Page page(*html_);
+  std::set<std::string> poses;
+  for (const pugi::xpath_node& row : page.All("//table[@class='poses']/tr[td]")) {
+    poses.insert(row.node().child("td").text().get());
+  }
+  EXPECT_EQ(poses, (std::set<std::string>{"aboveScrew", "aboveThread", "graspScrew", "thread"}));
+  const pugi::xpath_node_set motions = page.All("//table[@class='motions']/tr[td]");
+  ASSERT_GT(motions.size(), 5u);
+  // The first motion of the replayed run is a PTP from home, sampled 24 times.
+  const pugi::xml_node approach = motions.first().node();
+  EXPECT_STREQ(approach.child("td").text().get(), "first/pick/approach");
+  const pugi::xml_node profile = approach.select_node(".//*[local-name()='polyline']").node();
+  ASSERT_TRUE(profile);
+  std::istringstream points(profile.attribute("points").value());
+  std::size_t n = 0;
+  for (std::string p; points >> p;) ++n;
+  EXPECT_EQ(n, 24u);
+}
+
+TEST_F(ScrewingReport, ProbabilitiesAndExecutionView) {
+  Page page(*html_);
+  const pugi::xml_node process =
+      page.One("//div[@class='net-probability'][@data-net='assembly.screwing.ScrewAssembly']");
+  ASSERT_TRUE(process);
+  EXPECT_EQ(process.select_nodes(".//*[local-name()='rect' and contains(@class,'bar')]").size(),
+            2u);
+  EXPECT_TRUE(page.One("//section[@id='probabilities']/*[local-name()='svg']"));  // cycle times
+  // One replayed run of the process, with a slider over its steps and both projections.
+  const pugi::xml_node trace = page.One("//div[@id='trace-0']");
+  ASSERT_TRUE(trace);
+  const std::size_t steps = std::stoul(trace.attribute("data-steps").value());
+  EXPECT_GT(steps, 5u);
+  EXPECT_EQ(std::stoul(page.One("//input[@id='slider-0']").attribute("max").value()), steps - 1);
+  EXPECT_EQ(trace.select_nodes(".//ol[@class='steps']/li").size(), steps);
+  EXPECT_TRUE(page.One("//button[@id='play-0']"));
+  EXPECT_GT(page.All("//*[@id='top-0']//*[local-name()='path']").size(),
+            2u);  // table, fixture, post
+  EXPECT_GT(page.All("//*[@id='side-0']//*[local-name()='path']").size(), 2u);
+  EXPECT_NE(html_->find("var LR_TRACES = ["), std::string::npos);
+}
+
+TEST_F(ScrewingReport, SameInputsSameBytes) {
+  const std::string again =
+      Report({kRoot + "/models/assembly/screwing", kRoot + "/models/cells/ScrewCell.workcell"},
+             kRoot + "/models/cells/ScrewCell.workcell", "screwing_again");
+  EXPECT_TRUE(again == *html_);
+}
+
+TEST(HtmlReport, FaultyLibraryMarksUnreachableNodesAndDeadTransitions) {
+  int code = -1;
+  const std::string html = Report({kRoot + "/models/examples/faulty"}, "", "faulty", &code);
+  Page page(html);
+  ASSERT_TRUE(page.parsed) << page.parsed.description();
+  EXPECT_EQ(code, 1);
+  EXPECT_STREQ(page.One("//span[@id='verdict']").text().get(), "failed");
+  const pugi::xml_node spare =
+      DiagramNode(page, NetId(page, "examples.faulty.PlaceTwice"), "spare");
+  ASSERT_TRUE(spare);
+  EXPECT_TRUE(HasClass(spare, "unreachable"));
+  EXPECT_TRUE(HasClass(spare, "sev-warning"));
+  const std::string stuck = NetId(page, "examples.faulty.StuckTask");
+  EXPECT_EQ(
+      page.All(("//div[@id='" + stuck +
+                "']//*[local-name()='g' and contains(@class,'edge') and contains(@class,'dead')]")
+                   .c_str())
+          .size(),
+      1u);
+  const pugi::xml_node grip = DiagramNode(page, NetId(page, "examples.faulty.GripNoRetry"), "grip");
+  ASSERT_TRUE(grip);
+  EXPECT_TRUE(HasClass(grip, "sev-error"));  // LR404
+  // Without a workcell: no poses, no motions, no replay, and it says so.
+  EXPECT_TRUE(page.One("//section[@id='poses']/p[@class='empty']"));
+  EXPECT_TRUE(page.One("//section[@id='execution']/p[@class='empty']"));
+  EXPECT_EQ(Count(page, "//div[contains(@class,'trace')]"), 0u);
+}
+
+html::ReportData Hostile() {
+  const std::string evil = "<script>alert('x')</script>&amp;\"";
+  html::ReportData data;
+  data.title = evil;
+  data.version = "0";
+  data.inputs = {evil};
+  data.config = {{evil, evil}};
+  html::Finding f;
+  f.code = "LR404";
+  f.severity = "error";
+  f.message = evil;
+  f.location = evil;
+  f.excerpt = {{1, evil, evil, evil}};
+  f.notes = {{evil, evil}};
+  f.help = evil;
+  f.witness = {evil};
+  f.net = 0;
+  data.findings.push_back(f);
+  html::NetGraph net;
+  net.name = net.qualified_name = net.kind = net.file = evil;
+  net.nodes = {{html::NetNode::Kind::kStart, "start", "", "", -1, "", false, {}},
+               {html::NetNode::Kind::kNode, evil, evil, "skill", 0, "error", false, {0}},
+               {html::NetNode::Kind::kOutcome, evil, "", "", -1, "", false, {}}};
+  net.edges = {{0, 1, "", false}, {1, 2, evil, true}};
+  data.nets.push_back(net);
+  data.workcell = evil;
+  data.poses.push_back({evil, evil, evil, 0.02, evil, 10});
+  data.motions.push_back(
+      {evil, evil, evil, evil, evil, evil, 1, 0.01, {{0, 0.01, false}, {1, 0, true}}, evil});
+  data.probabilities.push_back({evil, true, "", {{evil, 1}}, 0, 0, 2.0, 1, {evil}});
+  html::Trace trace;
+  trace.root = trace.mode = trace.end = evil;
+  trace.joint_names = {evil};
+  html::TraceStep step;
+  step.chain = {evil, evil};
+  step.active = {{0, 1}};
+  step.action = step.call = step.kind = step.outcome = step.held = step.note = evil;
+  step.joints_deg = {1};
+  step.bodies.push_back({evil, "robot", {}});
+  trace.steps.push_back(step);
+  data.traces.push_back(trace);
+  return data;
+}
+
+TEST(HtmlReport, EscapesEveryString) {
+  const std::string html = html::RenderHtmlReport(Hostile());
+  Page page(html);
+  ASSERT_TRUE(page.parsed) << page.parsed.description() << " at " << page.parsed.offset;
+  // Only the page's own two scripts; the hostile text is text.
+  EXPECT_EQ(Count(page, "//*[local-name()='script']"), 2u);
+  EXPECT_EQ(std::string(page.One("//title").text().get()), "<script>alert('x')</script>&amp;\"");
+  EXPECT_EQ(std::string(page.One("//article//span[@class='message']").text().get()),
+            "<script>alert('x')</script>&amp;\"");
+  EXPECT_EQ(html.find("<script>alert"), std::string::npos);
+  // In the trace data the markup characters are JSON escapes.
+  EXPECT_NE(html.find("\\u003cscript\\u003ealert"), std::string::npos);
+}
+
+TEST(HtmlWriter, EscapesAndNumbers) {
+  EXPECT_EQ(html::Escape("a<b>&\"'"), "a&lt;b&gt;&amp;&quot;&#39;");
+  EXPECT_EQ(html::JsonString("</script>\n"), "\"\\u003c/script\\u003e\\n\"");
+  EXPECT_EQ(html::Number(1.25000, 4), "1.25");
+  EXPECT_EQ(html::Number(-0.00001, 2), "0");
+  EXPECT_EQ(html::Number(3, 1), "3");
+}
+
+TEST(ExecutionView, ProjectsABoxOntoTopAndSide) {
+  html::Body box{"b", "obstacle", {}};
+  for (int c = 0; c < 8; ++c) {
+    box.corners[c] = {c & 1 ? 0.2 : 0.0, c & 2 ? 0.1 : 0.0, c & 4 ? 0.05 : 0.0};
+  }
+  // Seen from above: the 200 x 100 mm rectangle, y up (negated on the page).
+  EXPECT_EQ(html::ProjectedPath(box, true), "M0 -100 L200 -100 L200 0 L0 0 Z");
+  EXPECT_EQ(html::ProjectedPath(box, false), "M0 -50 L200 -50 L200 0 L0 0 Z");
+}
+
+TEST(Charts, ClearancePlotMarksCollisions) {
+  const std::string svg =
+      html::ClearancePlotSvg({{0, 0.05, false}, {0.5, 0, true}, {1, 0.05, false}}, 0.01);
+  Page page(svg);
+  ASSERT_TRUE(page.parsed);
+  EXPECT_EQ(Count(page, "//*[local-name()='circle'][@class='collision']"), 1u);
+  EXPECT_EQ(Count(page, "//*[local-name()='line'][@class='minimum']"), 1u);
+}
+
+}  // namespace
+}  // namespace lr

@@ -1,0 +1,129 @@
+// End to end in headless Chromium: `lightrocks report` of the screwing case study is loaded,
+// the page's test hook (`#test-step=N`) moves the slider, and the DOM Chromium serialises after
+// the scripts ran is checked; a screenshot is kept under the build folder for CI
+// (report-artifacts/, see docs/report.md). Skipped, with a message, only when Chromium is absent.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Shell(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  char buffer[65536];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  pclose(pipe);
+  return out;
+}
+
+std::string Chromium() {
+  for (const char* name : {"chromium", "chromium-browser"}) {
+    const std::string path = Shell(std::string("command -v ") + name + " 2>/dev/null");
+    if (!path.empty()) return path.substr(0, path.find('\n'));
+  }
+  return {};
+}
+
+class ReportInBrowser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    chromium_ = Chromium();
+    if (chromium_.empty())
+      GTEST_SKIP()
+          << "chromium is not installed (Debian package `chromium`); the browser test is skipped";
+    fs::create_directories(artifacts_);
+    const std::string command = std::string("cd '") + LR_SOURCE_DIR + "' && '" + LR_BINARY +
+                                "' report --workcell models/cells/ScrewCell.workcell -I models "
+                                "models/assembly/screwing models/cells/ScrewCell.workcell -o '" +
+                                page_.string() + "' 2>&1";
+    const std::string output = Shell(command);
+    ASSERT_TRUE(fs::exists(page_)) << output;
+  }
+
+  // Chromium with a fresh profile, no network, no first-run work.
+  std::string Browser(const std::string& args, const std::string& profile) const {
+    fs::remove_all(artifacts_ / profile);
+    return Shell("timeout 120 '" + chromium_ +
+                 "' --headless --no-sandbox --disable-gpu --disable-background-networking "
+                 "--no-first-run --user-data-dir='" +
+                 (artifacts_ / profile).string() + "' " + args + " 2>/dev/null");
+  }
+
+  std::string DomAtStep(int step) const {
+    return Browser(
+        "--dump-dom 'file://" + page_.string() + "#test-step=" + std::to_string(step) + "'",
+        "profile-dom");
+  }
+
+  std::string chromium_;
+  fs::path artifacts_ = fs::path(LR_ARTIFACT_DIR);
+  fs::path page_ = artifacts_ / "screwing-report.html";
+};
+
+std::string BodyAttribute(const std::string& dom, const std::string& name) {
+  std::smatch match;
+  const std::regex pattern("<body[^>]*\\s" + name + "=\"([^\"]*)\"");
+  return std::regex_search(dom, match, pattern) ? match[1].str() : std::string("(absent)");
+}
+
+TEST_F(ReportInBrowser, SliderMovesTheHighlightToTheAction) {
+  // The first-outcome run of ScrewAssembly: pick opens the gripper, approaches, descends and
+  // grasps (step 3); then place approaches over the thread (step 5).
+  for (const auto& [step, action] : std::vector<std::pair<int, std::string>>{
+           {3, "first/pick/grasp"}, {5, "first/place/approach"}}) {
+    const std::string dom = DomAtStep(step);
+    ASSERT_FALSE(dom.empty()) << "chromium printed no DOM";
+    EXPECT_EQ(BodyAttribute(dom, "data-active-step"), std::to_string(step));
+    EXPECT_EQ(BodyAttribute(dom, "data-active-action"), action);
+    // The process, task and skill levels are highlighted, in both the net diagrams and the
+    // execution view's copies: three levels, two ids each.
+    const std::string nodes = BodyAttribute(dom, "data-active-nodes");
+    std::size_t ids = 0;
+    for (std::size_t at = 0; (at = nodes.find_first_not_of(' ', at)) != std::string::npos;
+         at = nodes.find(' ', at)) {
+      ++ids;
+      if (nodes.find(' ', at) == std::string::npos) break;
+    }
+    EXPECT_EQ(ids, 6u) << nodes;
+    // The action's own node carries `active`, and its label is the action instance.
+    const std::string leaf = action.substr(action.rfind('/') + 1);
+    const std::regex active("<g id=\"d-[0-9]+-[0-9]+\" class=\"node[^\"]* active\">[\\s\\S]*?</g>");
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(dom, match, active)) << "no active node in the diagrams";
+    EXPECT_NE(match[0].str().find(">" + leaf + "</text>"), std::string::npos) << match[0].str();
+  }
+}
+
+TEST_F(ReportInBrowser, DiagramsAndFindingsArePresent) {
+  const std::string dom = DomAtStep(0);
+  EXPECT_NE(dom.find("<section id=\"diagrams\">"), std::string::npos);
+  std::size_t nets = 0, findings = 0;
+  for (std::size_t at = 0; (at = dom.find("class=\"net", at)) != std::string::npos; ++at) ++nets;
+  for (std::size_t at = 0; (at = dom.find("<article class=\"finding ", at)) != std::string::npos;
+       ++at)
+    ++findings;
+  EXPECT_GE(nets, 6u);
+  // One finding in the case study: the LR409 note on the unbounded retry of `Screwing`.
+  EXPECT_EQ(findings, 1u);
+  EXPECT_NE(dom.find("data-count=\"1\""), std::string::npos);
+  EXPECT_EQ(BodyAttribute(dom, "data-shown-net"), "0");
+}
+
+TEST_F(ReportInBrowser, Screenshot) {
+  const fs::path shot = artifacts_ / "screwing-step-5.png";
+  fs::remove(shot);
+  Browser("--window-size=1400,1400 --screenshot='" + shot.string() + "' 'file://" + page_.string() +
+              "#test-step=5'",
+          "profile-shot");
+  ASSERT_TRUE(fs::exists(shot));
+  EXPECT_GT(fs::file_size(shot), 20'000u);  // a blank page compresses to a few kB
+}
+
+}  // namespace
