@@ -3,8 +3,11 @@
 add_library(lr_sim
   evaluate.cc
   machine.cc
+  readings.cc
   scenario.cc
   simulate.cc
+  simulated_robot.cc
+  single_run.cc
   trace.cc
 )
 target_include_directories(lr_sim PUBLIC ${PROJECT_SOURCE_DIR})

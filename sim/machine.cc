@@ -250,7 +250,8 @@ Value Machine::Sensor(const Robot& robot, const CallSite& call, const Value& rec
   return Value::Unknown();
 }
 
-Execution Machine::Execute(const State& state, const std::vector<WitnessStep>& witness) {
+Execution Machine::Execute(const State& state, const std::vector<WitnessStep>& witness,
+                           const std::vector<Value>* arguments) {
   const Frame& frame = state.stack.back();
   const StatechartState& node = chart_.states[frame.state];
   const ModelInfo& info = program_.info(node.model);
@@ -299,7 +300,11 @@ Execution Machine::Execute(const State& state, const std::vector<WitnessStep>& w
     const auto& member = *call->call;
     execution.call = PrintExpr(*member.base) + "." + member.member.name;
     std::vector<Value> args;
-    for (const auto& argument : member.arguments) args.push_back(Evaluate(*argument, pure));
+    if (arguments != nullptr) {
+      args = *arguments;
+    } else {
+      for (const auto& argument : member.arguments) args.push_back(Evaluate(*argument, pure));
+    }
     const auto& stereotypes = call->method->stereotypes;
     Robot& robot = execution.robot;
     if (stereotypes.Has("ptp") || stereotypes.Has("lin") || stereotypes.Has("compliant")) {

@@ -8,6 +8,7 @@
 
 #include "analysis/net_analysis.h"
 #include "sim/internal/machine.h"
+#include "sim/internal/single_run.h"
 #include "sim/simulation.h"
 
 namespace lr {
@@ -119,31 +120,12 @@ class Explorer {
   double time_ = 0;
 };
 
-bool PathMatches(const std::vector<std::string>& wanted, const std::vector<std::string>& chain) {
-  // `chain` runs from the root; the scenario may name the root or start below it.
-  if (wanted.size() == chain.size()) return wanted == chain;
-  if (wanted.size() + 1 == chain.size()) return std::equal(wanted.begin(), wanted.end(), chain.begin() + 1);
-  return false;
-}
-
-std::string Join(const std::vector<std::string>& parts) {
-  std::string out;
-  for (const std::string& part : parts) out += (out.empty() ? "" : "/") + part;
-  return out;
-}
-
 // A single run: the scenario's outcomes, elsewhere the decided or first possible one.
 void RunOnce(Machine& machine, KinematicCell& cell, State state, const SimOptions& options,
              DiagnosticSink& sink, SimulationReport& report) {
   std::vector<WitnessStep> witness;
-  std::size_t line = 0;
-  const Scenario* scenario = options.mode == SimOptions::Mode::kScenario ? options.scenario : nullptr;
+  sim::OutcomeChooser chooser(options.mode == SimOptions::Mode::kScenario ? options.scenario : nullptr, sink);
   double time = 0;
-  auto scenario_problem = [&](Span span, const std::string& message) {
-    Diagnostic& d = sink.Report(Code::LR614, span, message);
-    d.witness = witness;
-    report.end = {PathEnd::Kind::kStopped, {}};
-  };
   while (true) {
     if (witness.size() >= kMaxPathLength) {
       report.end = {PathEnd::Kind::kCut, {}};
@@ -152,81 +134,30 @@ void RunOnce(Machine& machine, KinematicCell& cell, State state, const SimOption
     }
     ++report.steps;
     const Execution execution = machine.Execute(state, witness);
-    auto& measured = report.action_durations[machine.PathOf(state)];
+    const std::string path = machine.PathOf(state);
+    auto& measured = report.action_durations[path];
     measured.first += execution.duration;
     ++measured.second;
-    const std::vector<std::string> chain = machine.ChainOf(state);
-    const std::string path = machine.PathOf(state);
-    TraceStep step;
-    step.chain = chain;
-    step.action = chain.empty() ? std::string() : machine.chart().states[state.stack.back().state].model->name;
-    step.call = execution.call;
-    step.kind = execution.kind;
-    step.duration = execution.duration;
-    step.note = execution.note;
     time += execution.duration;
-    step.time = time;
-    step.joints_known = execution.robot.known;
-    if (execution.robot.known) {
-      step.q = execution.robot.q;
-      step.tcp = cell.Tcp(execution.robot.q);
-      if (options.trace) step.clearance = cell.Clearance(execution.robot.q, execution.robot.objects);
-    }
-    if (execution.robot.objects.held >= 0) {
-      step.held = cell.object_names()[execution.robot.objects.held];
-    }
-    if (execution.stopped) {
-      if (options.trace) report.trace.push_back(step);
+    TraceStep step = sim::StepOf(machine, cell, state, execution, time, options.trace);
+    const std::optional<std::string> chosen =
+        execution.stopped ? std::nullopt : chooser.Choose(step.chain, path, execution.outcomes, witness);
+    if (!chosen) {
+      if (options.trace) report.trace.push_back(std::move(step));
       report.end = {PathEnd::Kind::kStopped, {}};
       return;
     }
-    std::string chosen = execution.outcomes.front();
-    if (scenario != nullptr) {
-      const bool listed = line < scenario->lines.size() && PathMatches(scenario->lines[line].path, chain);
-      if (listed) {
-        const ScenarioLine& wanted = scenario->lines[line];
-        if (std::find(execution.outcomes.begin(), execution.outcomes.end(), wanted.outcome) ==
-            execution.outcomes.end()) {
-          std::string possible;
-          for (const std::string& o : execution.outcomes) possible += (possible.empty() ? "`" : ", `") + o + "`";
-          scenario_problem(wanted.outcome_span,
-                           "the scenario takes `" + wanted.outcome + "` at `" + path +
-                               "`, but on this path it can only finish with " + possible);
-          if (options.trace) report.trace.push_back(step);
-          return;
-        }
-        chosen = wanted.outcome;
-        ++line;
-      } else if (execution.outcomes.size() > 1) {
-        if (line >= scenario->lines.size()) {
-          scenario_problem(scenario->lines.empty() ? scenario->file : scenario->lines.back().span,
-                           "the scenario ends before the decision at `" + path + "` (" +
-                               std::to_string(execution.outcomes.size()) + " possible outcomes)");
-        } else {
-          scenario_problem(scenario->lines[line].span,
-                           "the scenario names `" + Join(scenario->lines[line].path) +
-                               "` next, but the next decision is at `" + path + "`");
-        }
-        if (options.trace) report.trace.push_back(step);
-        return;
-      }
-    }
-    step.outcome = chosen;
-    if (options.trace) report.trace.push_back(step);
-    witness.push_back({path + ":" + chosen, machine.SpanOf(state)});
-    Advance advance = machine.Follow(state, execution.robot, chosen);
+    step.outcome = *chosen;
+    if (options.trace) report.trace.push_back(std::move(step));
+    witness.push_back({path + ":" + *chosen, machine.SpanOf(state)});
+    Advance advance = machine.Follow(state, execution.robot, *chosen);
     if (!advance.next) {
       report.end = advance.end;
       if (advance.end.kind == PathEnd::Kind::kOutcome) {
         report.paths = 1;
         report.min_cycle = report.max_cycle = time;
         report.outcomes.push_back(advance.end.outcome);
-        if (scenario != nullptr && line < scenario->lines.size()) {
-          Diagnostic& d = sink.Report(Code::LR614, scenario->lines[line].span,
-                                      "the run ended with `" + advance.end.outcome +
-                                          "` before this line of the scenario was reached");
-          d.witness = witness;
-        }
+        chooser.Ended(advance.end.outcome, witness);
       }
       return;
     }

@@ -63,8 +63,11 @@ class Machine {
 
   /// The state before the first action, or nullopt (the path ends at once in `end`).
   std::optional<State> Start(PathEnd& end);
-  /// Runs the running action of `state`. Findings carry `witness` plus this action.
-  Execution Execute(const State& state, const std::vector<WitnessStep>& witness);
+  /// Runs the running action of `state`. Findings carry `witness` plus this action. The call's
+  /// arguments are its expressions evaluated, or `arguments` when a caller (generated code on
+  /// the simulation) made the call with values of its own.
+  Execution Execute(const State& state, const std::vector<WitnessStep>& witness,
+                    const std::vector<Value>* arguments = nullptr);
   /// Leaves the running action with `outcome`, robot state `robot`.
   Advance Follow(const State& state, Robot robot, const std::string& outcome);
 
@@ -73,6 +76,9 @@ class Machine {
   std::vector<std::string> ChainOf(const State& state) const;
   Span SpanOf(const State& state) const;
   const Statechart& chart() const { return chart_; }
+  /// What the robot state decides of a `<<sensor>>` call; unknown for the rest.
+  Value Sensor(const Robot& robot, const CallSite& call, const Value& receiver,
+               const std::vector<Value>& args) const;
 
  private:
   struct MotionVerdict {
@@ -87,8 +93,6 @@ class Machine {
                                    const std::vector<Value>* parent_params);
   std::vector<Value> Bind(const ModelInfo& target, const std::vector<StatechartBinding>& bindings,
                           const ModelInfo* parent_info, const std::vector<Value>* parent_params);
-  Value Sensor(const Robot& robot, const CallSite& call, const Value& receiver,
-               const std::vector<Value>& args) const;
   void Move(const State& state, const std::string& kind, const CallSite& call,
             const std::vector<Value>& args, const std::vector<WitnessStep>& witness,
             Execution& execution);
