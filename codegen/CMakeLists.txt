@@ -7,6 +7,7 @@ add_library(lr_codegen
   java_target.cc
   literals.cc
   names.cc
+  promela_target.cc
   scxml_target.cc
 )
 target_include_directories(lr_codegen PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,7 +7,8 @@ namespace lr {
 
 const std::vector<const Generator*>& Generators() {
   static const std::vector<const Generator*> kAll = [] {
-    std::vector<const Generator*> all = {&CppGenerator(), &DotGenerator(), &JavaGenerator(), &ScxmlGenerator()};
+    std::vector<const Generator*> all = {&CppGenerator(), &DotGenerator(), &JavaGenerator(),
+                                         &PromelaGenerator(), &ScxmlGenerator()};
     std::sort(all.begin(), all.end(), [](const Generator* a, const Generator* b) { return a->name() < b->name(); });
     return all;
   }();

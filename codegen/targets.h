@@ -10,6 +10,7 @@ namespace lr {
 const Generator& CppGenerator();
 const Generator& DotGenerator();
 const Generator& JavaGenerator();
+const Generator& PromelaGenerator();
 const Generator& ScxmlGenerator();
 
 /// `assembly/screwing/ScrewAssembly.scxml` for `assembly.screwing.ScrewAssembly`.
