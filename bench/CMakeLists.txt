@@ -20,3 +20,7 @@ target_link_libraries(lr_bench_simulation PRIVATE lr_driver lr_sim lr_verificati
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_executable(lr_bench_probability bench_probability.cc)
 target_link_libraries(lr_bench_probability PRIVATE lr_driver lr_analysis Eigen3::Eigen)
+
+# Every code generation target over one checked library (issue 7's 3 s goal).
+add_executable(lr_bench_codegen bench_codegen.cc)
+target_link_libraries(lr_bench_codegen PRIVATE lr_driver lr_codegen)
