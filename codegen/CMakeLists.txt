@@ -7,6 +7,7 @@ add_library(lr_codegen
   java_target.cc
   literals.cc
   names.cc
+  net_plan.cc
   promela_target.cc
   scxml_target.cc
 )

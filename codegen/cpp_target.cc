@@ -13,6 +13,7 @@
 #include "codegen/generator.h"
 #include "codegen/literals.h"
 #include "codegen/names.h"
+#include "codegen/net_plan.h"
 #include "codegen/targets.h"
 
 namespace lr {
@@ -200,6 +201,7 @@ class CppTarget final : public Generator {
     const std::map<std::string, std::string>* members = nullptr;
   };
   static std::string Expr(const Program& program, const ast::Expr& expr, const Scope& scope);
+  static std::string NetBody(const Program& program, const ModelSymbol& model, const Scope& scope);
 };
 
 std::string CppTarget::Expr(const Program& program, const ast::Expr& expr, const Scope& scope) {
@@ -249,6 +251,65 @@ std::string CppTarget::Expr(const Program& program, const ast::Expr& expr, const
         }
       },
       expr.node);
+}
+
+// The body of a net's `Run` from its plan: `at` is the running node, `via` the transition that
+// entered it (for its bindings).
+std::string CppTarget::NetBody(const Program& program, const ModelSymbol& model, const Scope& scope) {
+  const NetPlan plan = PlanNet(program, model);
+  if (plan.start_outcome) {
+    return "    static_cast<void>(engine);\n    static_cast<void>(devices);\n    return " +
+           StringLiteral(*plan.start_outcome) + ";\n";
+  }
+  std::string out = "    int at = " + std::to_string(plan.start) + ";\n    int via = " +
+                    std::to_string(plan.start_transition) + ";\n    static_cast<void>(via);\n";
+  out += "    for (;;) {\n      std::string_view outcome;\n      switch (at) {\n";
+  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
+    const NetPlan::Node& node = plan.nodes[n];
+    if (node.model == nullptr) continue;
+    out += "        case " + std::to_string(n) + ": {\n          " + Qualified(node.model->qualified_name) + " node;\n";
+    NameScope child_names(CppKeywords());
+    std::map<const ParamInfo*, std::string> member;
+    for (const ParamInfo& param : program.info(node.model).params) member[&param] = child_names.Get(param.decl->name.name);
+    for (const ParamInfo* device : node.devices) {
+      out += "          node." + member[device] + " = devices." + Flat(device->type.interface->qualified_name) + ";\n";
+    }
+    if (!node.entries.empty()) {
+      out += "          switch (via) {\n";
+      for (const NetPlan::Entry& entry : node.entries) {
+        out += "            case " + std::to_string(entry.transition) + ": ";
+        for (const NetPlan::Binding& binding : entry.bindings) {
+          out += "node." + member[binding.param] + " = " +
+                 (binding.assigned != nullptr ? Expr(program, *binding.assigned, scope)
+                                              : scope.members->at(binding.propagated->decl->name.name)) +
+                 "; ";
+        }
+        out += "break;\n";
+      }
+      out += "            default: break;\n          }\n";
+    }
+    out += "          outcome = engine.Run(" + StringLiteral(node.name) +
+           ", [&] { return node.Run(engine, devices); });\n          break;\n        }\n";
+  }
+  out += "        default: throw ::lightrocks::Stopped(" + StringLiteral("no start in " + model.name) + ");\n      }\n";
+  out += "      switch (at) {\n";
+  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
+    if (plan.nodes[n].routes.empty()) continue;
+    out += "        case " + std::to_string(n) + ":\n";
+    for (const NetPlan::Route& route : plan.nodes[n].routes) {
+      out += "          if (outcome == " + StringLiteral(route.outcome) + ") ";
+      if (route.node >= 0) {
+        out += "{ at = " + std::to_string(route.node) + "; via = " + std::to_string(route.transition) + "; continue; }\n";
+      } else {
+        out += "return " + StringLiteral(route.net_outcome) + ";\n";
+      }
+    }
+    out += "          break;\n";
+  }
+  out += "        default: break;\n      }\n";
+  out += "      throw ::lightrocks::Stopped(\"unhandled outcome `\" + std::string(outcome) + " +
+         StringLiteral("` in " + model.name) + ");\n    }\n";
+  return out;
 }
 
 std::vector<GeneratedFile> CppTarget::Generate(const Program& program,
@@ -360,106 +421,7 @@ std::vector<GeneratedFile> CppTarget::Generate(const Program& program,
       }
       out += "    throw ::lightrocks::Stopped(" + StringLiteral("no exit condition held in " + model->name) + ");\n";
     } else {
-      const auto& net = std::get<ast::Net>(model->file->model);
-      std::map<std::string, std::size_t> node_of;
-      for (std::size_t n = 0; n < net.nodes.size(); ++n) node_of.try_emplace(net.nodes[n].name.name, n);
-      std::set<std::string> outcomes;
-      for (const ast::Identifier& o : net.outcomes) outcomes.insert(o.name);
-      int start = -1;
-      int start_transition = -1;
-      for (std::size_t t = 0; t < net.transitions.size(); ++t) {
-        const ast::Transition& transition = net.transitions[t];
-        if (!transition.from_start || start_transition >= 0) continue;
-        start_transition = static_cast<int>(t);
-        if (auto it = node_of.find(transition.target.name); it != node_of.end()) start = static_cast<int>(it->second);
-        if (outcomes.contains(transition.target.name)) {
-          out += "    static_cast<void>(engine);\n    static_cast<void>(devices);\n    return " +
-                 StringLiteral(transition.target.name) + ";\n  }\n};\n}  // namespace\n\n";
-        }
-      }
-      if (start_transition >= 0 && start < 0 && outcomes.contains(net.transitions[start_transition].target.name)) {
-        continue;  // written above
-      }
-      // `via`: the transition that entered `at`, for its bindings (unread in nets without any).
-      out += "    int at = " + std::to_string(start) + ";\n    int via = " + std::to_string(start_transition) +
-             ";\n    static_cast<void>(via);\n";
-      out += "    for (;;) {\n      std::string_view outcome;\n      switch (at) {\n";
-      for (std::size_t n = 0; n < net.nodes.size(); ++n) {
-        const ModelSymbol* child = n < info.node_models.size() ? info.node_models[n] : nullptr;
-        if (child == nullptr) continue;
-        const ModelInfo& child_info = program.info(child);
-        out += "        case " + std::to_string(n) + ": {\n          " + Qualified(child->qualified_name) + " node;\n";
-        NameScope child_names(CppKeywords());
-        std::map<std::string, std::string> child_members;
-        for (const ParamInfo& param : child_info.params) {
-          child_members[param.decl->name.name] = child_names.Get(param.decl->name.name);
-        }
-        for (const ParamInfo& param : child_info.params) {
-          if (param.type.is_robot_api()) {
-            out += "          node." + child_members[param.decl->name.name] + " = devices." +
-                   Flat(param.type.interface->qualified_name) + ";\n";
-          }
-        }
-        // Bindings of the transition that entered the node.
-        std::string cases;
-        for (std::size_t t = 0; t < net.transitions.size(); ++t) {
-          const ast::Transition& transition = net.transitions[t];
-          if (transition.target.name != net.nodes[n].name.name) continue;
-          std::string body;
-          for (const ParamInfo& param : child_info.params) {
-            if (param.type.is_robot_api()) continue;
-            const std::string& member = child_members[param.decl->name.name];
-            const ast::Assignment* assigned = nullptr;
-            for (const ast::Assignment& a : transition.assignments) {
-              if (a.parameter.name == param.decl->name.name) assigned = &a;
-            }
-            if (assigned != nullptr) {
-              body += "node." + member + " = " + Expr(program, *assigned->value, scope) + "; ";
-            } else if (members.contains(param.decl->name.name)) {
-              body += "node." + member + " = " + members[param.decl->name.name] + "; ";
-            }
-          }
-          if (!body.empty()) cases += "            case " + std::to_string(t) + ": " + body + "break;\n";
-        }
-        if (!cases.empty()) {
-          out += "          switch (via) {\n" + cases + "            default: break;\n          }\n";
-        }
-        out += "          outcome = engine.Run(" + StringLiteral(net.nodes[n].name.name) +
-               ", [&] { return node.Run(engine, devices); });\n          break;\n        }\n";
-      }
-      out += "        default: throw ::lightrocks::Stopped(" + StringLiteral("no start in " + model->name) + ");\n      }\n";
-      // Where each outcome leads.
-      out += "      switch (at) {\n";
-      for (std::size_t n = 0; n < net.nodes.size(); ++n) {
-        std::string body;
-        std::set<std::string> done;
-        for (std::size_t t = 0; t < net.transitions.size(); ++t) {
-          const ast::Transition& transition = net.transitions[t];
-          if (transition.from_start) continue;
-          for (const ast::TransitionSource& source : transition.sources) {
-            if (source.node.name != net.nodes[n].name.name) continue;
-            std::vector<std::string> taken;
-            if (source.outcome) {
-              taken.push_back(source.outcome->name);
-            } else if (n < info.node_models.size() && info.node_models[n] != nullptr) {
-              taken = program.info(info.node_models[n]).outcomes;
-            }
-            for (const std::string& o : taken) {
-              if (!done.insert(o).second) continue;  // the first wins (LR405)
-              body += "          if (outcome == " + StringLiteral(o) + ") ";
-              if (auto it = node_of.find(transition.target.name); it != node_of.end()) {
-                body += "{ at = " + std::to_string(it->second) + "; via = " + std::to_string(t) + "; continue; }\n";
-              } else {
-                body += "return " + StringLiteral(transition.target.name) + ";\n";
-              }
-            }
-          }
-        }
-        if (!body.empty()) out += "        case " + std::to_string(n) + ":\n" + body + "          break;\n";
-      }
-      out += "        default: break;\n      }\n";
-      out += "      throw ::lightrocks::Stopped(\"unhandled outcome `\" + std::string(outcome) + " +
-             StringLiteral("` in " + model->name) + ");\n    }\n";
+      out += NetBody(program, *model, scope);
     }
     out += "  }\n};\n}  // namespace\n\n";
   }

@@ -11,6 +11,7 @@
 #include "codegen/generator.h"
 #include "codegen/literals.h"
 #include "codegen/names.h"
+#include "codegen/net_plan.h"
 #include "codegen/targets.h"
 
 namespace lr {
@@ -135,6 +136,61 @@ public final class Engine {
 }
 )";
 
+// The body of a net's `run` from its plan (codegen/net_plan.h), as in the C++ target.
+std::string NetBody(const Program& program, const ModelSymbol& model, const Scope& scope) {
+  const NetPlan plan = PlanNet(program, model);
+  if (plan.start_outcome) return "    return " + StringLiteral(*plan.start_outcome) + ";\n";
+  std::string out = "    int at = " + std::to_string(plan.start) + ";\n    int via = " +
+                    std::to_string(plan.start_transition) + ";\n";
+  out += "    while (true) {\n      String outcome;\n      switch (at) {\n";
+  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
+    const NetPlan::Node& node = plan.nodes[n];
+    if (node.model == nullptr) continue;
+    NameScope child_names(JavaKeywords());
+    std::map<const ParamInfo*, std::string> member;
+    for (const ParamInfo& param : program.info(node.model).params) member[&param] = child_names.Get(param.decl->name.name);
+    out += "        case " + std::to_string(n) + ": {\n          " + Flat(node.model->qualified_name) + " node = new " +
+           Flat(node.model->qualified_name) + "();\n";
+    for (const ParamInfo* device : node.devices) {
+      out += "          node." + member[device] + " = devices." + Flat(device->type.interface->qualified_name) + ";\n";
+    }
+    if (!node.entries.empty()) {
+      out += "          switch (via) {\n";
+      for (const NetPlan::Entry& entry : node.entries) {
+        out += "            case " + std::to_string(entry.transition) + ": ";
+        for (const NetPlan::Binding& binding : entry.bindings) {
+          out += "node." + member[binding.param] + " = " +
+                 (binding.assigned != nullptr ? Expr(*binding.assigned, scope)
+                                              : scope.members->at(binding.propagated->decl->name.name)) +
+                 "; ";
+        }
+        out += "break;\n";
+      }
+      out += "            default: break;\n          }\n";
+    }
+    out += "          engine.enter(" + StringLiteral(node.name) +
+           ");\n          outcome = engine.leave(node.run(engine, devices));\n          break;\n        }\n";
+  }
+  out += "        default: throw new Stopped(" + StringLiteral("no start in " + model.name) + ");\n      }\n";
+  out += "      switch (at) {\n";
+  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
+    if (plan.nodes[n].routes.empty()) continue;
+    out += "        case " + std::to_string(n) + ":\n";
+    for (const NetPlan::Route& route : plan.nodes[n].routes) {
+      out += "          if (outcome.equals(" + StringLiteral(route.outcome) + ")) ";
+      if (route.node >= 0) {
+        out += "{ at = " + std::to_string(route.node) + "; via = " + std::to_string(route.transition) + "; continue; }\n";
+      } else {
+        out += "return " + StringLiteral(route.net_outcome) + ";\n";
+      }
+    }
+    out += "          break;\n";
+  }
+  out += "        default: break;\n      }\n";
+  out += "      throw new Stopped(\"unhandled outcome \" + outcome + " + StringLiteral(" in " + model.name) + ");\n    }\n";
+  return out;
+}
+
 class JavaTarget final : public Generator {
  public:
   std::string_view name() const override { return "java"; }
@@ -231,99 +287,7 @@ std::vector<GeneratedFile> JavaTarget::Generate(const Program& program,
       }
       out += "    throw new Stopped(" + StringLiteral("no exit condition held in " + model->name) + ");\n";
     } else {
-      const auto& net = std::get<ast::Net>(model->file->model);
-      std::map<std::string, std::size_t> node_of;
-      for (std::size_t n = 0; n < net.nodes.size(); ++n) node_of.try_emplace(net.nodes[n].name.name, n);
-      int start = -1, start_transition = -1;
-      std::string start_outcome;
-      for (std::size_t t = 0; t < net.transitions.size(); ++t) {
-        const ast::Transition& transition = net.transitions[t];
-        if (!transition.from_start || start_transition >= 0) continue;
-        start_transition = static_cast<int>(t);
-        if (auto it = node_of.find(transition.target.name); it != node_of.end()) {
-          start = static_cast<int>(it->second);
-        } else {
-          start_outcome = transition.target.name;
-        }
-      }
-      if (!start_outcome.empty()) {
-        out += "    return " + StringLiteral(start_outcome) + ";\n";
-      } else {
-        out += "    int at = " + std::to_string(start) + ";\n    int via = " + std::to_string(start_transition) + ";\n";
-        out += "    while (true) {\n      String outcome;\n      switch (at) {\n";
-        for (std::size_t n = 0; n < net.nodes.size(); ++n) {
-          const ModelSymbol* child = n < info.node_models.size() ? info.node_models[n] : nullptr;
-          if (child == nullptr) continue;
-          const ModelInfo& child_info = program.info(child);
-          NameScope child_names(JavaKeywords());
-          std::map<std::string, std::string> child_members;
-          for (const ParamInfo& param : child_info.params) {
-            child_members[param.decl->name.name] = child_names.Get(param.decl->name.name);
-          }
-          out += "        case " + std::to_string(n) + ": {\n          " + Flat(child->qualified_name) + " node = new " +
-                 Flat(child->qualified_name) + "();\n";
-          for (const ParamInfo& param : child_info.params) {
-            if (param.type.is_robot_api()) {
-              out += "          node." + child_members[param.decl->name.name] + " = devices." +
-                     Flat(param.type.interface->qualified_name) + ";\n";
-            }
-          }
-          std::string cases;
-          for (std::size_t t = 0; t < net.transitions.size(); ++t) {
-            const ast::Transition& transition = net.transitions[t];
-            if (transition.target.name != net.nodes[n].name.name) continue;
-            std::string body;
-            for (const ParamInfo& param : child_info.params) {
-              if (param.type.is_robot_api()) continue;
-              const std::string& member = child_members[param.decl->name.name];
-              const ast::Assignment* assigned = nullptr;
-              for (const ast::Assignment& a : transition.assignments) {
-                if (a.parameter.name == param.decl->name.name) assigned = &a;
-              }
-              if (assigned != nullptr) {
-                body += "node." + member + " = " + Expr(*assigned->value, scope) + "; ";
-              } else if (members.contains(param.decl->name.name)) {
-                body += "node." + member + " = " + members[param.decl->name.name] + "; ";
-              }
-            }
-            if (!body.empty()) cases += "            case " + std::to_string(t) + ": " + body + "break;\n";
-          }
-          if (!cases.empty()) out += "          switch (via) {\n" + cases + "            default: break;\n          }\n";
-          out += "          engine.enter(" + StringLiteral(net.nodes[n].name.name) +
-                 ");\n          outcome = engine.leave(node.run(engine, devices));\n          break;\n        }\n";
-        }
-        out += "        default: throw new Stopped(" + StringLiteral("no start in " + model->name) + ");\n      }\n";
-        out += "      switch (at) {\n";
-        for (std::size_t n = 0; n < net.nodes.size(); ++n) {
-          std::string body;
-          std::set<std::string> done;
-          for (std::size_t t = 0; t < net.transitions.size(); ++t) {
-            const ast::Transition& transition = net.transitions[t];
-            if (transition.from_start) continue;
-            for (const ast::TransitionSource& source : transition.sources) {
-              if (source.node.name != net.nodes[n].name.name) continue;
-              std::vector<std::string> taken;
-              if (source.outcome) {
-                taken.push_back(source.outcome->name);
-              } else if (n < info.node_models.size() && info.node_models[n] != nullptr) {
-                taken = program.info(info.node_models[n]).outcomes;
-              }
-              for (const std::string& o : taken) {
-                if (!done.insert(o).second) continue;
-                body += "          if (outcome.equals(" + StringLiteral(o) + ")) ";
-                if (auto it = node_of.find(transition.target.name); it != node_of.end()) {
-                  body += "{ at = " + std::to_string(it->second) + "; via = " + std::to_string(t) + "; continue; }\n";
-                } else {
-                  body += "return " + StringLiteral(transition.target.name) + ";\n";
-                }
-              }
-            }
-          }
-          if (!body.empty()) out += "        case " + std::to_string(n) + ":\n" + body + "          break;\n";
-        }
-        out += "        default: break;\n      }\n";
-        out += "      throw new Stopped(\"unhandled outcome \" + outcome + " + StringLiteral(" in " + model->name) + ");\n    }\n";
-      }
+      out += NetBody(program, *model, scope);
     }
     out += "  }\n}\n";
     files.push_back({dir + cls + ".java", out});
