@@ -122,6 +122,22 @@ void Write(const fs::path& dir, const std::vector<GeneratedFile>& files) {
   }
 }
 
+// A program that includes both generated headers and binds every interface to a robot API
+// that answers nothing: every forwarder must be a complete, concrete class.
+const char* const kBindEverything = R"(#include "lightrocks_models.h"
+#include "lightrocks_robot_api.h"
+struct Silent final : lightrocks::RobotApi {
+  lightrocks::Value Call(std::string_view, std::string_view, const std::vector<lightrocks::Value>&) override { return {}; }
+};
+int main() {
+  Silent api;
+  lightrocks_robot_api::Forwarders forwarders(api);
+  const lightrocks_models::Devices devices = forwarders.devices();
+  static_cast<void>(devices);
+  return 0;
+}
+)";
+
 int Compile(const fs::path& dir, const std::string& main_text, std::string& log) {
   std::ofstream(dir / "main.cc") << main_text;
   const std::string command = "g++ -std=c++20 -Wall -Wextra -Werror -I '" + kSource + "/runtime' -I '" +
@@ -140,7 +156,7 @@ TEST(Codegen, CppOfEveryShippedModelCompilesWithoutWarnings) {
   fs::remove_all(dir);
   Write(dir, FindGenerator("cpp")->Generate(*run->program, Requested(*run)));
   std::string log;
-  EXPECT_EQ(Compile(dir, "#include \"lightrocks_models.h\"\nint main() { return 0; }\n", log), 0) << log;
+  EXPECT_EQ(Compile(dir, kBindEverything, log), 0) << log;
   fs::remove_all(dir);
 }
 
@@ -196,7 +212,7 @@ TEST(Codegen, HostileNamesCompileInCppAndJava) {
   const fs::path cpp = dir / "cpp";
   Write(cpp, FindGenerator("cpp")->Generate(*run->program, Requested(*run)));
   std::string log;
-  EXPECT_EQ(Compile(cpp, "#include \"lightrocks_models.h\"\nint main() { return 0; }\n", log), 0) << log;
+  EXPECT_EQ(Compile(cpp, kBindEverything, log), 0) << log;
   if (std::system("javac -version > /dev/null 2>&1") == 0) {
     const auto files = FindGenerator("java")->Generate(*run->program, Requested(*run));
     Write(dir / "java", files);
