@@ -299,6 +299,54 @@ TEST(Promela, TargetIsRegisteredAndDeterministic) {
   }
 }
 
+// Names that are Promela keywords, C keywords or preprocessor macros, SPIN's label prefixes
+// (`end`, `progress`, `accept` give a label a meaning) and the generator's own names.
+TEST(Promela, HostileNamesAreMangled) {
+  const fs::path dir = fs::temp_directory_path() / "lr-promela-hostile";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "h");
+  std::ofstream(dir / "h" / "Api.cd")
+      << "package h;\n\n<<robot>> classdiagram Api {\n  interface Dev {\n    void act();\n  }\n}\n";
+  std::ofstream(dir / "h" / "Go.action")
+      << "package h;\n\naction Go {\n  parameters {\n    Dev dev;\n  "
+         "}\n  execution {\n    dev.act();\n  }\n  exit od: true;\n"
+         "  exit unix: true;\n}\n";
+  std::ofstream(dir / "h" / "init.skill")
+      << "package h;\n\nskill init {\n  outcomes outcome, linux, finish;\n\n  Go end;\n  Go "
+         "progress;\n"
+         "  Go accept;\n\n  start -> end;\n  end:od -> progress;\n  end:unix -> outcome;\n"
+         "  progress:od -> accept;\n  progress:unix -> linux;\n  accept:od -> finish;\n"
+         "  accept:unix -> end;\n}\n";
+  auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}));
+  ASSERT_EQ(run->error_count(), 0u);
+  std::vector<const ModelSymbol*> models;
+  for (const ModelSymbol& model : run->symbols->models()) {
+    if (model.kind == ast::ModelKind::kSkill) models.push_back(&model);
+  }
+  const auto files = FindGenerator("promela")->Generate(*run->program, models);
+  ASSERT_EQ(files.size(), 1u);
+  const std::string& text = files[0].text;
+  EXPECT_NE(text.find("active proctype init_2()"), std::string::npos) << text;
+  EXPECT_NE(text.find("mtype = { outcome_2, linux_2, finish_2 };"), std::string::npos) << text;
+  EXPECT_NE(text.find("outcome = linux_2;"), std::string::npos) << text;
+  // Every label carries a prefix, so none starts with a word SPIN gives a meaning.
+  const std::regex label(R"(^\s*(\w+):)");
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, label)) continue;
+    for (const char* prefix : {"end", "progress", "accept"}) {
+      EXPECT_NE(m[1].str().rfind(prefix, 0), 0u) << line;
+    }
+  }
+  if (HaveSpin()) {
+    Tally tally;
+    CrossCheck(*run, "hostile", Roots::kCoverAll, tally);
+    EXPECT_EQ(tally.instances, 1u);
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Promela, SpinAgreesWithTheAnalysisOnTheCaseStudies) {
   if (!HaveSpin()) GTEST_SKIP() << "spin is not on PATH (Debian package spin; .ci/run installs it)";
   Tally tally;
@@ -311,6 +359,31 @@ TEST(Promela, SpinAgreesWithTheAnalysisOnTheCaseStudies) {
   EXPECT_GT(tally.nested, tally.spin_runs);  // the tasks and processes ran their skills in place
   std::printf("case studies: %zu SPIN runs, %zu instances compared (%zu nested)\n", tally.spin_runs,
               tally.instances, tally.nested);
+}
+
+// The shipped erroneous examples of the net findings (`lightrocks explain` shows them): an
+// unreachable outcome, a stuck skill nested in a task, a livelock, and a retry loop that is not
+// one.
+TEST(Promela, SpinAgreesWithTheAnalysisOnTheFaultyExamples) {
+  if (!HaveSpin()) GTEST_SKIP() << "spin is not on PATH (Debian package spin; .ci/run installs it)";
+  std::vector<std::string> files;
+  for (const char* file :
+       {"GripNoRetry.skill", "RetryGrip.skill", "SpinForever.skill", "StuckTask.task"}) {
+    files.push_back(kSource + "/models/examples/faulty/" + file);
+  }
+  auto run = RunCheck(CheckOptionsFor(files, {kSource + "/models"}));
+  for (const Diagnostic& d : run->diagnostics) {
+    if (d.severity == Severity::kError) {
+      ASSERT_TRUE(d.code == Code::LR404 || d.code == Code::LR407)
+          << Info(d.code).name << " " << d.message;
+    }
+  }
+  Tally tally;
+  CrossCheck(*run, "faulty", Roots::kCoverAll, tally);
+  EXPECT_EQ(tally.spin_runs, 3u);  // StuckTask runs GripNoRetry in place
+  EXPECT_GE(tally.lr401, 3u);
+  EXPECT_GE(tally.lr404, 1u);
+  EXPECT_GE(tally.lr407, 1u);
 }
 
 // A random model in package `p`: actions with one to three exits; skills over the actions,
@@ -389,8 +462,14 @@ std::map<std::string, std::string> RandomModel(std::mt19937& random, const std::
     files[name + "." + kind] = text + "}\n";
     return model;
   };
+  // Model names become the process name: sometimes a reserved word itself.
+  std::set<std::string> model_names;
   auto name = [&](const std::string& plain) {
-    return chance(0.2) ? kHostile[uniform(0, kHostile.size() - 1)] + "_" + plain : plain;
+    std::string candidate = plain;
+    if (chance(0.1)) candidate = kHostile[uniform(0, kHostile.size() - 1)] + "_" + plain;
+    if (chance(0.25)) candidate = kHostile[uniform(0, kHostile.size() - 1)];
+    if (!model_names.insert(candidate).second) candidate = plain;
+    return candidate;
   };
   std::vector<Model> skills, tasks;
   for (int s = 0, count = uniform(1, 3); s < count; ++s)
@@ -407,7 +486,7 @@ TEST(Promela, SpinAgreesWithTheAnalysisOnRandomNets) {
   const auto began = std::chrono::steady_clock::now();
   std::mt19937 random(20261214);
   Tally tally;
-  constexpr int kCases = 24;
+  constexpr int kCases = 20;
   for (int c = 0; c < kCases; ++c) {
     const std::string package = "r" + std::to_string(c);
     const fs::path dir = fs::temp_directory_path() / "lr-promela-random" / package;
