@@ -9,6 +9,8 @@
 namespace lr::html {
 namespace {
 
+constexpr std::size_t kBigNetEdges = 400;
+
 // Graphviz treats `\` sequences in labels as escapes (`\N`, `\n`); names are shown as written.
 std::string Label(std::string_view text) {
   std::string out;
@@ -42,6 +44,16 @@ std::string NetSvg(const NetGraph& net, int net_index, std::string_view id_prefi
   Set(graph, "nodesep", "0.3");
   Set(graph, "ranksep", "0.45");
   Set(graph, "bgcolor", "transparent");
+  // Big nets: dot's crossing minimisation, label placement (every edge label is a virtual node)
+  // and spline routing take minutes beyond a few hundred edges. They are laid out by sfdp
+  // (force-directed, multilevel) with straight edges and the labels in tooltips instead: a
+  // 1,000-node net in seconds, still laid out before the page is written.
+  const bool big = net.edges.size() > kBigNetEdges;
+  if (big) {
+    Set(graph, "overlap", "prism");
+    Set(graph, "splines", "false");
+    Set(graph, "outputorder", "edgesfirst");
+  }
   const std::string prefix = std::string(id_prefix) + "-" + std::to_string(net_index) + "-";
   std::vector<Agnode_t*> nodes;
   for (std::size_t i = 0; i < net.nodes.size(); ++i) {
@@ -91,12 +103,12 @@ std::string NetSvg(const NetGraph& net, int net_index, std::string_view id_prefi
     Set(a, "fontname", "Helvetica");
     Set(a, "fontsize", "9");
     Set(a, "id", prefix + "e" + std::to_string(e));
-    if (!edge.label.empty()) Set(a, "label", Label(edge.label));
+    if (!edge.label.empty()) Set(a, big ? "tooltip" : "label", Label(edge.label));
     Set(a, "class", edge.dead ? "edge dead" : "edge");
   }
   GVC_t* context = Context();
   std::string svg;
-  if (gvLayout(context, graph, "dot") == 0) {
+  if (gvLayout(context, graph, big ? "sfdp" : "dot") == 0) {
     char* data = nullptr;
     unsigned int length = 0;
     if (gvRenderData(context, graph, "svg", &data, &length) == 0 && data != nullptr) {

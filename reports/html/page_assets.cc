@@ -29,7 +29,6 @@ body.test-view section:not(#execution) { display: none; }
 .finding.sev-warning { border-left-color: #e0a000; }
 .finding.sev-note { border-left-color: #3a7bd5; }
 .finding .head { font-weight: bold; }
-.finding .severity { text-transform: lowercase; }
 .sev-error .severity { color: #c62828; }
 .sev-warning .severity { color: #a86f00; }
 .sev-note .severity { color: #3a7bd5; }
