@@ -3,7 +3,9 @@
 #include "reports/html/html_report.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <pugixml.hpp>
@@ -315,6 +317,24 @@ TEST(HtmlWriter, EscapesAndNumbers) {
   EXPECT_EQ(html::Number(1.25000, 4), "1.25");
   EXPECT_EQ(html::Number(-0.00001, 2), "0");
   EXPECT_EQ(html::Number(3, 1), "3");
+  // Invalid UTF-8 from a model file becomes U+FFFD; valid sequences pass.
+  EXPECT_EQ(html::Escape("a\xff\xc3\xa4"), "a\xEF\xBF\xBD\xC3\xA4");
+}
+
+// `lightrocks report` hands over to `lightrocks-verify`, like `verify`; without a workcell it
+// still reports check and analyze, and the exit code is the gate's.
+TEST(ReportCommand, RunsThroughTheMainExecutable) {
+  const fs::path page = fs::temp_directory_path() / "lr_report_test_cli.html";
+  fs::remove(page);
+  const std::string command = "cd '" + kRoot +
+                              "' && '" LR_BINARY "' report -I models models/examples/faulty -o '" +
+                              page.string() + "' > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);  // the faulty library fails the gate
+  Page parsed(Slurp(page.string()));
+  ASSERT_TRUE(parsed.parsed);
+  EXPECT_STREQ(parsed.One("//span[@id='verdict']").text().get(), "failed");
+  EXPECT_GT(Count(parsed, "//article[@data-severity='error']"), 5u);
 }
 
 TEST(ExecutionView, ProjectsABoxOntoTopAndSide) {
