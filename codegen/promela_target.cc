@@ -4,8 +4,8 @@
 // sub-net in place and continues with the sub-net's outcome. Every instance of a sub-net gets
 // its own code, so SPIN's report of unreached statements speaks per instance.
 //
-// What SPIN answers, with one exhaustive safety run (`./pan -E`), from the statements it reports
-// as unreached (docs/codegen.md, "Promela"):
+// What SPIN answers, with one exhaustive safety run (`spin -o3 -a`, then `./pan -E`), from the
+// statements pan reports as unreached (docs/codegen.md, "Promela"):
 // - `printf("<path>:<outcome>")`, printed when a node or net finishes with an outcome: whether
 //   the outcome can be reached (LR401 when a net's outcome cannot).
 // - `printf("stuck: <path>:<outcome>")`, before the process blocks: an outcome no transition
@@ -69,7 +69,9 @@ class PromelaWriter {
       : program_(program),
         model_(model),
         chart_(BuildStatechart(program, model)),
-        names_(Reserved()) {}
+        process_(NameScope(Reserved()).Get(model.name)),
+        reserved_(WithProcess(process_)),
+        names_(reserved_) {}
 
   std::string Document();
 
@@ -119,6 +121,15 @@ class PromelaWriter {
   const Program& program_;
   const ModelSymbol& model_;
   const Statechart chart_;
+  // The process is named after the model; an outcome of the same name must not get the same
+  // identifier, so the process name is reserved for the rest.
+  static std::set<std::string, std::less<>> WithProcess(const std::string& process) {
+    std::set<std::string, std::less<>> reserved = Reserved();
+    reserved.insert(process);
+    return reserved;
+  }
+  const std::string process_;
+  const std::set<std::string, std::less<>> reserved_;
   NameScope names_;
   std::vector<std::string> path_;   // instance path, `/`-joined from the root's model name
   std::vector<std::string> label_;  // entry label of a node, or of a final state
@@ -126,6 +137,7 @@ class PromelaWriter {
   std::vector<int> first_edge_, last_edge_;              // per net: its probe numbers
   std::vector<int> start_edge_;                          // per net: the number of `start`
   std::vector<int> edge_of_;                             // per transition, 0 for outcomes
+  std::vector<std::vector<int>> from_, in_net_;  // transitions by source, and by source's net
   std::string out_;
 };
 
@@ -158,16 +170,20 @@ void PromelaWriter::NumberEdges() {
   last_edge_.assign(n, -1);
   start_edge_.assign(n, 0);
   edge_of_.assign(chart_.transitions.size(), 0);
+  from_.assign(n, {});
+  in_net_.assign(n, {});
+  for (std::size_t t = 0; t < chart_.transitions.size(); ++t) {
+    from_[chart_.transitions[t].source].push_back(static_cast<int>(t));
+    in_net_[chart_.states[chart_.transitions[t].source].parent].push_back(static_cast<int>(t));
+  }
   int next = 1;
   for (std::size_t net = 0; net < n; ++net) {
     const StatechartState& state = chart_.states[net];
     if (state.kind != StatechartState::Kind::kComposite) continue;
     first_edge_[net] = next;
     if (state.initial > 0 && !IsFinal(state.initial)) start_edge_[net] = next++;
-    for (std::size_t t = 0; t < chart_.transitions.size(); ++t) {
-      const StatechartTransition& transition = chart_.transitions[t];
-      if (chart_.states[transition.source].parent != static_cast<int>(net)) continue;
-      if (!IsFinal(transition.target)) edge_of_[t] = next++;
+    for (int t : in_net_[net]) {
+      if (!IsFinal(chart_.transitions[t].target)) edge_of_[t] = next++;
     }
     last_edge_[net] = next - 1;
   }
@@ -188,9 +204,7 @@ bool PromelaWriter::HasUnhandledOutcome(int net) const {
     if (IsFinal(child)) continue;
     for (const std::string& outcome : Outcomes(child)) {
       bool handled = false;
-      for (const StatechartTransition& t : chart_.transitions) {
-        handled |= t.source == child && t.outcome == outcome;
-      }
+      for (int t : from_[child]) handled |= chart_.transitions[t].outcome == outcome;
       if (!handled) return true;
     }
   }
@@ -213,9 +227,9 @@ PromelaWriter::Statements PromelaWriter::Enter(int edge, int target,
 PromelaWriter::Statements PromelaWriter::Leave(int s, const std::string& outcome) const {
   const int net = chart_.states[s].parent;
   std::vector<Statements> ways;
-  for (std::size_t t = 0; t < chart_.transitions.size(); ++t) {
+  for (int t : from_[s]) {
     const StatechartTransition& transition = chart_.transitions[t];
-    if (transition.source != s || transition.outcome != outcome) continue;
+    if (transition.outcome != outcome) continue;
     ways.push_back(Enter(edge_of_[t], transition.target,
                          path_[net] + " " + chart_.states[s].name + ":" + outcome + " -> " +
                              chart_.states[transition.target].name));
@@ -311,7 +325,6 @@ std::string PromelaWriter::Document() {
       outcomes += (outcomes.empty() ? "" : ", ") + names_.Get(chart_.states[child].name);
     }
   }
-  const std::string process = names_.Get(model_.name);
   const std::string kind(Spelling(model_.kind));
   out_ = "/* generated by lightrocks from " + model_.qualified_name + "; do not edit\n";
   out_ += " *\n";
@@ -333,7 +346,7 @@ std::string PromelaWriter::Document() {
     out_ += "mtype outcome;  /* the outcome of " + model_.name + " once it has finished */\n";
   }
   out_ += "int probe;  /* 0, or the transition a livelock probe started at */\n\n";
-  out_ += "active proctype " + process + "() {\n";
+  out_ += "active proctype " + process_ + "() {\n";
   Line(1, "/* " + kind + " " + model_.qualified_name + " */");
   EmitNet(0, 1);
   out_ += "stuck:  /* an unhandled outcome: an invalid end state for SPIN */\n";

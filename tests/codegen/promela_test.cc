@@ -300,7 +300,8 @@ TEST(Promela, TargetIsRegisteredAndDeterministic) {
 }
 
 // Names that are Promela keywords, C keywords or preprocessor macros, SPIN's label prefixes
-// (`end`, `progress`, `accept` give a label a meaning) and the generator's own names.
+// (`end`, `progress`, `accept` give a label a meaning), the generator's own names, and an outcome
+// named like its net (the process).
 TEST(Promela, HostileNamesAreMangled) {
   const fs::path dir = fs::temp_directory_path() / "lr-promela-hostile";
   fs::remove_all(dir);
@@ -312,11 +313,11 @@ TEST(Promela, HostileNamesAreMangled) {
          "}\n  execution {\n    dev.act();\n  }\n  exit od: true;\n"
          "  exit unix: true;\n}\n";
   std::ofstream(dir / "h" / "init.skill")
-      << "package h;\n\nskill init {\n  outcomes outcome, linux, finish;\n\n  Go end;\n  Go "
+      << "package h;\n\nskill init {\n  outcomes outcome, linux, finish, init;\n\n  Go end;\n  Go "
          "progress;\n"
          "  Go accept;\n\n  start -> end;\n  end:od -> progress;\n  end:unix -> outcome;\n"
          "  progress:od -> accept;\n  progress:unix -> linux;\n  accept:od -> finish;\n"
-         "  accept:unix -> end;\n}\n";
+         "  accept:unix -> init;\n}\n";
   auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}));
   ASSERT_EQ(run->error_count(), 0u);
   std::vector<const ModelSymbol*> models;
@@ -327,7 +328,8 @@ TEST(Promela, HostileNamesAreMangled) {
   ASSERT_EQ(files.size(), 1u);
   const std::string& text = files[0].text;
   EXPECT_NE(text.find("active proctype init_2()"), std::string::npos) << text;
-  EXPECT_NE(text.find("mtype = { outcome_2, linux_2, finish_2 };"), std::string::npos) << text;
+  EXPECT_NE(text.find("mtype = { outcome_2, linux_2, finish_2, init_3 };"), std::string::npos)
+      << text;
   EXPECT_NE(text.find("outcome = linux_2;"), std::string::npos) << text;
   // Every label carries a prefix, so none starts with a word SPIN gives a meaning.
   const std::regex label(R"(^\s*(\w+):)");
