@@ -442,7 +442,8 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   if (!check.workcell.empty()) {
     const ModelSymbol* workcell = FindWorkcell(*run, check.workcell);
     if (workcell == nullptr && run->error_count() == 0) {
-      err << "lightrocks: error: `" << check.workcell << "` holds no workcell\n";
+      err << "lightrocks: error: `" << check.workcell
+          << "` holds no workcell (give it among the paths too)\n";
       return 2;
     }
     data.workcell = check.workcell;
@@ -509,9 +510,10 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
           html::PoseRow out_row{row.pose,     row.verdict, row.joints,
                                 std::nullopt, row.closest, std::nullopt};
           if (std::isfinite(row.clearance)) out_row.clearance = row.clearance;
-          if (row.verdict == "ok" || std::isfinite(row.worst_margin)) {
-            if (!row.joints.empty())
-              out_row.worst_margin_deg = row.worst_margin * 180 / std::numbers::pi;
+          // `Verify` measures the margins only at poses it reached without collision.
+          if ((row.verdict == "ok" || row.verdict == "warning") &&
+              std::isfinite(row.worst_margin)) {
+            out_row.worst_margin_deg = row.worst_margin * 180 / std::numbers::pi;
           }
           data.poses.push_back(std::move(out_row));
         }
