@@ -179,6 +179,23 @@ void WriteDiagrams(HtmlWriter& out, const ReportData& data) {
     out.Element("h3", net.kind + " " + net.qualified_name);
     out.Element("p", net.file, {{"class", "location"}});
     out.Raw(NetSvg(net, static_cast<int>(k), "d"));
+    // The findings drawn on this net, linked to their full text.
+    std::vector<std::pair<std::string, int>> on_net;
+    for (const NetNode& node : net.nodes) {
+      for (const int f : node.findings) on_net.push_back({node.name, f});
+    }
+    if (!on_net.empty()) {
+      out.Open("ul", {{"class", "net-findings"}});
+      for (const auto& [node, f] : on_net) {
+        if (f < 0 || f >= static_cast<int>(data.findings.size())) continue;
+        const Finding& finding = data.findings[f];
+        out.Open("li", {{"class", "sev-" + finding.severity}}).Text(node + ": ");
+        out.Element("a", finding.severity + "[" + finding.code + "] " + finding.message,
+                    {{"href", "#finding-" + std::to_string(f)}});
+        out.Close("li");
+      }
+      out.Close("ul");
+    }
     out.Close("div");
   }
   out.Close("section");

@@ -247,6 +247,14 @@ TEST(HtmlReport, FaultyLibraryMarksUnreachableNodesAndDeadTransitions) {
   const pugi::xml_node grip = DiagramNode(page, NetId(page, "examples.faulty.GripNoRetry"), "grip");
   ASSERT_TRUE(grip);
   EXPECT_TRUE(HasClass(grip, "sev-error"));  // LR404
+  // Under the diagram, the finding links to its full text.
+  const pugi::xml_node link = page.One(("//div[@id='" + NetId(page, "examples.faulty.GripNoRetry") +
+                                        "']/ul[@class='net-findings']/li/a")
+                                           .c_str());
+  ASSERT_TRUE(link);
+  const std::string target = std::string(link.attribute("href").value()).substr(1);
+  EXPECT_STREQ(page.One(("//article[@id='" + target + "']").c_str()).attribute("data-code").value(),
+               "LR404");
   // Without a workcell: no poses, no motions, no replay, and it says so.
   EXPECT_TRUE(page.One("//section[@id='poses']/p[@class='empty']"));
   EXPECT_TRUE(page.One("//section[@id='execution']/p[@class='empty']"));
