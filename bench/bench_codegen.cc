@@ -1,13 +1,14 @@
 // Code generation at scale (issue 7): the library in LIBRARY_DIR (an `lr_gen_library` output) is
 // loaded and checked once, then every registered target generates all its models and writes
 // them under OUT_DIR/<target>/. Prints one row per target and the total.
-//   lr_bench_codegen LIBRARY_DIR OUT_DIR
+//   lr_bench_codegen LIBRARY_DIR OUT_DIR [TARGET…]   (default: every target)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "cli/driver.h"
 #include "codegen/generator.h"
@@ -23,10 +24,11 @@ double Seconds(Clock::time_point since) {
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: lr_bench_codegen LIBRARY_DIR OUT_DIR\n");
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: lr_bench_codegen LIBRARY_DIR OUT_DIR [TARGET...]\n");
     return 2;
   }
+  const std::vector<std::string> only(argv + 3, argv + argc);
   const std::string library = argv[1];
   const fs::path out = argv[2];
   auto t = Clock::now();
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
               "|---|---:|---:|---:|---:|---:|\n", models.size(), t_check);
   double all = 0;
   for (const lr::Generator* generator : lr::Generators()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), generator->name()) == only.end()) continue;
     t = Clock::now();
     const std::vector<lr::GeneratedFile> files = generator->Generate(*run->program, models);
     const double t_generate = Seconds(t);

@@ -15,8 +15,10 @@
 //   the process may set `probe = N` (printing `live N`), and when the net that holds the
 //   transition then finishes or gets stuck, it prints `ends N` and stops. `live N` reached and
 //   `ends N` unreached: no end of that net is reachable from the transition's target.
+#include <algorithm>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "analysis/statechart.h"
@@ -54,6 +56,10 @@ const std::set<std::string, std::less<>>& Reserved() {
 // Text inside a Promela string: model names are identifiers, but nothing from a model may end
 // the string or become a printf conversion.
 std::string PrintfText(const std::string& text) {
+  const bool plain = std::none_of(text.begin(), text.end(), [](char c) {
+    return c == '"' || c == '\\' || c == '%' || static_cast<unsigned char>(c) < 0x20;
+  });
+  if (plain) return text;  // the usual case: identifiers, `/`, `:` and spaces
   std::string out;
   for (char c : text) {
     if (c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20) continue;
@@ -93,27 +99,38 @@ class PromelaWriter {
   void EmitNet(int net, int depth);
   void EmitNode(int s, int depth);
   void Line(int depth, const std::string& text) {
-    const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
-    out_ += indent + Indent(text, indent) + "\n";
+    const std::size_t indent = static_cast<std::size_t>(2 * depth);
+    out_.append(indent, ' ');
+    AppendIndented(out_, text, indent);
+    out_ += '\n';
   }
   void Emit(const Statements& statements, int depth) {
     for (const std::string& statement : statements) Line(depth, statement + ";");
   }
-  static std::string Indent(const std::string& text, const std::string& indent) {
-    std::string out;
-    for (char c : text) {
-      out += c;
-      if (c == '\n') out += indent;
+  // Appends `text` with `indent` spaces after each of its line breaks. This is the hot loop of
+  // the target (a process expands every instance below it), hence whole lines at a time.
+  static void AppendIndented(std::string& out, std::string_view text, std::size_t indent) {
+    for (std::size_t begin = 0;;) {
+      const std::size_t end = text.find('\n', begin);
+      if (end == std::string_view::npos) {
+        out.append(text.substr(begin));
+        return;
+      }
+      out.append(text.substr(begin, end + 1 - begin));
+      out.append(indent, ' ');
+      begin = end + 1;
     }
-    return out;
   }
   // An `if` with one branch per alternative, as one statement.
   static std::string Choice(const std::vector<Statements>& branches) {
     std::string text = "if\n";
     for (const Statements& branch : branches) {
-      std::string body;
-      for (std::size_t k = 0; k < branch.size(); ++k) body += (k == 0 ? "" : ";\n") + branch[k];
-      text += ":: " + Indent(body, "   ") + "\n";
+      text += ":: ";
+      for (std::size_t k = 0; k < branch.size(); ++k) {
+        if (k > 0) text += ";\n   ";
+        AppendIndented(text, branch[k], 3);
+      }
+      text += '\n';
     }
     return text + "fi";
   }
@@ -230,9 +247,11 @@ PromelaWriter::Statements PromelaWriter::Leave(int s, const std::string& outcome
   for (int t : from_[s]) {
     const StatechartTransition& transition = chart_.transitions[t];
     if (transition.outcome != outcome) continue;
-    ways.push_back(Enter(edge_of_[t], transition.target,
-                         path_[net] + " " + chart_.states[s].name + ":" + outcome + " -> " +
-                             chart_.states[transition.target].name));
+    // The description only a probed transition prints.
+    const std::string what = edge_of_[t] == 0 ? std::string()
+                                              : path_[net] + " " + chart_.states[s].name + ":" + outcome +
+                                                    " -> " + chart_.states[transition.target].name;
+    ways.push_back(Enter(edge_of_[t], transition.target, what));
   }
   if (ways.empty()) {
     return {"printf(\"stuck: " + PrintfText(path_[s] + ":" + outcome) + "\\n\")",

@@ -6,6 +6,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache hits across checkouts in other folders (CI clones afresh): paths relative to here.
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
+# Tests write under std::filesystem::temp_directory_path(), which follows TMPDIR: a folder of
+# this run's own keeps two runs on one machine (a developer's and CI's) out of each other's way.
+TMPDIR=$(mktemp -d "${TMPDIR:-/tmp}/lightrocks-tests.XXXXXX")
+export TMPDIR
+trap 'rm -rf "$TMPDIR"' EXIT
 
 echo "== frontend, analysis and simulation tests under AddressSanitizer and UBSan"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLR_SANITIZE=ON -DLR_WERROR=ON
