@@ -115,6 +115,7 @@ std::vector<const ModelSymbol*> NetsToDraw(const CheckRun& run) {
 // `edge_spans` gets the source span of each edge (invalid for `start` edges), for LR402.
 html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
                           const std::map<const ModelSymbol*, int>& index,
+                          const std::map<const ModelSymbol*, int>& action_index,
                           std::vector<Span>& edge_spans) {
   html::NetGraph graph;
   graph.name = model.name;
@@ -124,7 +125,7 @@ html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
   graph.requested = run.models.files[model.file_index].requested;
   const auto* net = std::get_if<ast::Net>(&model.file->model);
   if (net == nullptr) return graph;
-  graph.nodes.push_back({html::NetNode::Kind::kStart, "start", "", "", -1, "", false, {}});
+  graph.nodes.push_back({html::NetNode::Kind::kStart, "start", "", "", -1, -1, "", false, {}});
   const auto& node_models = run.program->info(&model).node_models;
   std::map<std::string, int> by_name;
   for (std::size_t i = 0; i < net->nodes.size(); ++i) {
@@ -135,13 +136,17 @@ html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
     node.model_kind = target != nullptr ? std::string(Spelling(target->kind)) : "unresolved";
     if (target != nullptr) {
       if (auto it = index.find(target); it != index.end()) node.target_net = it->second;
+      if (auto it = action_index.find(target); it != action_index.end()) {
+        node.target_action = it->second;
+      }
     }
     by_name.emplace(node.name, static_cast<int>(graph.nodes.size()));
     graph.nodes.push_back(std::move(node));
   }
   for (const ast::Identifier& outcome : net->outcomes) {
     by_name.emplace(outcome.name, static_cast<int>(graph.nodes.size()));
-    graph.nodes.push_back({html::NetNode::Kind::kOutcome, outcome.name, "", "", -1, "", false, {}});
+    graph.nodes.push_back(
+        {html::NetNode::Kind::kOutcome, outcome.name, "", "", -1, -1, "", false, {}});
   }
   for (const ast::Transition& t : net->transitions) {
     auto target = by_name.find(t.target.name);
@@ -432,9 +437,34 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   const std::vector<const ModelSymbol*> nets = NetsToDraw(*run);
   std::map<const ModelSymbol*, int> net_index;
   for (std::size_t k = 0; k < nets.size(); ++k) net_index[nets[k]] = static_cast<int>(k);
+  // The actions the drawn nets use, for the last level of the drill-down.
+  std::set<const ModelSymbol*, bool (*)(const ModelSymbol*, const ModelSymbol*)> used_actions(
+      [](const ModelSymbol* a, const ModelSymbol* b) {
+        return a->qualified_name < b->qualified_name;
+      });
+  for (const ModelSymbol* net : nets) {
+    for (const ModelSymbol* node : run->program->info(net).node_models) {
+      if (node != nullptr && node->kind == ast::ModelKind::kAction) used_actions.insert(node);
+    }
+  }
+  std::map<const ModelSymbol*, int> action_index;
+  for (const ModelSymbol* action : used_actions) {
+    action_index[action] = static_cast<int>(data.actions.size());
+    html::ActionInfo info;
+    info.name = action->name;
+    info.qualified_name = action->qualified_name;
+    info.file = run->models.files[action->file_index].display_path;
+    info.source = std::string(run->models.sources.file(action->file->file).text());
+    if (const auto* decl = std::get_if<ast::Action>(&action->file->model)) {
+      for (const ast::ExitRule& exit : decl->exits) {
+        info.exits.push_back({exit.outcome.name, exit.likelihood_spelling});
+      }
+    }
+    data.actions.push_back(std::move(info));
+  }
   std::vector<std::vector<Span>> edge_spans(nets.size());
   for (std::size_t k = 0; k < nets.size(); ++k) {
-    data.nets.push_back(NetGraphOf(*run, *nets[k], net_index, edge_spans[k]));
+    data.nets.push_back(NetGraphOf(*run, *nets[k], net_index, action_index, edge_spans[k]));
   }
 
   DiagnosticSink sink;
@@ -563,6 +593,11 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
     const Diagnostic& d = run->diagnostics[i];
     html::Finding finding = FindingOf(d, run->models.sources);
     AttachFinding(nets, edge_spans, data.nets, d, static_cast<int>(i), finding);
+    for (const auto& [action, a] : action_index) {
+      if (d.span.valid() && d.span.file == action->file->file) {
+        data.actions[a].findings.push_back(static_cast<int>(i));
+      }
+    }
     data.findings.push_back(std::move(finding));
   }
   std::size_t warnings = 0;

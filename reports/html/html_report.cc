@@ -198,6 +198,32 @@ void WriteDiagrams(HtmlWriter& out, const ReportData& data) {
     }
     out.Close("div");
   }
+  for (std::size_t a = 0; a < data.actions.size(); ++a) {
+    const ActionInfo& action = data.actions[a];
+    out.Open("div", {{"class", "action hidden"},
+                     {"id", "action-" + std::to_string(a)},
+                     {"data-name", action.qualified_name}});
+    out.Element("h3", "action " + action.qualified_name);
+    out.Element("p", action.file, {{"class", "location"}});
+    if (!action.exits.empty()) {
+      out.Open("p").Text("outcomes:");
+      for (const auto& [outcome, likelihood] : action.exits) {
+        out.Text(" ").Element("code",
+                              outcome + (likelihood.empty() ? "" : " (p = " + likelihood + ")"));
+      }
+      out.Close("p");
+    }
+    for (const int f : action.findings) {
+      if (f < 0 || f >= static_cast<int>(data.findings.size())) continue;
+      const Finding& finding = data.findings[f];
+      out.Open("p", {{"class", "sev-" + finding.severity}});
+      out.Element("a", finding.severity + "[" + finding.code + "] " + finding.message,
+                  {{"href", "#finding-" + std::to_string(f)}});
+      out.Close("p");
+    }
+    out.Element("pre", action.source, {{"class", "source"}});
+    out.Close("div");
+  }
   out.Close("section");
 }
 

@@ -86,6 +86,9 @@ std::string NetSvg(const NetGraph& net, int net_index, std::string_view id_prefi
         if (node.target_net >= 0) {
           Set(n, "href", "#net-" + std::to_string(node.target_net));
           Set(n, "tooltip", "open " + node.model_kind + " " + node.model);
+        } else if (node.target_action >= 0) {
+          Set(n, "href", "#action-" + std::to_string(node.target_action));
+          Set(n, "tooltip", "show action " + node.model);
         } else {
           Set(n, "tooltip", node.model_kind + " " + node.model);
         }

@@ -36,6 +36,8 @@ body.test-view section:not(#execution) { display: none; }
 pre.excerpt { background: #f4f4f4; padding: 4px 8px; margin: 4px 0; font-size: 12px; overflow-x: auto; }
 pre.excerpt .ln { color: #888; }
 pre.excerpt mark { background: #ffe08a; }
+pre.source { background: #fff; border: 1px solid #ddd; padding: 6px 10px; font-size: 12px; overflow-x: auto; }
+.action { border-top: 2px solid #ccc; margin-top: 8px; }
 .finding ul, .finding ol { margin: 2px 0; font-size: 13px; }
 .finding .help { color: #145214; font-size: 13px; margin: 2px 0; }
 .net svg { max-width: 100%; height: auto; }
@@ -96,7 +98,12 @@ std::string_view PageScript() {
 
   // Diagrams: one net at a time; `#net-K` (a clicked node, the list) selects net K.
   var nets = Array.prototype.slice.call(document.querySelectorAll('#diagrams .net'));
+  var actions = Array.prototype.slice.call(document.querySelectorAll('#diagrams .action'));
+  function showAction(k) {
+    actions.forEach(function (a) { a.classList.toggle('hidden', a.id !== 'action-' + k); });
+  }
   function showNet(k) {
+    showAction(-1);
     nets.forEach(function (n) { n.classList.toggle('hidden', n.getAttribute('data-net') !== String(k)); });
     var list = document.getElementById('net-select');
     if (list) list.value = String(k);
@@ -237,6 +244,9 @@ std::string_view PageScript() {
     var hash = location.hash.replace(/^#/, '');
     var net = /^net-(\d+)$/.exec(hash);
     if (net) { showNet(Number(net[1])); return; }
+    // An action node: its source below the net it was clicked in.
+    var action = /^action-(\d+)$/.exec(hash);
+    if (action) { showAction(Number(action[1])); return; }
     // The test hook: `#test-step=N[&trace=T]` shows step N, so a DOM dump shows its highlight.
     var test = /(?:^|&)test-step=(\d+)/.exec(hash);
     if (test) {

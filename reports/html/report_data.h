@@ -44,6 +44,7 @@ struct NetNode {
   std::string model;          // the node's model (simple name), empty for start and outcomes
   std::string model_kind;     // "action", "skill", "task", "process"
   int target_net = -1;        // the diagram of the node's model, for drill-down, or -1
+  int target_action = -1;     // the action panel of the node's model (ReportData::actions), or -1
   std::string worst;          // the worst severity of the findings on it, empty for none
   bool unreachable = false;   // LR403
   std::vector<int> findings;  // indices into ReportData::findings
@@ -63,6 +64,14 @@ struct NetGraph {
   bool requested = true;       // false: shown because a requested net uses it
   std::vector<NetNode> nodes;
   std::vector<NetEdge> edges;
+};
+
+/// The bottom of the drill-down: an action a drawn net uses, with its source.
+struct ActionInfo {
+  std::string name, qualified_name, file;
+  std::string source;                                      // the model file's text
+  std::vector<std::pair<std::string, std::string>> exits;  // outcome, likelihood as written
+  std::vector<int> findings;  // indices into ReportData::findings in the action's file
 };
 
 struct PoseRow {
@@ -139,6 +148,7 @@ struct ReportData {
   bool gate_passed = true;        // no errors (and no warnings with --werror)
   std::string gate_rule;          // "errors fail" or "errors and warnings fail"
   std::vector<NetGraph> nets;
+  std::vector<ActionInfo> actions;
   std::string workcell;          // path, empty without `--workcell`
   double min_clearance = 0.010;  // m, the configured LR607 minimum (a line in the plots)
   std::vector<PoseRow> poses;

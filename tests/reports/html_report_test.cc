@@ -155,6 +155,15 @@ TEST_F(ScrewingReport, DrawsEveryNetWithDrillDown) {
   const pugi::xml_node first = DiagramNode(page, process, "first");
   ASSERT_TRUE(first);
   EXPECT_TRUE(HasClass(first, "kind-task"));
+  // The bottom of the drill-down: an action node opens the action's source.
+  const pugi::xml_node spin = DiagramNode(page, NetId(page, "assembly.screwing.Screwing"), "spin");
+  ASSERT_TRUE(spin);
+  const std::string action =
+      std::string(spin.select_node(".//*[local-name()='a']").node().attribute("xlink:href").value())
+          .substr(1);
+  const pugi::xml_node panel = page.One(("//div[@id='" + action + "']").c_str());
+  EXPECT_STREQ(panel.attribute("data-name").value(), "assembly.screwing.Spin");
+  EXPECT_NE(std::string(panel.child("pre").text().get()).find("action Spin"), std::string::npos);
   // Clicking `first` opens the task's diagram.
   const pugi::xml_node link = first.select_node(".//*[local-name()='a']").node();
   EXPECT_EQ(std::string(link.attribute("xlink:href").value()), "#" + task);
@@ -281,9 +290,9 @@ html::ReportData Hostile() {
   data.findings.push_back(f);
   html::NetGraph net;
   net.name = net.qualified_name = net.kind = net.file = evil;
-  net.nodes = {{html::NetNode::Kind::kStart, "start", "", "", -1, "", false, {}},
-               {html::NetNode::Kind::kNode, evil, evil, "skill", 0, "error", false, {0}},
-               {html::NetNode::Kind::kOutcome, evil, "", "", -1, "", false, {}}};
+  net.nodes = {{html::NetNode::Kind::kStart, "start", "", "", -1, -1, "", false, {}},
+               {html::NetNode::Kind::kNode, evil, evil, "skill", 0, -1, "error", false, {0}},
+               {html::NetNode::Kind::kOutcome, evil, "", "", -1, -1, "", false, {}}};
   net.edges = {{0, 1, "", false}, {1, 2, evil, true}};
   data.nets.push_back(net);
   data.workcell = evil;
