@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli/driver.h"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   std::printf("%zu models, load + check %.2f s\n\n| target | files | output | generate | write | total |\n"
               "|---|---:|---:|---:|---:|---:|\n", models.size(), t_check);
   double all = 0;
+  fs::remove_all(out / "one");
   for (const lr::Generator* generator : lr::Generators()) {
     if (!only.empty() && std::find(only.begin(), only.end(), generator->name()) == only.end()) continue;
     t = Clock::now();
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
     t = Clock::now();
     std::size_t bytes = 0;
     for (const lr::GeneratedFile& file : files) {
-      const fs::path path = out / std::string(generator->name()) / file.path;
+      const fs::path path = out / "one" / std::string(generator->name()) / file.path;
       fs::create_directories(path.parent_path());
       std::ofstream(path, std::ios::binary | std::ios::trunc) << file.text;
       bytes += file.text.size();
@@ -65,6 +67,22 @@ int main(int argc, char** argv) {
     std::printf("| %s | %zu | %.1f MB | %.2f s | %.2f s | %.2f s |\n", std::string(generator->name()).c_str(),
                 files.size(), static_cast<double>(bytes) / 1e6, t_generate, t_write, t_generate + t_write);
   }
-  std::printf("| all targets | | | | | %.2f s |\n", all);
+  std::printf("| all, one after the other | | | | | %.2f s |\n", all);
+  // As `lightrocks generate --target all` does it: the targets on every core, each writing its
+  // own files as soon as it has them.
+  std::vector<const lr::Generator*> targets;
+  for (const lr::Generator* generator : lr::Generators()) {
+    if (only.empty() || std::find(only.begin(), only.end(), generator->name()) != only.end()) targets.push_back(generator);
+  }
+  fs::remove_all(out / "all");
+  t = Clock::now();
+  lr::RunGenerators(*run->program, models, targets, [&](std::size_t k, std::vector<lr::GeneratedFile> files) {
+    for (const lr::GeneratedFile& file : files) {
+      const fs::path path = out / "all" / std::string(targets[k]->name()) / file.path;
+      fs::create_directories(path.parent_path());
+      std::ofstream(path, std::ios::binary | std::ios::trunc) << file.text;
+    }
+  });
+  std::printf("| all, in parallel (%u cores) | | | | | %.2f s |\n", std::thread::hardware_concurrency(), Seconds(t));
   return 0;
 }

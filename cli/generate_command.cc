@@ -1,5 +1,6 @@
 // `lightrocks generate --target NAME -o DIR MODEL…`: the requested models checked, then the
-// target's files written under DIR. Nothing is written when the models have errors.
+// target's files written under DIR. `--target all` writes every target, each under DIR/NAME,
+// several at once. Nothing is written when the models have errors.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -18,9 +19,14 @@ int RunGenerateCommand(const GenerateCommandOptions& options, std::ostream& out,
     }
     return 0;
   }
-  const Generator* generator = FindGenerator(options.target);
-  if (generator == nullptr) {
-    err << "lightrocks: error: no target `" << options.target << "` (`lightrocks generate --list`)\n";
+  const bool all = options.target == "all";
+  std::vector<const Generator*> targets;
+  if (all) {
+    targets = Generators();
+  } else if (const Generator* generator = FindGenerator(options.target)) {
+    targets.push_back(generator);
+  } else {
+    err << "lightrocks: error: no target `" << options.target << "` (`lightrocks generate --list`, or `all`)\n";
     return 2;
   }
   if (options.output.empty()) {
@@ -43,21 +49,35 @@ int RunGenerateCommand(const GenerateCommandOptions& options, std::ostream& out,
   std::sort(models.begin(), models.end(), [](const ModelSymbol* a, const ModelSymbol* b) {
     return a->qualified_name < b->qualified_name;
   });
-  std::size_t written = 0;
-  for (const GeneratedFile& file : generator->Generate(*run->program, models)) {
-    const fs::path path = fs::path(options.output) / file.path;
-    std::error_code ec;
-    fs::create_directories(path.parent_path(), ec);
-    std::ofstream stream(path, std::ios::binary | std::ios::trunc);
-    stream << file.text;
-    if (!stream) {
-      err << "lightrocks: error: cannot write `" << path.string() << "`\n";
+  // Each target writes its own files (under DIR/NAME for `all`) on the thread that made them.
+  std::vector<std::size_t> written(targets.size(), 0);
+  std::vector<std::string> failed(targets.size());
+  RunGenerators(*run->program, models, targets, [&](std::size_t t, std::vector<GeneratedFile> files) {
+    const fs::path folder = all ? fs::path(options.output) / std::string(targets[t]->name()) : fs::path(options.output);
+    for (const GeneratedFile& file : files) {
+      const fs::path path = folder / file.path;
+      std::error_code ec;
+      fs::create_directories(path.parent_path(), ec);
+      std::ofstream stream(path, std::ios::binary | std::ios::trunc);
+      stream << file.text;
+      if (!stream) {
+        failed[t] = path.string();
+        return;
+      }
+      ++written[t];
+    }
+  });
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (!failed[t].empty()) {
+      err << "lightrocks: error: cannot write `" << failed[t] << "`\n";
       return 2;
     }
-    ++written;
   }
-  out << "generated " << written << " " << generator->name() << " file" << (written == 1 ? "" : "s")
-      << " in " << options.output << "\n";
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const std::string folder = all ? (fs::path(options.output) / std::string(targets[t]->name())).string() : options.output;
+    out << "generated " << written[t] << " " << targets[t]->name() << " file" << (written[t] == 1 ? "" : "s")
+        << " in " << folder << "\n";
+  }
   return 0;
 }
 

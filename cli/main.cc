@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   generate_cmd->add_option("paths", generate.check.check.paths, "model files or folders");
   generate_cmd->add_option("-I,--include", generate.check.check.roots, "model-path root (repeatable)")
       ->allow_extra_args(false);
-  generate_cmd->add_option("--target", generate.target, "the target (see --list)");
+  generate_cmd->add_option("--target", generate.target, "the target (see --list), or `all`: each under -o DIR/NAME");
   generate_cmd->add_option("-o,--output", generate.output, "the folder to write to");
   generate_cmd->add_flag("--list", generate.list, "list the targets");
   generate_cmd->add_option("--config", generate_config, "configuration file");

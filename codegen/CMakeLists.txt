@@ -13,3 +13,7 @@ add_library(lr_codegen
 )
 target_include_directories(lr_codegen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lr_codegen PUBLIC lr_analysis)
+
+# `generate --target all` runs the targets on several threads (generators.cc).
+find_package(Threads REQUIRED)
+target_link_libraries(lr_codegen PRIVATE Threads::Threads)

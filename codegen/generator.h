@@ -3,6 +3,7 @@
 /// name; `lightrocks generate --target NAME -o DIR MODEL…` runs it over the requested models and
 /// writes the files it returns. Output is a pure function of the models: deterministic bytes.
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,5 +30,13 @@ class Generator {
 /// Every target, in name order. A new target is one class and one line in generators.cc.
 const std::vector<const Generator*>& Generators();
 const Generator* FindGenerator(std::string_view name);
+
+/// Runs every generator of `targets` over `models`, several at once (a target is a pure function
+/// of the checked program, which they only read), and hands each result to `consume(index,
+/// files)` on the thread that made it. Up to `threads` threads; 0: one per core.
+void RunGenerators(const Program& program, const std::vector<const ModelSymbol*>& models,
+                   const std::vector<const Generator*>& targets,
+                   const std::function<void(std::size_t, std::vector<GeneratedFile>)>& consume,
+                   unsigned threads = 0);
 
 }  // namespace lr

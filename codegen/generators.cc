@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <atomic>
+#include <thread>
 
 #include "codegen/generator.h"
 #include "codegen/targets.h"
@@ -20,6 +22,24 @@ const Generator* FindGenerator(std::string_view name) {
     if (generator->name() == name) return generator;
   }
   return nullptr;
+}
+
+void RunGenerators(const Program& program, const std::vector<const ModelSymbol*>& models,
+                   const std::vector<const Generator*>& targets,
+                   const std::function<void(std::size_t, std::vector<GeneratedFile>)>& consume,
+                   unsigned threads) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(targets.size()));
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t t = next++; t < targets.size(); t = next++) {
+      consume(t, targets[t]->Generate(program, models));
+    }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned w = 1; w < threads; ++w) workers.emplace_back(work);
+  work();
+  for (std::thread& worker : workers) worker.join();
 }
 
 std::string QualifiedPath(const ModelSymbol& model, const std::string& extension) {

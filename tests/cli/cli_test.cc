@@ -307,6 +307,21 @@ TEST(CliGenerate, ListsTargetsWritesFilesAndRefusesBrokenModels) {
   EXPECT_TRUE(fs::exists(dir / "assembly/screwing/ScrewAssembly.scxml"));
   EXPECT_EQ(Lightrocks("generate --target cobol -o " + dir.string() + " models").status, 2);
   fs::remove_all(dir);
+  // `all`: every target in its own folder, the same files as one target at a time.
+  Result all = Lightrocks("generate --target all -o " + dir.string() + " models/assembly/screwing");
+  EXPECT_EQ(all.status, 0) << all.out;
+  for (const char* file : {"cpp/lightrocks_models.h", "cpp/lightrocks_robot_api.h", "dot/assembly/screwing/ScrewAssembly.dot",
+                           "promela/assembly/screwing/ScrewAssembly.pml", "scxml/assembly/screwing/ScrewAssembly.scxml"}) {
+    EXPECT_TRUE(fs::exists(dir / file)) << file << "\n" << all.out;
+  }
+  EXPECT_NE(all.out.find("generated 2 cpp files in " + (dir / "cpp").string()), std::string::npos) << all.out;
+  std::ifstream alone_stream(dir / "scxml/assembly/screwing/ScrewAssembly.scxml");
+  const std::string from_all((std::istreambuf_iterator<char>(alone_stream)), std::istreambuf_iterator<char>());
+  fs::remove_all(dir);
+  ASSERT_EQ(Lightrocks("generate --target scxml -o " + dir.string() + " models/assembly/screwing").status, 0);
+  std::ifstream one_stream(dir / "assembly/screwing/ScrewAssembly.scxml");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(one_stream)), std::istreambuf_iterator<char>()), from_all);
+  fs::remove_all(dir);
   // Models with errors: the findings, and nothing written.
   Result broken = Lightrocks("generate --target dot -o " + dir.string() +
                              " models/examples/faulty/NoStart.skill -I models");
