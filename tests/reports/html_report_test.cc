@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -232,6 +233,40 @@ TEST_F(ScrewingReport, SameInputsSameBytes) {
       Report({kRoot + "/models/assembly/screwing", kRoot + "/models/cells/ScrewCell.workcell"},
              kRoot + "/models/cells/ScrewCell.workcell", "screwing_again");
   EXPECT_TRUE(again == *html_);
+}
+
+// With `--scenario`, the replayed run follows it: the first pick misses, the retry succeeds.
+TEST(HtmlReport, ReplaysAScenario) {
+  const fs::path scenario = fs::temp_directory_path() / "lr_report_test_missed.scenario";
+  std::ofstream(scenario) << "first/pick/grasp missed\nretry/pick/grasp grasped\n"
+                             "retry/place/seat inContact\nretry/screwing/spin tightened\n";
+  ReportCommandOptions options;
+  options.verify.check.check.paths = {kRoot + "/models/assembly/screwing",
+                                      kRoot + "/models/cells/ScrewCell.workcell"};
+  options.verify.check.check.roots = {kRoot + "/models"};
+  options.verify.check.check.workcell = kRoot + "/models/cells/ScrewCell.workcell";
+  options.verify.scenario = scenario.string();
+  options.output = (fs::temp_directory_path() / "lr_report_test_scenario.html").string();
+  std::ostringstream out, err;
+  EXPECT_EQ(RunReportCommand(options, out, err), 0) << err.str();
+  Page page(Slurp(options.output));
+  ASSERT_TRUE(page.parsed);
+  EXPECT_EQ(Count(page, "//article[@data-code='LR614']"), 0u);
+  const std::string summary =
+      page.One("//div[@id='trace-0']/p[@class='trace-summary']").text().get();
+  EXPECT_NE(summary.find("scenario"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("ends with `assembled`"), std::string::npos) << summary;
+  std::vector<std::string> steps;
+  for (const pugi::xpath_node& li : page.All("//div[@id='trace-0']/ol[@class='steps']/li")) {
+    steps.push_back(li.node().text().get());
+  }
+  auto has = [&](const std::string& step) {
+    return std::any_of(steps.begin(), steps.end(),
+                       [&](const std::string& s) { return s.find(step) != std::string::npos; });
+  };
+  EXPECT_TRUE(has("first/pick/grasp:missed"));
+  EXPECT_TRUE(has("retry/pick/grasp:grasped"));
+  EXPECT_TRUE(has("retry/screwing/spin:tightened"));
 }
 
 TEST(HtmlReport, FaultyLibraryMarksUnreachableNodesAndDeadTransitions) {
