@@ -28,8 +28,15 @@ void Set(void* object, const char* name, const std::string& value) {
 
 // One Graphviz context for the process: creating one loads the plugin configuration, which
 // costs more than laying out a small net.
+// Graphviz's messages (layout warnings) would go to stderr; library code never writes there, and
+// a layout problem shows in the drawing itself.
+int DiscardMessage(char*) { return 0; }
+
 GVC_t* Context() {
-  static GVC_t* context = gvContext();
+  static GVC_t* context = [] {
+    agseterrf(DiscardMessage);
+    return gvContext();
+  }();
   return context;
 }
 std::mutex context_mutex;
