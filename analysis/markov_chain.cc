@@ -18,7 +18,10 @@ namespace {
 // Out-edges grouped by source (counting sort), so that every pass walks them in order.
 struct Adjacency {
   std::vector<std::uint32_t> begin;  // transient + 1
-  std::vector<std::uint32_t> order;  // edge indices
+  std::vector<std::uint32_t> order;  // edge indices; empty when the edges are grouped already
+  const AbsorbingChain::Edge& Edge(const AbsorbingChain& chain, std::uint32_t k) const {
+    return chain.edges[order.empty() ? k : order[k]];
+  }
 };
 
 Adjacency BySource(const AbsorbingChain& chain) {
@@ -26,20 +29,16 @@ Adjacency BySource(const AbsorbingChain& chain) {
   out.begin.assign(chain.transient + 1, 0);
   for (const auto& e : chain.edges) ++out.begin[e.from + 1];
   std::partial_sum(out.begin.begin(), out.begin.end(), out.begin.begin());
-  out.order.resize(chain.edges.size());
-  // Edges usually come grouped by source already (one net node after the other): then the
-  // order is the identity and every pass walks the edges sequentially.
+  // Edges usually come grouped by source already (one net node after the other): then every
+  // pass walks them in place, and a million-state chain needs no index array.
   const bool grouped = std::is_sorted(chain.edges.begin(), chain.edges.end(),
                                       [](const auto& a, const auto& b) { return a.from < b.from; });
-  if (grouped) {
-    std::iota(out.order.begin(), out.order.end(), 0u);
-    return out;
-  }
+  if (grouped) return out;
+  out.order.resize(chain.edges.size());
   std::vector<std::uint32_t> next(out.begin.begin(), out.begin.end() - 1);
   for (std::uint32_t i = 0; i < chain.edges.size(); ++i) out.order[next[chain.edges[i].from]++] = i;
   return out;
 }
-
 
 // The linear system's graph: the system states (reached and live, renumbered 0 … m-1) and their
 // edges to other system states, grouped by source.
@@ -60,7 +59,7 @@ SystemGraph SystemEdges(const AbsorbingChain& chain, const Adjacency& out,
   for (std::uint32_t c = 0; c < graph.size; ++c) {
     const std::uint32_t s = states[c];
     for (std::uint32_t k = out.begin[s]; k < out.begin[s + 1]; ++k) {
-      const auto& e = chain.edges[out.order[k]];
+      const auto& e = out.Edge(chain, k);
       if (e.to_absorbing || e.p == 0 || index[e.to] < 0) continue;
       graph.to.push_back(static_cast<std::uint32_t>(index[e.to]));
       graph.p.push_back(e.p);
@@ -303,7 +302,7 @@ ChainSolution SolveChain(const AbsorbingChain& chain) {
     const std::uint32_t s = work.back();
     work.pop_back();
     for (std::uint32_t k = out.begin[s]; k < out.begin[s + 1]; ++k) {
-      const auto& e = chain.edges[out.order[k]];
+      const auto& e = out.Edge(chain, k);
       if (e.to_absorbing || e.p <= 0 || reached[e.to]) continue;
       reached[e.to] = 1;
       work.push_back(e.to);
@@ -368,7 +367,7 @@ ChainSolution SolveChain(const AbsorbingChain& chain) {
     solution.visits[s] = visits;
     if (!chain.cost.empty()) cost += visits * chain.cost[s];
     for (std::uint32_t k = out.begin[s]; k < out.begin[s + 1]; ++k) {
-      const auto& e = chain.edges[out.order[k]];
+      const auto& e = out.Edge(chain, k);
       if (e.to_absorbing) {
         solution.absorption[e.to] += visits * e.p;
       } else if (index[e.to] < 0) {

@@ -2,6 +2,7 @@
 // the flattened chain of the statechart, and against a seeded Monte Carlo run on random nets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -378,6 +379,12 @@ TEST(Probability, ChainSolverAgreesWithDenseEliminationAcrossComponents) {
   for (std::uint32_t s = 0; s < block.size; ++s) EXPECT_NEAR(single.visits[s], dense[s], 1e-12) << s;
   EXPECT_NEAR(single.absorption[0], pass, 1e-12);
   EXPECT_NEAR(single.absorption[0] + single.absorption[1], 1, 1e-12);
+  // The same chain with its edges in no particular order (the solver then sorts them itself).
+  AbsorbingChain shuffled = one;
+  std::shuffle(shuffled.edges.begin(), shuffled.edges.end(), std::mt19937(11));
+  const ChainSolution unordered = SolveChain(shuffled);
+  ASSERT_TRUE(unordered.solved) << unordered.error;
+  for (std::uint32_t s = 0; s < block.size; ++s) EXPECT_NEAR(unordered.visits[s], dense[s], 1e-12) << s;
 
   // 400 copies in series (120,000 states, factorised on several threads where there are
   // cores): the visits of copy c are those of one copy times pass^c.
