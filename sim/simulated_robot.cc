@@ -20,9 +20,8 @@ std::vector<std::string> Strings(const std::vector<std::string_view>& chain) {
 }
 
 std::string Join(const std::vector<std::string>& parts) {
-  std::string out;
-  for (const std::string& part : parts) out += (out.empty() ? "" : "/") + part;
-  return out.empty() ? "(root)" : out;
+  const std::string path = sim::JoinPath(parts);
+  return path.empty() ? "(root)" : path;
 }
 
 Value FromRuntime(const lightrocks::Value& value) {

@@ -12,13 +12,13 @@ bool PathMatches(const std::vector<std::string>& wanted, const std::vector<std::
   return false;
 }
 
-std::string Join(const std::vector<std::string>& parts) {
+}  // namespace
+
+std::string JoinPath(const std::vector<std::string>& names) {
   std::string out;
-  for (const std::string& part : parts) out += (out.empty() ? "" : "/") + part;
+  for (const std::string& name : names) out += (out.empty() ? "" : "/") + name;
   return out;
 }
-
-}  // namespace
 
 std::optional<std::string> OutcomeChooser::Choose(const std::vector<std::string>& chain,
                                                   const std::string& path,
@@ -48,7 +48,7 @@ std::optional<std::string> OutcomeChooser::Choose(const std::vector<std::string>
                    "the scenario ends before the decision at `" + path + "` (" +
                        std::to_string(possible.size()) + " possible outcomes)");
   }
-  return problem(lines[line_].span, "the scenario names `" + Join(lines[line_].path) +
+  return problem(lines[line_].span, "the scenario names `" + JoinPath(lines[line_].path) +
                                         "` next, but the next decision is at `" + path + "`");
 }
 

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "sim/internal/single_run.h"
+
 namespace lr {
 namespace {
 
@@ -27,12 +29,6 @@ std::string EndKind(const PathEnd::Kind kind) {
   return "";
 }
 
-std::string Join(const std::vector<std::string>& chain) {
-  std::string out;
-  for (const std::string& part : chain) out += (out.empty() ? "" : "/") + part;
-  return out;
-}
-
 // Rounded so that traces compare across machines: 1e-9 of SI units is far below any tolerance.
 double Round(double value) { return std::round(value * 1e9) / 1e9 + 0.0; }
 
@@ -43,7 +39,7 @@ std::string RenderTrace(const SimulationReport& report) {
   char buffer[512];
   for (const TraceStep& step : report.trace) {
     std::snprintf(buffer, sizeof buffer, "%8.2f s  %-40s %-22s -> %s", step.time,
-                  Join(step.chain).c_str(), step.call.c_str(),
+                  sim::JoinPath(step.chain).c_str(), step.call.c_str(),
                   step.outcome.empty() ? "(none)" : step.outcome.c_str());
     out += buffer;
     if (!step.held.empty()) out += "  [holding " + step.held + "]";

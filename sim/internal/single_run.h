@@ -30,6 +30,9 @@ class OutcomeChooser {
   std::size_t line_ = 0;
 };
 
+/// Instance names joined with `/`: `ScrewAssembly/first/pick`.
+std::string JoinPath(const std::vector<std::string>& names);
+
 /// The trace step of an executed action; `time` is the run's time at its end. The clearance is
 /// computed only when `with_clearance` (it is a distance query in the workcell).
 TraceStep StepOf(const Machine& machine, KinematicCell& cell, const State& state,
