@@ -49,11 +49,16 @@ class ReportInBrowser : public ::testing::Test {
 
   // Chromium with a fresh profile, no network, no first-run work.
   std::string Browser(const std::string& args, const std::string& profile) const {
-    fs::remove_all(artifacts_ / profile);
-    return Shell("timeout 120 '" + chromium_ +
-                 "' --headless --no-sandbox --disable-gpu --disable-background-networking "
-                 "--no-first-run --user-data-dir='" +
-                 (artifacts_ / profile).string() + "' " + args + " 2>/dev/null");
+    const fs::path dir = artifacts_.parent_path() / "report-chromium" / profile;
+    fs::remove_all(dir);
+    const std::string out =
+        Shell("timeout 120 '" + chromium_ +
+              "' --headless --no-sandbox --disable-gpu "
+              "--disable-background-networking --no-first-run --user-data-dir='" +
+              dir.string() + "' " + args + " 2>/dev/null");
+    // Only the page and the screenshot are artifacts, not the browser profile.
+    fs::remove_all(dir);
+    return out;
   }
 
   std::string DomAtStep(int step) const {
