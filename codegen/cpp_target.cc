@@ -253,63 +253,27 @@ std::string CppTarget::Expr(const Program& program, const ast::Expr& expr, const
       expr.node);
 }
 
-// The body of a net's `Run` from its plan: `at` is the running node, `via` the transition that
-// entered it (for its bindings).
+// The body of a net's `Run` (codegen/net_plan.h) in C++.
 std::string CppTarget::NetBody(const Program& program, const ModelSymbol& model, const Scope& scope) {
-  const NetPlan plan = PlanNet(program, model);
-  if (plan.start_outcome) {
-    return "    static_cast<void>(engine);\n    static_cast<void>(devices);\n    return " +
-           StringLiteral(*plan.start_outcome) + ";\n";
-  }
-  std::string out = "    int at = " + std::to_string(plan.start) + ";\n    int via = " +
-                    std::to_string(plan.start_transition) + ";\n    static_cast<void>(via);\n";
-  out += "    for (;;) {\n      std::string_view outcome;\n      switch (at) {\n";
-  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
-    const NetPlan::Node& node = plan.nodes[n];
-    if (node.model == nullptr) continue;
-    out += "        case " + std::to_string(n) + ": {\n          " + Qualified(node.model->qualified_name) + " node;\n";
-    NameScope child_names(CppKeywords());
-    std::map<const ParamInfo*, std::string> member;
-    for (const ParamInfo& param : program.info(node.model).params) member[&param] = child_names.Get(param.decl->name.name);
-    for (const ParamInfo* device : node.devices) {
-      out += "          node." + member[device] + " = devices." + Flat(device->type.interface->qualified_name) + ";\n";
-    }
-    if (!node.entries.empty()) {
-      out += "          switch (via) {\n";
-      for (const NetPlan::Entry& entry : node.entries) {
-        out += "            case " + std::to_string(entry.transition) + ": ";
-        for (const NetPlan::Binding& binding : entry.bindings) {
-          out += "node." + member[binding.param] + " = " +
-                 (binding.assigned != nullptr ? Expr(program, *binding.assigned, scope)
-                                              : scope.members->at(binding.propagated->decl->name.name)) +
-                 "; ";
-        }
-        out += "break;\n";
-      }
-      out += "            default: break;\n          }\n";
-    }
-    out += "          outcome = engine.Run(" + StringLiteral(node.name) +
-           ", [&] { return node.Run(engine, devices); });\n          break;\n        }\n";
-  }
-  out += "        default: throw ::lightrocks::Stopped(" + StringLiteral("no start in " + model.name) + ");\n      }\n";
-  out += "      switch (at) {\n";
-  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
-    if (plan.nodes[n].routes.empty()) continue;
-    out += "        case " + std::to_string(n) + ":\n";
-    for (const NetPlan::Route& route : plan.nodes[n].routes) {
-      out += "          if (outcome == " + StringLiteral(route.outcome) + ") ";
-      if (route.node >= 0) {
-        out += "{ at = " + std::to_string(route.node) + "; via = " + std::to_string(route.transition) + "; continue; }\n";
-      } else {
-        out += "return " + StringLiteral(route.net_outcome) + ";\n";
-      }
-    }
-    out += "          break;\n";
-  }
-  out += "        default: break;\n      }\n";
-  out += "      throw ::lightrocks::Stopped(\"unhandled outcome `\" + std::string(outcome) + " +
-         StringLiteral("` in " + model.name) + ");\n    }\n";
-  return out;
+  NetSpelling spelling;
+  spelling.at_once_prologue = "    static_cast<void>(engine);\n    static_cast<void>(devices);\n";
+  spelling.after_locals = "    static_cast<void>(via);\n";
+  spelling.loop_head = "    for (;;) {\n      std::string_view outcome;\n";
+  spelling.declare_node = [](const ModelSymbol& node) { return Qualified(node.qualified_name) + " node;"; };
+  spelling.run_node = [](const std::string& name) {
+    return "          outcome = engine.Run(" + name + ", [&] { return node.Run(engine, devices); });\n";
+  };
+  spelling.outcome_is = [](const std::string& literal) { return "outcome == " + literal; };
+  spelling.stop = [](const std::string& literal) { return "throw ::lightrocks::Stopped(" + literal + ")"; };
+  spelling.unhandled = [](const std::string& net) {
+    return "throw ::lightrocks::Stopped(\"unhandled outcome `\" + std::string(outcome) + " +
+           StringLiteral("` in " + net) + ");";
+  };
+  spelling.device = [](const std::string& qualified) { return Flat(qualified); };
+  spelling.value = [&](const ast::Expr& expr) { return Expr(program, expr, scope); };
+  spelling.string = [](const std::string& text) { return StringLiteral(text); };
+  spelling.keywords = &CppKeywords();
+  return WriteNetBody(program, model, *scope.members, spelling);
 }
 
 std::vector<GeneratedFile> CppTarget::Generate(const Program& program,

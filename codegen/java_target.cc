@@ -136,59 +136,26 @@ public final class Engine {
 }
 )";
 
-// The body of a net's `run` from its plan (codegen/net_plan.h), as in the C++ target.
+// The body of a net's `run` (codegen/net_plan.h) in Java.
 std::string NetBody(const Program& program, const ModelSymbol& model, const Scope& scope) {
-  const NetPlan plan = PlanNet(program, model);
-  if (plan.start_outcome) return "    return " + StringLiteral(*plan.start_outcome) + ";\n";
-  std::string out = "    int at = " + std::to_string(plan.start) + ";\n    int via = " +
-                    std::to_string(plan.start_transition) + ";\n";
-  out += "    while (true) {\n      String outcome;\n      switch (at) {\n";
-  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
-    const NetPlan::Node& node = plan.nodes[n];
-    if (node.model == nullptr) continue;
-    NameScope child_names(JavaKeywords());
-    std::map<const ParamInfo*, std::string> member;
-    for (const ParamInfo& param : program.info(node.model).params) member[&param] = child_names.Get(param.decl->name.name);
-    out += "        case " + std::to_string(n) + ": {\n          " + Flat(node.model->qualified_name) + " node = new " +
-           Flat(node.model->qualified_name) + "();\n";
-    for (const ParamInfo* device : node.devices) {
-      out += "          node." + member[device] + " = devices." + Flat(device->type.interface->qualified_name) + ";\n";
-    }
-    if (!node.entries.empty()) {
-      out += "          switch (via) {\n";
-      for (const NetPlan::Entry& entry : node.entries) {
-        out += "            case " + std::to_string(entry.transition) + ": ";
-        for (const NetPlan::Binding& binding : entry.bindings) {
-          out += "node." + member[binding.param] + " = " +
-                 (binding.assigned != nullptr ? Expr(*binding.assigned, scope)
-                                              : scope.members->at(binding.propagated->decl->name.name)) +
-                 "; ";
-        }
-        out += "break;\n";
-      }
-      out += "            default: break;\n          }\n";
-    }
-    out += "          engine.enter(" + StringLiteral(node.name) +
-           ");\n          outcome = engine.leave(node.run(engine, devices));\n          break;\n        }\n";
-  }
-  out += "        default: throw new Stopped(" + StringLiteral("no start in " + model.name) + ");\n      }\n";
-  out += "      switch (at) {\n";
-  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
-    if (plan.nodes[n].routes.empty()) continue;
-    out += "        case " + std::to_string(n) + ":\n";
-    for (const NetPlan::Route& route : plan.nodes[n].routes) {
-      out += "          if (outcome.equals(" + StringLiteral(route.outcome) + ")) ";
-      if (route.node >= 0) {
-        out += "{ at = " + std::to_string(route.node) + "; via = " + std::to_string(route.transition) + "; continue; }\n";
-      } else {
-        out += "return " + StringLiteral(route.net_outcome) + ";\n";
-      }
-    }
-    out += "          break;\n";
-  }
-  out += "        default: break;\n      }\n";
-  out += "      throw new Stopped(\"unhandled outcome \" + outcome + " + StringLiteral(" in " + model.name) + ");\n    }\n";
-  return out;
+  NetSpelling spelling;
+  spelling.loop_head = "    while (true) {\n      String outcome;\n";
+  spelling.declare_node = [](const ModelSymbol& node) {
+    return Flat(node.qualified_name) + " node = new " + Flat(node.qualified_name) + "();";
+  };
+  spelling.run_node = [](const std::string& name) {
+    return "          engine.enter(" + name + ");\n          outcome = engine.leave(node.run(engine, devices));\n";
+  };
+  spelling.outcome_is = [](const std::string& literal) { return "outcome.equals(" + literal + ")"; };
+  spelling.stop = [](const std::string& literal) { return "throw new Stopped(" + literal + ")"; };
+  spelling.unhandled = [](const std::string& net) {
+    return "throw new Stopped(\"unhandled outcome \" + outcome + " + StringLiteral(" in " + net) + ");";
+  };
+  spelling.device = [](const std::string& qualified) { return Flat(qualified); };
+  spelling.value = [&](const ast::Expr& expr) { return Expr(expr, scope); };
+  spelling.string = [](const std::string& text) { return StringLiteral(text); };
+  spelling.keywords = &JavaKeywords();
+  return WriteNetBody(program, model, *scope.members, spelling);
 }
 
 class JavaTarget final : public Generator {

@@ -3,6 +3,8 @@
 #include <map>
 #include <set>
 
+#include "codegen/names.h"
+
 namespace lr {
 
 NetPlan PlanNet(const Program& program, const ModelSymbol& model) {
@@ -80,6 +82,59 @@ NetPlan PlanNet(const Program& program, const ModelSymbol& model) {
     plan.nodes.push_back(std::move(node));
   }
   return plan;
+}
+
+std::string WriteNetBody(const Program& program, const ModelSymbol& model,
+                         const std::map<std::string, std::string>& members, const NetSpelling& spelling) {
+  const NetPlan plan = PlanNet(program, model);
+  if (plan.start_outcome) return spelling.at_once_prologue + "    return " + spelling.string(*plan.start_outcome) + ";\n";
+  // `at` is the running node, `via` the transition that entered it (for its bindings).
+  std::string out = "    int at = " + std::to_string(plan.start) + ";\n    int via = " +
+                    std::to_string(plan.start_transition) + ";\n" + spelling.after_locals + spelling.loop_head +
+                    "      switch (at) {\n";
+  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
+    const NetPlan::Node& node = plan.nodes[n];
+    if (node.model == nullptr) continue;
+    NameScope child_names(*spelling.keywords);
+    std::map<const ParamInfo*, std::string> member;
+    for (const ParamInfo& param : program.info(node.model).params) member[&param] = child_names.Get(param.decl->name.name);
+    out += "        case " + std::to_string(n) + ": {\n          " + spelling.declare_node(*node.model) + "\n";
+    for (const ParamInfo* device : node.devices) {
+      out += "          node." + member[device] + " = devices." + spelling.device(device->type.interface->qualified_name) + ";\n";
+    }
+    if (!node.entries.empty()) {
+      out += "          switch (via) {\n";
+      for (const NetPlan::Entry& entry : node.entries) {
+        out += "            case " + std::to_string(entry.transition) + ": ";
+        for (const NetPlan::Binding& binding : entry.bindings) {
+          out += "node." + member[binding.param] + " = " +
+                 (binding.assigned != nullptr ? spelling.value(*binding.assigned)
+                                              : members.at(binding.propagated->decl->name.name)) +
+                 "; ";
+        }
+        out += "break;\n";
+      }
+      out += "            default: break;\n          }\n";
+    }
+    out += spelling.run_node(spelling.string(node.name)) + "          break;\n        }\n";
+  }
+  out += "        default: " + spelling.stop(spelling.string("no start in " + model.name)) + ";\n      }\n";
+  out += "      switch (at) {\n";
+  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
+    if (plan.nodes[n].routes.empty()) continue;
+    out += "        case " + std::to_string(n) + ":\n";
+    for (const NetPlan::Route& route : plan.nodes[n].routes) {
+      out += "          if (" + spelling.outcome_is(spelling.string(route.outcome)) + ") ";
+      if (route.node >= 0) {
+        out += "{ at = " + std::to_string(route.node) + "; via = " + std::to_string(route.transition) + "; continue; }\n";
+      } else {
+        out += "return " + spelling.string(route.net_outcome) + ";\n";
+      }
+    }
+    out += "          break;\n";
+  }
+  out += "        default: break;\n      }\n";
+  return out + "      " + spelling.unhandled(model.name) + "\n    }\n";
 }
 
 }  // namespace lr

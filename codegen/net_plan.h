@@ -4,7 +4,10 @@
 /// and its outcome routed to the next node or to the net's outcome. The targets differ only in
 /// spelling; what a net means is decided here once.
 
+#include <functional>
+#include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,5 +50,27 @@ struct NetPlan {
 };
 
 NetPlan PlanNet(const Program& program, const ModelSymbol& net);
+
+/// How a C-like target spells the loop of a net's run method; everything else (the `switch`
+/// over `at`, the bindings by `via`, the routes) is common syntax of C++ and Java.
+struct NetSpelling {
+  std::string at_once_prologue;  // before `return OUTCOME;` of a net that finishes at once
+  std::string after_locals;      // after `int at …; int via …;`
+  std::string loop_head;         // the loop and the `outcome` variable, up to `switch (at)`
+  std::function<std::string(const ModelSymbol& model)> declare_node;  // `T node;`
+  std::function<std::string(const std::string& literal)> run_node;   // runs `node`, sets `outcome`
+  std::function<std::string(const std::string& literal)> outcome_is;  // a condition
+  std::function<std::string(const std::string& literal)> stop;        // throws with a message
+  std::function<std::string(const std::string& net)> unhandled;       // the loop's last statement
+  std::function<std::string(const std::string& qualified)> device;    // `Devices` member name
+  std::function<std::string(const ast::Expr& expr)> value;            // an assigned expression
+  std::function<std::string(const std::string& literal)> string;      // a string literal
+  const std::set<std::string, std::less<>>* keywords = nullptr;       // for the nodes' members
+};
+
+/// The body of a net's run method (indented for a method of a class at namespace level).
+/// `members` names the net's own parameters, for propagation.
+std::string WriteNetBody(const Program& program, const ModelSymbol& net,
+                         const std::map<std::string, std::string>& members, const NetSpelling& spelling);
 
 }  // namespace lr
