@@ -1,6 +1,7 @@
 // `lightrocks report`: runs check and analyze and, with a workcell, verify and simulate, gathers
 // what they found into a ReportData and writes the HTML page (reports/html). The page is a pure
-// function of that data; everything non-trivial about where the data comes from is here.
+// function of that data; where the data comes from is here and in report_findings.cc and
+// report_replay.cc (cli/report_gather.h).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,8 +14,8 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/report_gather.h"
 #include "reports/html/html_report.h"
-#include "reports/location.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "verification/verify.h"
@@ -24,369 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using html::ReportData;
-
-constexpr std::size_t kClearanceSamples = 24;
-constexpr std::size_t kMaxExcerptLines = 4;
-constexpr std::size_t kMaxExcerptContext = 120;  // bytes shown either side of a span on a line
-
-bool IsNet(const ModelSymbol& model) {
-  return model.kind == ast::ModelKind::kSkill || model.kind == ast::ModelKind::kTask ||
-         model.kind == ast::ModelKind::kProcess;
-}
-
-// Moves `at` back to the start of a UTF-8 sequence, so that a cut line stays valid UTF-8.
-std::size_t CodePointStart(std::string_view text, std::size_t at) {
-  while (at > 0 && at < text.size() && (static_cast<unsigned char>(text[at]) & 0xC0) == 0x80) --at;
-  return at;
-}
-
-std::vector<html::ExcerptLine> Excerpt(const SourceManager& sources, Span span) {
-  std::vector<html::ExcerptLine> lines;
-  if (!span.valid()) return lines;
-  const SourceFile& file = sources.file(span.file);
-  const std::string_view text = file.text();
-  const std::size_t begin = std::min<std::size_t>(span.begin, text.size());
-  const std::size_t end = std::clamp<std::size_t>(span.end, begin, text.size());
-  std::size_t line_begin = text.rfind('\n', begin == 0 ? 0 : begin - 1);
-  line_begin = (line_begin == std::string_view::npos || begin == 0) ? 0 : line_begin + 1;
-  if (begin > 0 && text[begin - 1] == '\n') line_begin = begin;
-  while (lines.size() < kMaxExcerptLines && line_begin <= text.size()) {
-    std::size_t line_end = text.find('\n', line_begin);
-    if (line_end == std::string_view::npos) line_end = text.size();
-    const std::size_t mark_begin = std::clamp(begin, line_begin, line_end);
-    const std::size_t mark_end = std::clamp(end, mark_begin, line_end);
-    html::ExcerptLine line;
-    line.number = file.Locate(static_cast<std::uint32_t>(line_begin)).line;
-    std::size_t from = line_begin;
-    if (mark_begin - from > kMaxExcerptContext)
-      from = CodePointStart(text, mark_begin - kMaxExcerptContext);
-    std::size_t to = line_end;
-    if (to - mark_end > kMaxExcerptContext)
-      to = CodePointStart(text, mark_end + kMaxExcerptContext);
-    line.before =
-        (from > line_begin ? "…" : "") + std::string(text.substr(from, mark_begin - from));
-    line.marked = std::string(text.substr(mark_begin, mark_end - mark_begin));
-    line.after = std::string(text.substr(mark_end, to - mark_end)) + (to < line_end ? "…" : "");
-    if (!line.after.empty() && line.after.back() == '\r') line.after.pop_back();
-    lines.push_back(std::move(line));
-    if (line_end >= end || line_end >= text.size()) break;
-    line_begin = line_end + 1;
-  }
-  return lines;
-}
-
-bool Inside(Span inner, Span outer) {
-  return inner.valid() && outer.valid() && inner.file == outer.file && inner.begin >= outer.begin &&
-         inner.end <= outer.end;
-}
-
-int Rank(const std::string& severity) {
-  return severity == "error" ? 3 : severity == "warning" ? 2 : severity == "note" ? 1 : 0;
-}
-
-// The nets the page draws: every requested skill, task and process, and every net they use
-// (so that drill-down always finds a diagram), requested ones first, each by qualified name.
-std::vector<const ModelSymbol*> NetsToDraw(const CheckRun& run) {
-  std::set<const ModelSymbol*> wanted;
-  std::vector<const ModelSymbol*> todo;
-  for (const ModelSymbol& model : run.symbols->models()) {
-    if (IsNet(model) && run.models.files[model.file_index].requested) {
-      wanted.insert(&model);
-      todo.push_back(&model);
-    }
-  }
-  while (!todo.empty()) {
-    const ModelSymbol* model = todo.back();
-    todo.pop_back();
-    for (const ModelSymbol* node : run.program->info(model).node_models) {
-      if (node != nullptr && IsNet(*node) && wanted.insert(node).second) todo.push_back(node);
-    }
-  }
-  std::vector<const ModelSymbol*> nets(wanted.begin(), wanted.end());
-  std::sort(nets.begin(), nets.end(), [&](const ModelSymbol* a, const ModelSymbol* b) {
-    const bool ra = run.models.files[a->file_index].requested;
-    const bool rb = run.models.files[b->file_index].requested;
-    return ra != rb ? ra : a->qualified_name < b->qualified_name;
-  });
-  return nets;
-}
-
-// Nodes: 0 is `start`, then the net's nodes in source order, then its outcomes.
-// `edge_spans` gets the source span of each edge (invalid for `start` edges), for LR402.
-html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
-                          const std::map<const ModelSymbol*, int>& index,
-                          const std::map<const ModelSymbol*, int>& action_index,
-                          std::vector<Span>& edge_spans) {
-  html::NetGraph graph;
-  graph.name = model.name;
-  graph.qualified_name = model.qualified_name;
-  graph.kind = std::string(Spelling(model.kind));
-  graph.file = run.models.files[model.file_index].display_path;
-  graph.requested = run.models.files[model.file_index].requested;
-  const auto* net = std::get_if<ast::Net>(&model.file->model);
-  if (net == nullptr) return graph;
-  graph.nodes.push_back({html::NetNode::Kind::kStart, "start", "", "", -1, -1, "", false, {}});
-  const auto& node_models = run.program->info(&model).node_models;
-  std::map<std::string, int> by_name;
-  for (std::size_t i = 0; i < net->nodes.size(); ++i) {
-    html::NetNode node;
-    node.name = net->nodes[i].name.name;
-    node.model = net->nodes[i].model.parts.empty() ? "" : net->nodes[i].model.parts.back().name;
-    const ModelSymbol* target = i < node_models.size() ? node_models[i] : nullptr;
-    node.model_kind = target != nullptr ? std::string(Spelling(target->kind)) : "unresolved";
-    if (target != nullptr) {
-      if (auto it = index.find(target); it != index.end()) node.target_net = it->second;
-      if (auto it = action_index.find(target); it != action_index.end()) {
-        node.target_action = it->second;
-      }
-    }
-    by_name.emplace(node.name, static_cast<int>(graph.nodes.size()));
-    graph.nodes.push_back(std::move(node));
-  }
-  for (const ast::Identifier& outcome : net->outcomes) {
-    by_name.emplace(outcome.name, static_cast<int>(graph.nodes.size()));
-    graph.nodes.push_back(
-        {html::NetNode::Kind::kOutcome, outcome.name, "", "", -1, -1, "", false, {}});
-  }
-  for (const ast::Transition& t : net->transitions) {
-    auto target = by_name.find(t.target.name);
-    if (target == by_name.end()) continue;
-    if (t.from_start) {
-      graph.edges.push_back({0, target->second, "", false});
-      edge_spans.push_back(Span{});
-    }
-    for (const ast::TransitionSource& source : t.sources) {
-      auto from = by_name.find(source.node.name);
-      if (from == by_name.end()) continue;
-      graph.edges.push_back({from->second, target->second,
-                             source.outcome ? source.outcome->name : std::string(), false});
-      edge_spans.push_back(source.span);
-    }
-  }
-  return graph;
-}
-
-// Marks the nodes and edges a finding is about: its primary span inside a node declaration or a
-// transition source, or, for findings of the simulation, the last step of its witness.
-void AttachFinding(const std::vector<const ModelSymbol*>& nets,
-                   const std::vector<std::vector<Span>>& edge_spans,
-                   std::vector<html::NetGraph>& graphs, const Diagnostic& d, int finding,
-                   html::Finding& out) {
-  const std::string severity(SeverityName(d.severity));
-  auto mark = [&](int k, int node) {
-    html::NetNode& n = graphs[k].nodes[node];
-    if (Rank(severity) > Rank(n.worst)) n.worst = severity;
-    if (d.code == Code::LR403) n.unreachable = true;
-    if (n.findings.empty() || n.findings.back() != finding) n.findings.push_back(finding);
-    if (out.net < 0) {
-      out.net = k;
-      out.node = node;
-    }
-  };
-  std::vector<Span> spans{d.span};
-  if (!d.witness.empty()) spans.push_back(d.witness.back().span);
-  for (const Span span : spans) {
-    if (!span.valid()) continue;
-    for (std::size_t k = 0; k < nets.size(); ++k) {
-      const auto* net = std::get_if<ast::Net>(&nets[k]->file->model);
-      if (net == nullptr || span.file != net->span.file) continue;
-      for (std::size_t i = 0; i < net->nodes.size(); ++i) {
-        if (Inside(span, net->nodes[i].span)) mark(static_cast<int>(k), static_cast<int>(i) + 1);
-      }
-      for (std::size_t e = 0; e < edge_spans[k].size(); ++e) {
-        // A finding at a transition (LR402, LR405, LR409) is about its source node.
-        if (!Inside(span, edge_spans[k][e])) continue;
-        if (d.code == Code::LR402) graphs[k].edges[e].dead = true;
-        mark(static_cast<int>(k), graphs[k].edges[e].from);
-      }
-    }
-  }
-}
-
-html::Finding FindingOf(const Diagnostic& d, const SourceManager& sources) {
-  html::Finding f;
-  f.code = std::string(Info(d.code).name);
-  f.severity = std::string(SeverityName(d.severity));
-  f.message = d.message;
-  f.location = FormatLocation(sources, d.span);
-  f.excerpt = Excerpt(sources, d.span);
-  for (const DiagnosticNote& note : d.notes) {
-    f.notes.push_back({note.message, note.span.valid() ? FormatLocation(sources, note.span) : ""});
-  }
-  if (d.help) f.help = *d.help;
-  for (const WitnessStep& step : d.witness) f.witness.push_back(step.label);
-  return f;
-}
-
-std::array<double, 3> RpyDegrees(const Placement& p) {
-  const double w = p.rotation[0], x = p.rotation[1], y = p.rotation[2], z = p.rotation[3];
-  const double roll = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  const double pitch = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
-  const double yaw = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-  constexpr double kDeg = 180 / std::numbers::pi;
-  return {roll * kDeg, pitch * kDeg, yaw * kDeg};
-}
-
-html::Body BodyOf(const BodyOutline& outline) {
-  static constexpr const char* kKinds[] = {"robot", "tool", "obstacle", "object", "held"};
-  return {outline.name, kKinds[static_cast<int>(outline.kind)], outline.corners};
-}
-
-// What the replayed run knew at one motion: where it started, and what the tool held.
-struct ReplayedMotion {
-  Joints q0, q1;
-  ObjectLayout layout;
-  std::string kind;
-};
-
-// One traced run turned into page steps, with the layout replayed through the grasps and
-// releases (the trace gives configurations and what is held, not where released objects are).
-html::Trace TraceOf(const SimulationReport& report, KinematicCell& cell, const ModelSymbol& root,
-                    const Program& program, const std::map<const ModelSymbol*, int>& net_index,
-                    const std::string& mode, std::map<std::string, ReplayedMotion>& motions,
-                    std::map<std::string, ObjectLayout>& held_layouts) {
-  html::Trace trace;
-  trace.root = root.qualified_name;
-  trace.mode = mode;
-  trace.joint_names = cell.joint_names();
-  ObjectLayout layout = cell.InitialLayout();
-  Joints q = cell.home().value_or(Joints(cell.dof(), 0.0));
-  for (const BodyOutline& outline : cell.Outlines(q, layout)) {
-    if (outline.kind == BodyOutline::Kind::kObstacle) trace.fixed.push_back(BodyOf(outline));
-  }
-  bool q_known = cell.home().has_value();
-  for (const TraceStep& step : report.trace) {
-    html::TraceStep out;
-    out.time = step.time;
-    out.duration = step.duration;
-    out.chain = step.chain;
-    out.action = step.action;
-    out.call = step.call;
-    out.kind = step.kind;
-    out.outcome = step.outcome;
-    out.held = step.held;
-    out.note = step.note;
-    out.joints_known = step.joints_known;
-    // The diagram node of each level below the root.
-    const ModelSymbol* model = &root;
-    for (std::size_t level = 1; level < step.chain.size(); ++level) {
-      std::pair<int, int> active{-1, -1};
-      const ModelSymbol* next = nullptr;
-      if (model != nullptr) {
-        const auto it = net_index.find(model);
-        const auto* net = std::get_if<ast::Net>(&model->file->model);
-        if (it != net_index.end() && net != nullptr) {
-          for (std::size_t i = 0; i < net->nodes.size(); ++i) {
-            if (net->nodes[i].name.name != step.chain[level]) continue;
-            active = {it->second, static_cast<int>(i) + 1};
-            const auto& node_models = program.info(model).node_models;
-            next = i < node_models.size() ? node_models[i] : nullptr;
-          }
-        }
-      }
-      out.active.push_back(active);
-      model = next;
-    }
-    std::string path;
-    for (std::size_t c = 1; c < step.chain.size(); ++c) path += (c > 1 ? "/" : "") + step.chain[c];
-    if (step.joints_known) {
-      if (q_known && (step.kind == "ptp" || step.kind == "lin" || step.kind == "compliant")) {
-        motions.emplace(path, ReplayedMotion{q, step.q, layout, step.kind});
-      }
-      q = step.q;
-      q_known = true;
-      if (step.kind == "grasp" && !step.held.empty()) {
-        const int object = cell.ObjectInGraspZone(q, layout);
-        if (object >= 0) layout = cell.Grasp(q, object, layout);
-        held_layouts.emplace(step.held, layout);
-      } else if (step.kind == "release") {
-        layout = cell.Release(q, layout);
-      }
-      for (double v : q) out.joints_deg.push_back(v * 180 / std::numbers::pi);
-      out.tcp_position = step.tcp.position;
-      out.tcp_rpy_deg = RpyDegrees(step.tcp);
-      for (const BodyOutline& outline : cell.Outlines(q, layout)) {
-        if (outline.kind != BodyOutline::Kind::kObstacle) out.bodies.push_back(BodyOf(outline));
-      }
-    }
-    if (step.clearance) out.clearance = step.clearance->distance;
-    trace.steps.push_back(std::move(out));
-  }
-  switch (report.end.kind) {
-    case PathEnd::Kind::kOutcome:
-      trace.end = "ends with `" + report.end.outcome + "`";
-      break;
-    case PathEnd::Kind::kCut:
-      trace.end = "cut by the cycle limit";
-      break;
-    case PathEnd::Kind::kStopped:
-      trace.end = "stopped by the run-time system";
-      break;
-    case PathEnd::Kind::kStuck:
-      trace.end = "stuck: no transition takes the outcome";
-      break;
-  }
-  return trace;
-}
-
-// The clearance along one motion of the table: on a replayed run exactly as it ran; otherwise
-// between the taught poses it names, from the poses' IK solutions near `home`.
-void Profile(html::MotionRow& row, KinematicCell& cell,
-             const std::map<std::string, ReplayedMotion>& replayed,
-             const std::map<std::string, ObjectLayout>& held_layouts) {
-  std::vector<Joints> path;
-  ObjectLayout layout;
-  if (auto it = replayed.find(row.where); it != replayed.end() && it->second.kind == row.kind) {
-    layout = it->second.layout;
-    if (row.kind == "lin" && cell.HasPose(row.to)) {
-      path = cell.Lin(it->second.q0, row.to, layout).path;
-      path.insert(path.begin(), it->second.q0);
-    } else {
-      path = {it->second.q0, it->second.q1};
-    }
-    row.profile_source = row.kind == "compliant"
-                             ? "replayed run (joint-space interpolation of the compliant motion)"
-                             : "replayed run";
-  } else if ((row.kind == "ptp" || row.kind == "lin") && cell.HasPose(row.from) &&
-             cell.HasPose(row.to)) {
-    layout = cell.InitialLayout();
-    if (!row.held.empty()) {
-      auto held = held_layouts.find(row.held);
-      if (held == held_layouts.end()) {
-        row.profile_source = "not sampled: no replayed run grasps `" + row.held + "`";
-        return;
-      }
-      layout = held->second;
-    }
-    const Joints home = cell.home().value_or(Joints(cell.dof(), 0.0));
-    const KinematicCell::PoseSolution from = cell.Solve(row.from, home, layout);
-    if (!from.reachable) {
-      row.profile_source = "not sampled: `" + row.from + "` is not reachable";
-      return;
-    }
-    if (row.kind == "lin") {
-      path = cell.Lin(from.q, row.to, layout).path;
-      path.insert(path.begin(), from.q);
-    } else {
-      const KinematicCell::PoseSolution to = cell.Solve(row.to, from.q, layout);
-      if (!to.reachable) {
-        row.profile_source = "not sampled: `" + row.to + "` is not reachable";
-        return;
-      }
-      path = {from.q, to.q};
-    }
-    row.profile_source = "from the taught poses (IK near `home`)";
-  } else {
-    row.profile_source = "not sampled: not on a replayed run";
-    return;
-  }
-  double least = 1e300;
-  for (const ClearanceSample& s : cell.ClearanceAlong(path, layout, kClearanceSamples)) {
-    row.profile.push_back({s.fraction, s.clearance.distance, s.clearance.in_collision});
-    least = std::min(least, s.clearance.distance);
-  }
-  if (!row.profile.empty()) row.min_clearance = least;
-}
+using report::ReplayedMotion;
 
 const ModelSymbol* FindWorkcell(const CheckRun& run, const std::string& path) {
   const fs::path wanted = fs::absolute(path).lexically_normal();
@@ -434,7 +73,7 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
     data.timestamp = buffer;
   }
 
-  const std::vector<const ModelSymbol*> nets = NetsToDraw(*run);
+  const std::vector<const ModelSymbol*> nets = report::NetsToDraw(*run);
   std::map<const ModelSymbol*, int> net_index;
   for (std::size_t k = 0; k < nets.size(); ++k) net_index[nets[k]] = static_cast<int>(k);
   // The actions the drawn nets use, for the last level of the drill-down.
@@ -464,7 +103,7 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   }
   std::vector<std::vector<Span>> edge_spans(nets.size());
   for (std::size_t k = 0; k < nets.size(); ++k) {
-    data.nets.push_back(NetGraphOf(*run, *nets[k], net_index, action_index, edge_spans[k]));
+    data.nets.push_back(report::NetGraphOf(*run, *nets[k], net_index, action_index, edge_spans[k]));
   }
 
   DiagnosticSink sink;
@@ -533,7 +172,7 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
           }
           const SimulationReport run_trace =
               Simulate(*run->program, *roots[r], *cell, *trace_sink, traced);
-          data.traces.push_back(TraceOf(run_trace, *cell, *roots[r], *run->program, net_index, mode,
+          data.traces.push_back(report::TraceOf(run_trace, *cell, *roots[r], *run->program, net_index, mode,
                                         replayed, held_layouts));
         }
         for (const PoseRow& row : report.poses) {
@@ -556,7 +195,7 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
           out_row.verdict = row.verdict;
           out_row.held = row.held;
           out_row.duration = row.duration;
-          Profile(out_row, *cell, replayed, held_layouts);
+          report::Profile(out_row, *cell, replayed, held_layouts);
           data.motions.push_back(std::move(out_row));
         }
         // Action durations for the probabilistic analysis, as `analyze --workcell` measures
@@ -591,8 +230,8 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   AdoptFindings(*run, sink.Take(), check);
   for (std::size_t i = 0; i < run->diagnostics.size(); ++i) {
     const Diagnostic& d = run->diagnostics[i];
-    html::Finding finding = FindingOf(d, run->models.sources);
-    AttachFinding(nets, edge_spans, data.nets, d, static_cast<int>(i), finding);
+    html::Finding finding = report::FindingOf(d, run->models.sources);
+    report::AttachFinding(nets, edge_spans, data.nets, d, static_cast<int>(i), finding);
     for (const auto& [action, a] : action_index) {
       if (d.span.valid() && d.span.file == action->file->file) {
         data.actions[a].findings.push_back(static_cast<int>(i));

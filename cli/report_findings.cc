@@ -1,0 +1,207 @@
+// Gathering for `lightrocks report` (cli/report_gather.h): the nets to draw, their graphs, and
+// the findings with their source excerpts, attached to the nodes and edges they are about.
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "cli/report_gather.h"
+#include "reports/location.h"
+
+namespace lr::report {
+namespace {
+
+constexpr std::size_t kMaxExcerptLines = 4;
+constexpr std::size_t kMaxExcerptContext = 120;  // bytes shown either side of a span on a line
+
+bool IsNet(const ModelSymbol& model) {
+  return model.kind == ast::ModelKind::kSkill || model.kind == ast::ModelKind::kTask ||
+         model.kind == ast::ModelKind::kProcess;
+}
+
+// Moves `at` back to the start of a UTF-8 sequence, so that a cut line stays valid UTF-8.
+std::size_t CodePointStart(std::string_view text, std::size_t at) {
+  while (at > 0 && at < text.size() && (static_cast<unsigned char>(text[at]) & 0xC0) == 0x80) --at;
+  return at;
+}
+
+std::vector<html::ExcerptLine> Excerpt(const SourceManager& sources, Span span) {
+  std::vector<html::ExcerptLine> lines;
+  if (!span.valid()) return lines;
+  const SourceFile& file = sources.file(span.file);
+  const std::string_view text = file.text();
+  const std::size_t begin = std::min<std::size_t>(span.begin, text.size());
+  const std::size_t end = std::clamp<std::size_t>(span.end, begin, text.size());
+  std::size_t line_begin = text.rfind('\n', begin == 0 ? 0 : begin - 1);
+  line_begin = (line_begin == std::string_view::npos || begin == 0) ? 0 : line_begin + 1;
+  if (begin > 0 && text[begin - 1] == '\n') line_begin = begin;
+  while (lines.size() < kMaxExcerptLines && line_begin <= text.size()) {
+    std::size_t line_end = text.find('\n', line_begin);
+    if (line_end == std::string_view::npos) line_end = text.size();
+    const std::size_t mark_begin = std::clamp(begin, line_begin, line_end);
+    const std::size_t mark_end = std::clamp(end, mark_begin, line_end);
+    html::ExcerptLine line;
+    line.number = file.Locate(static_cast<std::uint32_t>(line_begin)).line;
+    std::size_t from = line_begin;
+    if (mark_begin - from > kMaxExcerptContext)
+      from = CodePointStart(text, mark_begin - kMaxExcerptContext);
+    std::size_t to = line_end;
+    if (to - mark_end > kMaxExcerptContext)
+      to = CodePointStart(text, mark_end + kMaxExcerptContext);
+    line.before =
+        (from > line_begin ? "…" : "") + std::string(text.substr(from, mark_begin - from));
+    line.marked = std::string(text.substr(mark_begin, mark_end - mark_begin));
+    line.after = std::string(text.substr(mark_end, to - mark_end)) + (to < line_end ? "…" : "");
+    if (!line.after.empty() && line.after.back() == '\r') line.after.pop_back();
+    lines.push_back(std::move(line));
+    if (line_end >= end || line_end >= text.size()) break;
+    line_begin = line_end + 1;
+  }
+  return lines;
+}
+
+bool Inside(Span inner, Span outer) {
+  return inner.valid() && outer.valid() && inner.file == outer.file && inner.begin >= outer.begin &&
+         inner.end <= outer.end;
+}
+
+int Rank(const std::string& severity) {
+  return severity == "error" ? 3 : severity == "warning" ? 2 : severity == "note" ? 1 : 0;
+}
+
+}  // namespace
+
+// The nets the page draws: every requested skill, task and process, and every net they use
+// (so that drill-down always finds a diagram), requested ones first, each by qualified name.
+std::vector<const ModelSymbol*> NetsToDraw(const CheckRun& run) {
+  std::set<const ModelSymbol*> wanted;
+  std::vector<const ModelSymbol*> todo;
+  for (const ModelSymbol& model : run.symbols->models()) {
+    if (IsNet(model) && run.models.files[model.file_index].requested) {
+      wanted.insert(&model);
+      todo.push_back(&model);
+    }
+  }
+  while (!todo.empty()) {
+    const ModelSymbol* model = todo.back();
+    todo.pop_back();
+    for (const ModelSymbol* node : run.program->info(model).node_models) {
+      if (node != nullptr && IsNet(*node) && wanted.insert(node).second) todo.push_back(node);
+    }
+  }
+  std::vector<const ModelSymbol*> nets(wanted.begin(), wanted.end());
+  std::sort(nets.begin(), nets.end(), [&](const ModelSymbol* a, const ModelSymbol* b) {
+    const bool ra = run.models.files[a->file_index].requested;
+    const bool rb = run.models.files[b->file_index].requested;
+    return ra != rb ? ra : a->qualified_name < b->qualified_name;
+  });
+  return nets;
+}
+
+// Nodes: 0 is `start`, then the net's nodes in source order, then its outcomes.
+// `edge_spans` gets the source span of each edge (invalid for `start` edges), for LR402.
+html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
+                          const std::map<const ModelSymbol*, int>& index,
+                          const std::map<const ModelSymbol*, int>& action_index,
+                          std::vector<Span>& edge_spans) {
+  html::NetGraph graph;
+  graph.name = model.name;
+  graph.qualified_name = model.qualified_name;
+  graph.kind = std::string(Spelling(model.kind));
+  graph.file = run.models.files[model.file_index].display_path;
+  graph.requested = run.models.files[model.file_index].requested;
+  const auto* net = std::get_if<ast::Net>(&model.file->model);
+  if (net == nullptr) return graph;
+  graph.nodes.push_back({html::NetNode::Kind::kStart, "start", "", "", -1, -1, "", false, {}});
+  const auto& node_models = run.program->info(&model).node_models;
+  std::map<std::string, int> by_name;
+  for (std::size_t i = 0; i < net->nodes.size(); ++i) {
+    html::NetNode node;
+    node.name = net->nodes[i].name.name;
+    node.model = net->nodes[i].model.parts.empty() ? "" : net->nodes[i].model.parts.back().name;
+    const ModelSymbol* target = i < node_models.size() ? node_models[i] : nullptr;
+    node.model_kind = target != nullptr ? std::string(Spelling(target->kind)) : "unresolved";
+    if (target != nullptr) {
+      if (auto it = index.find(target); it != index.end()) node.target_net = it->second;
+      if (auto it = action_index.find(target); it != action_index.end()) {
+        node.target_action = it->second;
+      }
+    }
+    by_name.emplace(node.name, static_cast<int>(graph.nodes.size()));
+    graph.nodes.push_back(std::move(node));
+  }
+  for (const ast::Identifier& outcome : net->outcomes) {
+    by_name.emplace(outcome.name, static_cast<int>(graph.nodes.size()));
+    graph.nodes.push_back(
+        {html::NetNode::Kind::kOutcome, outcome.name, "", "", -1, -1, "", false, {}});
+  }
+  for (const ast::Transition& t : net->transitions) {
+    auto target = by_name.find(t.target.name);
+    if (target == by_name.end()) continue;
+    if (t.from_start) {
+      graph.edges.push_back({0, target->second, "", false});
+      edge_spans.push_back(Span{});
+    }
+    for (const ast::TransitionSource& source : t.sources) {
+      auto from = by_name.find(source.node.name);
+      if (from == by_name.end()) continue;
+      graph.edges.push_back({from->second, target->second,
+                             source.outcome ? source.outcome->name : std::string(), false});
+      edge_spans.push_back(source.span);
+    }
+  }
+  return graph;
+}
+
+// Marks the nodes and edges a finding is about: its primary span inside a node declaration or a
+// transition source, or, for findings of the simulation, the last step of its witness.
+void AttachFinding(const std::vector<const ModelSymbol*>& nets,
+                   const std::vector<std::vector<Span>>& edge_spans,
+                   std::vector<html::NetGraph>& graphs, const Diagnostic& d, int finding,
+                   html::Finding& out) {
+  const std::string severity(SeverityName(d.severity));
+  auto mark = [&](int k, int node) {
+    html::NetNode& n = graphs[k].nodes[node];
+    if (Rank(severity) > Rank(n.worst)) n.worst = severity;
+    if (d.code == Code::LR403) n.unreachable = true;
+    if (n.findings.empty() || n.findings.back() != finding) n.findings.push_back(finding);
+    if (out.net < 0) {
+      out.net = k;
+      out.node = node;
+    }
+  };
+  std::vector<Span> spans{d.span};
+  if (!d.witness.empty()) spans.push_back(d.witness.back().span);
+  for (const Span span : spans) {
+    if (!span.valid()) continue;
+    for (std::size_t k = 0; k < nets.size(); ++k) {
+      const auto* net = std::get_if<ast::Net>(&nets[k]->file->model);
+      if (net == nullptr || span.file != net->span.file) continue;
+      for (std::size_t i = 0; i < net->nodes.size(); ++i) {
+        if (Inside(span, net->nodes[i].span)) mark(static_cast<int>(k), static_cast<int>(i) + 1);
+      }
+      for (std::size_t e = 0; e < edge_spans[k].size(); ++e) {
+        // A finding at a transition (LR402, LR405, LR409) is about its source node.
+        if (!Inside(span, edge_spans[k][e])) continue;
+        if (d.code == Code::LR402) graphs[k].edges[e].dead = true;
+        mark(static_cast<int>(k), graphs[k].edges[e].from);
+      }
+    }
+  }
+}
+
+html::Finding FindingOf(const Diagnostic& d, const SourceManager& sources) {
+  html::Finding f;
+  f.code = std::string(Info(d.code).name);
+  f.severity = std::string(SeverityName(d.severity));
+  f.message = d.message;
+  f.location = FormatLocation(sources, d.span);
+  f.excerpt = Excerpt(sources, d.span);
+  for (const DiagnosticNote& note : d.notes) {
+    f.notes.push_back({note.message, note.span.valid() ? FormatLocation(sources, note.span) : ""});
+  }
+  if (d.help) f.help = *d.help;
+  for (const WitnessStep& step : d.witness) f.witness.push_back(step.label);
+  return f;
+}
+
+}  // namespace lr::report

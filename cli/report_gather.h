@@ -1,0 +1,56 @@
+#pragma once
+// What `lightrocks report` gathers from the phases' results into the page's data
+// (reports/html/report_data.h): internal to the command, split by job into report_findings.cc
+// (nets and findings) and report_replay.cc (the replayed run and clearance profiles).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/driver.h"
+#include "reports/html/html_report.h"
+#include "sim/simulation.h"
+#include "verification/kinematic_cell.h"
+
+namespace lr::report {
+
+/// The nets the page draws: every requested skill, task and process, and every net they use
+/// (so that drill-down always finds a diagram), requested ones first, each by qualified name.
+std::vector<const ModelSymbol*> NetsToDraw(const CheckRun& run);
+
+/// The graph of one net: node 0 is `start`, then the net's nodes in source order, then its
+/// outcomes. `edge_spans` gets the source span of each edge (invalid for `start` edges).
+html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
+                          const std::map<const ModelSymbol*, int>& index,
+                          const std::map<const ModelSymbol*, int>& action_index,
+                          std::vector<Span>& edge_spans);
+
+/// Marks the nodes and edges finding number `finding` is about.
+void AttachFinding(const std::vector<const ModelSymbol*>& nets,
+                   const std::vector<std::vector<Span>>& edge_spans,
+                   std::vector<html::NetGraph>& graphs, const Diagnostic& d, int finding,
+                   html::Finding& out);
+
+/// A finding as the page shows it, with its source excerpt.
+html::Finding FindingOf(const Diagnostic& d, const SourceManager& sources);
+
+/// What the replayed run knew at one motion: where it started, and what the tool held.
+struct ReplayedMotion {
+  Joints q0, q1;
+  ObjectLayout layout;
+  std::string kind;
+};
+
+/// One traced run turned into page steps; records the motions it made and what was held.
+html::Trace TraceOf(const SimulationReport& report, KinematicCell& cell, const ModelSymbol& root,
+                    const Program& program, const std::map<const ModelSymbol*, int>& net_index,
+                    const std::string& mode, std::map<std::string, ReplayedMotion>& motions,
+                    std::map<std::string, ObjectLayout>& held_layouts);
+
+/// The clearance along one motion of the table (on the replayed run as it ran, else between the
+/// taught poses it names).
+void Profile(html::MotionRow& row, KinematicCell& cell,
+             const std::map<std::string, ReplayedMotion>& replayed,
+             const std::map<std::string, ObjectLayout>& held_layouts);
+
+}  // namespace lr::report
