@@ -137,21 +137,28 @@ std::string Number(double value, int digits) {
   return out;
 }
 
+namespace {
+
+// An opening tag with escaped attributes, for either kind of attribute list.
+template <typename List>
+void AppendOpeningTag(std::string& out, std::string_view tag, const List& attributes) {
+  out += '<';
+  out += tag;
+  for (const auto& [name, value] : attributes) AppendAttributes(out, name, value);
+  out += '>';
+}
+
+}  // namespace
+
 HtmlWriter& HtmlWriter::Open(std::string_view tag, Attributes attributes) {
-  out_ += '<';
-  out_ += tag;
-  for (const auto& [name, value] : attributes) AppendAttributes(out_, name, value);
-  out_ += '>';
+  AppendOpeningTag(out_, tag, attributes);
   open_.emplace_back(tag);
   return *this;
 }
 
 HtmlWriter& HtmlWriter::Open(std::string_view tag,
                              const std::vector<std::pair<std::string, std::string>>& attributes) {
-  out_ += '<';
-  out_ += tag;
-  for (const auto& [name, value] : attributes) AppendAttributes(out_, name, value);
-  out_ += '>';
+  AppendOpeningTag(out_, tag, attributes);
   open_.emplace_back(tag);
   return *this;
 }
