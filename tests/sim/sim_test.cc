@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/driver.h"
+#include "sim/simulated_robot.h"
 #include "sim/simulation.h"
 #include "sim/trace.h"
 #include "verification/verify.h"
@@ -38,6 +39,7 @@ class Bench {
     }
   }
   bool ready() const { return cell_ != nullptr && cell_->usable(); }
+  const Program& program() const { return *run_->program; }
   KinematicCell& cell() { return *cell_; }
 
   const ModelSymbol* Model(const std::string& name) const {
@@ -336,6 +338,56 @@ TEST(Simulation, TraceIsDeterministicJsonLines) {
   }
   EXPECT_EQ(first["tcp"]["quaternion"].size(), 4u);
   fs::remove_all(dir);
+}
+
+// The simulated robot under a program driven by hand, step by step as generated code drives it
+// (the generated C++ of the case studies runs on it in tests/codegen/generated_on_sim_test.cc).
+TEST(SimulatedRobot, FollowsAProgramAndNamesWhereItLeavesThePath) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  SimOptions options;
+  options.mode = SimOptions::Mode::kFirst;
+  options.trace = true;
+  SimulatedRobot robot(bench.program(), *bench.Model("ScrewAssembly"), bench.cell(), bench.sink, options);
+  using Chain = std::vector<std::string_view>;
+  const Chain open = {"ScrewAssembly", "first", "pick", "open"};
+  for (std::size_t n = 1; n <= open.size(); ++n) robot.Started(Chain(open.begin(), open.begin() + n));
+  robot.Executing(open);
+  robot.Call("lbr.LBR.Gripper", "open", {});
+  robot.Deciding(open);
+  EXPECT_FALSE(robot.Call("lbr.LBR.Gripper", "holding", {}).AsBoolean());  // decided by the state
+  robot.Finished(open, "opened");
+  EXPECT_TRUE(robot.divergences().empty()) << robot.divergences().front();
+  ASSERT_EQ(robot.report().trace.size(), 1u);
+  EXPECT_EQ(robot.report().trace[0].outcome, "opened");
+  EXPECT_EQ(robot.report().trace[0].kind, "release");
+  EXPECT_EQ(robot.report().trace[0].call, "gripper.open");
+
+  // The statechart runs `approach` next: a program that runs `descend` has left it.
+  robot.Started({"ScrewAssembly", "first", "pick", "descend"});
+  ASSERT_EQ(robot.divergences().size(), 1u);
+  EXPECT_EQ(robot.divergences()[0],
+            "the program starts `ScrewAssembly/first/pick/descend` where the statechart runs "
+            "`ScrewAssembly/first/pick/approach`");
+  // In `approach` (MoveTo), a linear motion is not the action's call.
+  const Chain approach = {"ScrewAssembly", "first", "pick", "approach"};
+  robot.Started(approach);
+  robot.Executing(approach);
+  robot.Call("lbr.LBR.Arm", "moveLinear",
+             {lightrocks::Value::Of(lightrocks::Pose{"aboveScrew"}), lightrocks::Value::Of(0.25)});
+  ASSERT_EQ(robot.divergences().size(), 2u);
+  EXPECT_NE(robot.divergences()[1].find("where its action calls `moveTo`"), std::string::npos)
+      << robot.divergences()[1];
+  // The right call, with the program's own values, moves the simulated arm; `reached` reads true.
+  robot.Call("lbr.LBR.Arm", "moveTo",
+             {lightrocks::Value::Of(lightrocks::Pose{"aboveScrew"}), lightrocks::Value::Of(0.25)});
+  robot.Deciding(approach);
+  EXPECT_TRUE(robot.Call("lbr.LBR.Arm", "reached", {lightrocks::Value::Of(lightrocks::Pose{"aboveScrew"})}).AsBoolean());
+  robot.Finished(approach, "reached");
+  EXPECT_EQ(robot.divergences().size(), 2u);
+  ASSERT_EQ(robot.report().trace.size(), 2u);
+  EXPECT_EQ(robot.report().trace[1].kind, "ptp");
+  EXPECT_GT(robot.report().trace[1].duration, 0);
 }
 
 }  // namespace
