@@ -390,5 +390,56 @@ TEST(SimulatedRobot, FollowsAProgramAndNamesWhereItLeavesThePath) {
   EXPECT_GT(robot.report().trace[1].duration, 0);
 }
 
+// Readings the simulation does not know (a contact force, a travelled distance) are chosen so
+// that the program's exits take the run's outcome: the first possible one, or the scenario's.
+TEST(SimulatedRobot, ChoosesReadingsThatTakeTheRunsOutcome) {
+  Bench bench;
+  ASSERT_TRUE(bench.ready());
+  const Scenario no_contact = bench.ScenarioOf("push noContact\npush inContact\n");
+  for (const Scenario* scenario : {static_cast<const Scenario*>(nullptr), &no_contact}) {
+    SimOptions options;
+    options.mode = scenario ? SimOptions::Mode::kScenario : SimOptions::Mode::kFirst;
+    options.scenario = scenario;
+    options.trace = true;
+    SimulatedRobot robot(bench.program(), *bench.Model("RetryPush"), bench.cell(), bench.sink, options);
+    using Chain = std::vector<std::string_view>;
+    const Chain go = {"RetryPush", "go"}, push = {"RetryPush", "push"};
+    robot.Started({"RetryPush"});
+    robot.Started(go);
+    robot.Executing(go);
+    robot.Call("lbr.LBR.Arm", "moveTo", {lightrocks::Value::Of(lightrocks::Pose{"aboveScrew"}), lightrocks::Value::Of(0.5)});
+    robot.Deciding(go);
+    ASSERT_TRUE(robot.Call("lbr.LBR.Arm", "reached", {lightrocks::Value::Of(lightrocks::Pose{"aboveScrew"})}).AsBoolean());
+    robot.Finished(go, "reached");
+    // The program's exits, as generated: inContact first, then noContact.
+    auto run_push = [&] {
+      robot.Started(push);
+      robot.Executing(push);
+      robot.Call("lbr.LBR.Arm", "pushUntilContact",
+                 {lightrocks::Value::Of(0.005), lightrocks::Value::Of(10.0), lightrocks::Value::Of(2000.0)});
+      robot.Deciding(push);
+      const double force = robot.Call("lbr.LBR.Arm", "externalForce", {}).AsNumber();
+      if (force >= 10.0) return std::string("inContact");
+      const double travelled = robot.Call("lbr.LBR.Arm", "travelled", {}).AsNumber();
+      const double force_again = robot.Call("lbr.LBR.Arm", "externalForce", {}).AsNumber();
+      return travelled >= 0.005 && force_again < 10.0 ? std::string("noContact") : std::string("none");
+    };
+    std::vector<std::string> taken;
+    for (int attempt = 0; attempt < 3 && robot.report().end.outcome.empty(); ++attempt) {
+      taken.push_back(run_push());
+      robot.Finished(push, taken.back());
+    }
+    EXPECT_TRUE(robot.divergences().empty()) << robot.divergences().front();
+    const std::vector<std::string> expected =
+        scenario ? std::vector<std::string>{"noContact", "inContact"} : std::vector<std::string>{"inContact"};
+    EXPECT_EQ(taken, expected);
+    EXPECT_EQ(robot.report().end.outcome, "done");
+    // The program passed the models' own values, so its trace is the interpreter's.
+    const SimulationReport interpreted = bench.Run("RetryPush", options);
+    EXPECT_EQ(TraceJsonLines(robot.report(), bench.cell().joint_names()),
+              TraceJsonLines(interpreted, bench.cell().joint_names()));
+  }
+}
+
 }  // namespace
 }  // namespace lr
