@@ -43,6 +43,15 @@ std::string Join(const std::vector<std::string>& items, std::string_view separat
   return out;
 }
 
+// The items once each, in first-seen order (`-I models` and the configuration may both name one).
+std::vector<std::string> Distinct(const std::vector<std::string>& items) {
+  std::vector<std::string> out;
+  for (const std::string& item : items) {
+    if (std::find(out.begin(), out.end(), item) == out.end()) out.push_back(item);
+  }
+  return out;
+}
+
 std::string FormatG(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", value);
@@ -246,7 +255,7 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   data.config.push_back(
       {"configuration", options.config_path.empty() ? "(none)" : options.config_path});
   data.config.push_back(
-      {"model roots", check.roots.empty() ? "(the given folders)" : Join(check.roots)});
+      {"model roots", check.roots.empty() ? "(the given folders)" : Join(Distinct(check.roots))});
   data.config.push_back({"workcell", check.workcell.empty() ? "(none)" : check.workcell});
   if (!check.workcell.empty()) {
     data.config.push_back(
@@ -282,9 +291,12 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   }
   std::size_t counts[3] = {0, 0, 0};
   for (const Diagnostic& d : run->diagnostics) ++counts[static_cast<int>(d.severity)];
-  out << "wrote " << options.output << " (" << page.size() << " bytes): " << data.nets.size()
-      << " nets, " << counts[2] << " errors, " << counts[1] << " warnings, " << counts[0]
-      << " notes; gate " << (data.gate_passed ? "passed" : "failed") << "\n";
+  auto count = [](std::size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  out << "wrote " << options.output << " (" << page.size() << " bytes): " << count(data.nets.size(), "net")
+      << ", " << count(counts[2], "error") << ", " << count(counts[1], "warning") << ", "
+      << count(counts[0], "note") << "; gate " << (data.gate_passed ? "passed" : "failed") << "\n";
   return data.gate_passed ? 0 : 1;
 }
 
