@@ -3,6 +3,7 @@
 add_library(lr_codegen
   cpp_target.cc
   dot_target.cc
+  expression_writer.cc
   generators.cc
   java_target.cc
   literals.cc

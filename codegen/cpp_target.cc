@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "codegen/expression_writer.h"
 #include "codegen/generator.h"
 #include "codegen/literals.h"
 #include "codegen/names.h"
@@ -196,61 +197,18 @@ class CppTarget final : public Generator {
                                       const std::vector<const ModelSymbol*>& models) const override;
 
  private:
-  struct Scope {
-    const ModelInfo* info = nullptr;
-    const std::map<std::string, std::string>* members = nullptr;
-  };
-  static std::string Expr(const Program& program, const ast::Expr& expr, const Scope& scope);
+  using Scope = ExprScope;
+  static std::string Expr(const ast::Expr& expr, const Scope& scope);
   static std::string NetBody(const Program& program, const ModelSymbol& model, const Scope& scope);
 };
 
-std::string CppTarget::Expr(const Program& program, const ast::Expr& expr, const Scope& scope) {
-  return std::visit(
-      [&](const auto& node) -> std::string {
-        using T = std::decay_t<decltype(node)>;
-        if constexpr (std::is_same_v<T, ast::IntLiteral>) {
-          return "std::int64_t{" + std::to_string(node.value) + "}";
-        } else if constexpr (std::is_same_v<T, ast::DoubleLiteral>) {
-          return Number(node.value);
-        } else if constexpr (std::is_same_v<T, ast::QuantityLiteral>) {
-          return Number(node.value_in_si);
-        } else if constexpr (std::is_same_v<T, ast::StringLiteral>) {
-          return "std::string(" + StringLiteral(node.value) + ")";
-        } else if constexpr (std::is_same_v<T, ast::BoolLiteral>) {
-          return node.value ? "true" : "false";
-        } else if constexpr (std::is_same_v<T, ast::PoseRef>) {
-          return "::lightrocks::Pose{" + StringLiteral(node.name.name) + "}";
-        } else if constexpr (std::is_same_v<T, ast::NameRef>) {
-          if (scope.members != nullptr) {
-            if (auto it = scope.members->find(node.name.name); it != scope.members->end()) return it->second;
-          }
-          return "0.0";
-        } else if constexpr (std::is_same_v<T, ast::MemberExpr>) {
-          const CallSite* site = nullptr;
-          if (scope.info != nullptr) {
-            for (const auto* calls : {&scope.info->execution_calls, &scope.info->rule_calls}) {
-              for (const CallSite& c : *calls) {
-                if (c.call == &node) site = &c;
-              }
-            }
-          }
-          if (site == nullptr || !site->robot_api || !node.is_call) return "false";
-          std::string out = "(" + Expr(program, *node.base, scope) + ")->" + Part(node.member.name) + "(";
-          for (std::size_t a = 0; a < node.arguments.size(); ++a) {
-            out += (a ? ", " : "") + Expr(program, *node.arguments[a], scope);
-          }
-          return out + ")";
-        } else if constexpr (std::is_same_v<T, ast::UnaryExpr>) {
-          return std::string(node.op == ast::UnaryOp::kNot ? "!" : "-") + "(" +
-                 Expr(program, *node.operand, scope) + ")";
-        } else if constexpr (std::is_same_v<T, ast::BinaryExpr>) {
-          return "(" + Expr(program, *node.lhs, scope) + " " + std::string(Spelling(node.op)) + " " +
-                 Expr(program, *node.rhs, scope) + ")";
-        } else {
-          return "false";
-        }
-      },
-      expr.node);
+std::string CppTarget::Expr(const ast::Expr& expr, const Scope& scope) {
+  static const ExprSpelling kSpelling{
+      [](std::int64_t value) { return "std::int64_t{" + std::to_string(value) + "}"; },
+      [](const std::string& value) { return "std::string(" + StringLiteral(value) + ")"; },
+      [](const std::string& name) { return "::lightrocks::Pose{" + StringLiteral(name) + "}"; },
+      [](const std::string& receiver, const std::string& method) { return "(" + receiver + ")->" + Part(method); }};
+  return WriteExpr(expr, scope, kSpelling);
 }
 
 // The body of a net's `Run` (codegen/net_plan.h) in C++.
@@ -270,7 +228,7 @@ std::string CppTarget::NetBody(const Program& program, const ModelSymbol& model,
            StringLiteral("` in " + net) + ");";
   };
   spelling.device = [](const std::string& qualified) { return Flat(qualified); };
-  spelling.value = [&](const ast::Expr& expr) { return Expr(program, expr, scope); };
+  spelling.value = [&](const ast::Expr& expr) { return Expr(expr, scope); };
   spelling.string = [](const std::string& text) { return StringLiteral(text); };
   spelling.keywords = &CppKeywords();
   return WriteNetBody(program, model, *scope.members, spelling);
@@ -360,7 +318,7 @@ std::vector<GeneratedFile> CppTarget::Generate(const Program& program,
     for (const ParamInfo& param : info.params) {
       out += "  " + CppType(param.type) + " " + members[param.decl->name.name];
       if (param.decl->default_value) {
-        out += " = " + Expr(program, *param.decl->default_value, scope);
+        out += " = " + Expr(*param.decl->default_value, scope);
       } else if (param.type.kind == Type::Kind::kInterface && param.type.is_robot_api()) {
         out += " = nullptr";
       } else {
@@ -372,16 +330,16 @@ std::vector<GeneratedFile> CppTarget::Generate(const Program& program,
     if (const auto* action = std::get_if<ast::Action>(&model->file->model)) {
       out += "    static_cast<void>(devices);\n";
       for (const ast::EntryRule& entry : action->entries) {
-        out += "    if (!(" + Expr(program, *entry.condition, scope) + ")) throw ::lightrocks::Stopped(" +
+        out += "    if (!(" + Expr(*entry.condition, scope) + ")) throw ::lightrocks::Stopped(" +
                StringLiteral("precondition failed in " + model->name) + ");\n";
       }
       out += "    engine.Executing();\n";
       for (const ast::Statement& statement : action->execution) {
-        out += "    " + Expr(program, *statement.expr, scope) + ";\n";
+        out += "    " + Expr(*statement.expr, scope) + ";\n";
       }
       out += "    engine.Deciding();\n";
       for (const ast::ExitRule& exit : action->exits) {
-        out += "    if (" + Expr(program, *exit.condition, scope) + ") return " + StringLiteral(exit.outcome.name) + ";\n";
+        out += "    if (" + Expr(*exit.condition, scope) + ") return " + StringLiteral(exit.outcome.name) + ";\n";
       }
       out += "    throw ::lightrocks::Stopped(" + StringLiteral("no exit condition held in " + model->name) + ");\n";
     } else {

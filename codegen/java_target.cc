@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "codegen/expression_writer.h"
 #include "codegen/generator.h"
 #include "codegen/literals.h"
 #include "codegen/names.h"
@@ -52,59 +53,17 @@ std::string JavaType(const Type& type) {
 
 
 
-struct Scope {
-  const ModelInfo* info = nullptr;
-  const std::map<std::string, std::string>* members = nullptr;
-};
+using Scope = ExprScope;
 
 std::string Expr(const ast::Expr& expr, const Scope& scope) {
-  return std::visit(
-      [&](const auto& node) -> std::string {
-        using T = std::decay_t<decltype(node)>;
-        if constexpr (std::is_same_v<T, ast::IntLiteral>) {
-          return std::to_string(node.value) + "L";
-        } else if constexpr (std::is_same_v<T, ast::DoubleLiteral>) {
-          return Number(node.value);
-        } else if constexpr (std::is_same_v<T, ast::QuantityLiteral>) {
-          return Number(node.value_in_si);
-        } else if constexpr (std::is_same_v<T, ast::StringLiteral>) {
-          return StringLiteral(node.value);
-        } else if constexpr (std::is_same_v<T, ast::BoolLiteral>) {
-          return node.value ? "true" : "false";
-        } else if constexpr (std::is_same_v<T, ast::PoseRef>) {
-          return "new Pose(" + StringLiteral(node.name.name) + ")";
-        } else if constexpr (std::is_same_v<T, ast::NameRef>) {
-          if (scope.members != nullptr) {
-            if (auto it = scope.members->find(node.name.name); it != scope.members->end()) return it->second;
-          }
-          return "0.0";
-        } else if constexpr (std::is_same_v<T, ast::MemberExpr>) {
-          const CallSite* site = nullptr;
-          if (scope.info != nullptr) {
-            for (const auto* calls : {&scope.info->execution_calls, &scope.info->rule_calls}) {
-              for (const CallSite& c : *calls) {
-                if (c.call == &node) site = &c;
-              }
-            }
-          }
-          if (site == nullptr || !site->robot_api || !node.is_call) return "false";
-          std::string name = node.member.name;
-          if (JavaKeywords().contains(name)) name += "_";
-          std::string out = Expr(*node.base, scope) + "." + name + "(";
-          for (std::size_t a = 0; a < node.arguments.size(); ++a) {
-            out += (a ? ", " : "") + Expr(*node.arguments[a], scope);
-          }
-          return out + ")";
-        } else if constexpr (std::is_same_v<T, ast::UnaryExpr>) {
-          return std::string(node.op == ast::UnaryOp::kNot ? "!" : "-") + "(" + Expr(*node.operand, scope) + ")";
-        } else if constexpr (std::is_same_v<T, ast::BinaryExpr>) {
-          return "(" + Expr(*node.lhs, scope) + " " + std::string(Spelling(node.op)) + " " +
-                 Expr(*node.rhs, scope) + ")";
-        } else {
-          return "false";
-        }
-      },
-      expr.node);
+  static const ExprSpelling kSpelling{
+      [](std::int64_t value) { return std::to_string(value) + "L"; },
+      [](const std::string& value) { return StringLiteral(value); },
+      [](const std::string& name) { return "new Pose(" + StringLiteral(name) + ")"; },
+      [](const std::string& receiver, const std::string& method) {
+        return receiver + "." + (JavaKeywords().contains(method) ? method + "_" : method);
+      }};
+  return WriteExpr(expr, scope, kSpelling);
 }
 
 constexpr const char* kRuntime = R"(package lightrocks.models;
