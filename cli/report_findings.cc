@@ -74,18 +74,18 @@ int Rank(const std::string& severity) {
 // (so that drill-down always finds a diagram), requested ones first, each by qualified name.
 std::vector<const ModelSymbol*> NetsToDraw(const CheckRun& run) {
   std::set<const ModelSymbol*> wanted;
-  std::vector<const ModelSymbol*> todo;
+  std::vector<const ModelSymbol*> pending;
   for (const ModelSymbol& model : run.symbols->models()) {
     if (IsNet(model) && run.models.files[model.file_index].requested) {
       wanted.insert(&model);
-      todo.push_back(&model);
+      pending.push_back(&model);
     }
   }
-  while (!todo.empty()) {
-    const ModelSymbol* model = todo.back();
-    todo.pop_back();
+  while (!pending.empty()) {
+    const ModelSymbol* model = pending.back();
+    pending.pop_back();
     for (const ModelSymbol* node : run.program->info(model).node_models) {
-      if (node != nullptr && IsNet(*node) && wanted.insert(node).second) todo.push_back(node);
+      if (node != nullptr && IsNet(*node) && wanted.insert(node).second) pending.push_back(node);
     }
   }
   std::vector<const ModelSymbol*> nets(wanted.begin(), wanted.end());
