@@ -60,7 +60,10 @@ add_executable(lr_sim_tests sim/sim_test.cc)
 target_link_libraries(lr_sim_tests PRIVATE lr_verify_driver lr_sim GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(lr_sim_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(lr_sim_tests PROPERTIES LABELS "sim;sanitize" DISCOVERY_TIMEOUT 60)
+# One label per test binary: gtest_discover_tests splits a list of labels into separate
+# properties, so "sim;sanitize" left these tests with the label `sim` only. tools/test.sh runs
+# the labels `sanitize` and `sim` under the sanitizers.
+gtest_discover_tests(lr_sim_tests PROPERTIES LABELS sim DISCOVERY_TIMEOUT 60)
 
 # Generated C++ on the simulation: the C++ of the LBR case studies is generated at build time
 # and compiled into the test, which runs it through lr::SimulatedRobot against the interpreter.
@@ -79,7 +82,7 @@ add_executable(lr_generated_sim_tests codegen/generated_on_sim_test.cc ${LR_GENE
 target_include_directories(lr_generated_sim_tests PRIVATE ${LR_GENERATED_LBR} ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(lr_generated_sim_tests PRIVATE lr_driver lr_sim GTest::gtest_main)
 target_compile_definitions(lr_generated_sim_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(lr_generated_sim_tests PROPERTIES LABELS "codegen;sim" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(lr_generated_sim_tests PROPERTIES LABELS codegen DISCOVERY_TIMEOUT 60)
 
 # Code generation: registry, determinism, hostile names, SCXML through Qt's compiler.
 find_package(pugixml REQUIRED)

@@ -16,7 +16,7 @@ echo "== frontend, analysis and simulation tests under AddressSanitizer and UBSa
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLR_SANITIZE=ON -DLR_WERROR=ON
 cmake --build build-asan --target lr_frontend_tests lr_analysis_tests lr_sim_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --test-dir build-asan -L sanitize --no-tests=error --output-on-failure -j 2
+  ctest --test-dir build-asan -L '^(sanitize|sim)$' --no-tests=error --output-on-failure -j 2
 
 echo "== fuzzing lexer, parser and loader for 60 s"
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DLR_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
