@@ -238,13 +238,7 @@ std::vector<GeneratedFile> CppTarget::Generate(const Program& program,
                                                const std::vector<const ModelSymbol*>& requested) const {
   // Everything the requested models use, in layer order: diagrams, actions, skills, tasks,
   // processes; within a layer by qualified name.
-  std::set<const ModelSymbol*> all;
-  std::function<void(const ModelSymbol*)> add = [&](const ModelSymbol* model) {
-    if (model == nullptr || !all.insert(model).second) return;
-    for (const ModelSymbol* node : program.info(model).node_models) add(node);
-  };
-  for (const ModelSymbol* model : requested) add(model);
-  std::vector<const ModelSymbol*> models(all.begin(), all.end());
+  std::vector<const ModelSymbol*> models = ModelsUsedBy(program, requested);
   auto layer = [](const ModelSymbol* m) {
     switch (m->kind) {
       case ast::ModelKind::kAction: return 1;

@@ -34,6 +34,10 @@ const Generator* FindGenerator(std::string_view name);
 /// Runs every generator of `targets` over `models`, several at once (a target is a pure function
 /// of the checked program, which they only read), and hands each result to `consume(index,
 /// files)` on the thread that made it. Up to `threads` threads; 0: one per core.
+/// The requested models and every model their nets use, below them, by qualified name.
+std::vector<const ModelSymbol*> ModelsUsedBy(const Program& program,
+                                             const std::vector<const ModelSymbol*>& requested);
+
 void RunGenerators(const Program& program, const std::vector<const ModelSymbol*>& models,
                    const std::vector<const Generator*>& targets,
                    const std::function<void(std::size_t, std::vector<GeneratedFile>)>& consume,

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <atomic>
+#include <set>
 #include <thread>
 
 #include "codegen/generator.h"
@@ -22,6 +23,22 @@ const Generator* FindGenerator(std::string_view name) {
     if (generator->name() == name) return generator;
   }
   return nullptr;
+}
+
+std::vector<const ModelSymbol*> ModelsUsedBy(const Program& program,
+                                             const std::vector<const ModelSymbol*>& requested) {
+  std::set<const ModelSymbol*> all;
+  std::vector<const ModelSymbol*> pending(requested.begin(), requested.end());
+  while (!pending.empty()) {
+    const ModelSymbol* model = pending.back();
+    pending.pop_back();
+    if (model == nullptr || !all.insert(model).second) continue;
+    for (const ModelSymbol* node : program.info(model).node_models) pending.push_back(node);
+  }
+  std::vector<const ModelSymbol*> models(all.begin(), all.end());
+  std::sort(models.begin(), models.end(),
+            [](const ModelSymbol* a, const ModelSymbol* b) { return a->qualified_name < b->qualified_name; });
+  return models;
 }
 
 void RunGenerators(const Program& program, const std::vector<const ModelSymbol*>& models,
