@@ -37,6 +37,18 @@ void CheckWorkcell(ResolveContext& context, const ModelSymbol& model) {
     expect(rpy->z, kAngle, "yaw");
   };
 
+  // Revolute joints take angles, prismatic ones lengths; which is which is known once the URDF
+  // is read (verification), so either is accepted here.
+  auto expect_joint_value = [&](const ast::Expr& joint, const std::string& what) {
+    const Type value = context.checker.Check(joint, env);
+    if (value.is_error() || value == kAngle || value == kLength || IsZeroLiteral(joint)) return;
+    context.sink.Report(
+        value.kind == Type::Kind::kQuantity || value.is_numeric() ? Code::LR302 : Code::LR301,
+        joint.span,
+        what + " is " + DescribeType(value) +
+            "; joint values are angles (revolute) or lengths (prismatic)");
+  };
+
   std::map<std::string, const ast::Identifier*> bodies;
   std::map<std::string, const ast::Identifier*> poses;
   std::map<std::string, const ast::Identifier*> devices;
@@ -60,8 +72,13 @@ void CheckWorkcell(ResolveContext& context, const ModelSymbol& model) {
     } else if (const auto* tool = std::get_if<ast::ToolItem>(&item.item)) {
       declare(bodies, tool->name, "body");
       devices.try_emplace(tool->name.name, &tool->name);
+      if (tool->mount_at) expect_vec(*tool->mount_at, kLength, "tool mount position");
+      expect_rpy(tool->mount_rpy);
       expect_vec(tool->tcp, kLength, "tool centre point");
       expect_rpy(tool->rpy);
+      for (const ast::ExprPtr& value : tool->open) {
+        expect_joint_value(*value, "`open` value of tool `" + tool->name.name + "`");
+      }
     } else if (const auto* shape = std::get_if<ast::ShapeItem>(&item.item)) {
       declare(bodies, shape->name, shape->movable ? "object" : "obstacle");
       if (shape->size) expect_vec(*shape->size, kLength, "box size");
@@ -78,24 +95,14 @@ void CheckWorkcell(ResolveContext& context, const ModelSymbol& model) {
       declare(poses, pose->name, "pose");
       if (pose->is_joint_pose) {
         for (const ast::ExprPtr& joint : pose->joints) {
-          // Revolute joints take angles, prismatic ones lengths; which is which is known once
-          // the URDF is read (verification), so either is accepted here.
-          const Type value = context.checker.Check(*joint, env);
-          if (value.is_error() || value == kAngle || value == kLength ||
-              IsZeroLiteral(*joint)) {
-            continue;
-          }
-          context.sink.Report(value.kind == Type::Kind::kQuantity || value.is_numeric()
-                                  ? Code::LR302
-                                  : Code::LR301,
-                              joint->span,
-                              "joint value of pose `" + pose->name.name + "` is " +
-                                  DescribeType(value) +
-                                  "; joint values are angles (revolute) or lengths (prismatic)");
+          expect_joint_value(*joint, "joint value of pose `" + pose->name.name + "`");
         }
       } else {
         expect_vec(*pose->at, kLength, "pose position");
         expect_rpy(pose->rpy);
+        for (const ast::ExprPtr& joint : pose->near) {
+          expect_joint_value(*joint, "`near` value of pose `" + pose->name.name + "`");
+        }
       }
     }
   }

@@ -235,10 +235,19 @@ struct Placement {
   std::optional<Vec3> rpy;
 };
 
+/// A URDF link or body name: an identifier or a string literal (`"iiwa_link_ee"`).
+struct LinkName {
+  Identifier name;
+  bool is_string = false;
+};
+
 struct RobotItem {
   Identifier name;
   StringLiteral urdf;
   Span urdf_span;
+  std::optional<StringLiteral> srdf;  // `srdf "…"`: MoveIt collision filters, named states
+  Span srdf_span;
+  std::optional<LinkName> tip;        // `tip LINK`: the flange
   Vec3 base;
   std::optional<Vec3> rpy;
 };
@@ -249,8 +258,13 @@ struct ToolItem {
   Span urdf_span;
   Identifier mount;         // link name
   bool mount_is_string = false;
-  Vec3 tcp;
+  std::optional<Vec3> mount_at;   // the tool's root on the mount link (m)
+  std::optional<Vec3> mount_rpy;
+  Vec3 tcp;                 // in the mount link's frame
   std::optional<Vec3> rpy;
+  std::vector<ExprPtr> open;  // `open (…)`: the tool's moving joints, URDF order
+  Span open_span;
+  bool suction = false;     // a vacuum gripper
 };
 
 enum class ShapeKind : std::uint8_t { kBox, kCylinder, kSphere, kMesh };
@@ -274,6 +288,12 @@ struct ContactItem {
   Identifier second;
 };
 
+/// `allow A with B;`: the pair never counts as colliding, in any motion.
+struct AllowItem {
+  LinkName first;
+  LinkName second;
+};
+
 struct PoseItem {
   Identifier name;
   bool is_joint_pose = false;
@@ -281,6 +301,8 @@ struct PoseItem {
   Span joints_span;
   std::optional<Vec3> at;       // `at (…) rpy (…)`
   std::optional<Vec3> rpy;
+  std::vector<ExprPtr> near;    // `near (…)`: the IK branch, closest to these joints
+  Span near_span;
 };
 
 struct BindItem {
@@ -289,7 +311,7 @@ struct BindItem {
 };
 
 struct WorkcellItem {
-  std::variant<RobotItem, ToolItem, ShapeItem, ContactItem, PoseItem, BindItem> item;
+  std::variant<RobotItem, ToolItem, ShapeItem, ContactItem, AllowItem, PoseItem, BindItem> item;
   Span span;
 };
 

@@ -38,6 +38,14 @@ class Dumper {
 
   static std::string OptVec(const std::optional<ast::Vec3>& v) { return v ? Vec(*v) : "-"; }
 
+  // `label v1 v2 …`, or nothing for no values.
+  static std::string Values(const std::string& label, const std::vector<ast::ExprPtr>& values) {
+    if (values.empty()) return "";
+    std::string out = label;
+    for (const auto& value : values) out += " " + Expr(value.get());
+    return out;
+  }
+
   void Parameters(int indent, const ast::ParameterBlock& block) {
     if (!block.present) return;
     Line(indent, "parameters");
@@ -102,13 +110,19 @@ class Dumper {
       std::visit(
           Overloaded{
               [&](const ast::RobotItem& r) {
-                Line(1, "robot " + r.name.name + " " + r.urdf.spelling + " " + Vec(r.base) +
-                            " " + OptVec(r.rpy));
+                Line(1, "robot " + r.name.name + " " + r.urdf.spelling +
+                            (r.srdf ? " srdf=" + r.srdf->spelling : "") +
+                            (r.tip ? " tip=" + r.tip->name.name : "") + " " + Vec(r.base) + " " +
+                            OptVec(r.rpy));
               },
               [&](const ast::ToolItem& t) {
                 Line(1, "tool " + t.name.name + " " + t.urdf.spelling + " " + t.mount.name +
-                            (t.mount_is_string ? "(s) " : " ") + Vec(t.tcp) + " " +
-                            OptVec(t.rpy));
+                            (t.mount_is_string ? "(s) " : " ") +
+                            (t.mount_at || t.mount_rpy
+                                 ? "mount_at=" + OptVec(t.mount_at) + " " + OptVec(t.mount_rpy) + " "
+                                 : "") +
+                            Vec(t.tcp) + " " + OptVec(t.rpy) + Values(" open", t.open) +
+                            (t.suction ? " suction" : ""));
               },
               [&](const ast::ShapeItem& s) {
                 Line(1, std::string(s.movable ? "object " : "") + std::string(Spelling(s.kind)) +
@@ -121,11 +135,12 @@ class Dumper {
               [&](const ast::ContactItem& c) {
                 Line(1, "contact " + c.first.name + " " + c.second.name);
               },
+              [&](const ast::AllowItem& a) {
+                Line(1, "allow " + a.first.name.name + " " + a.second.name.name);
+              },
               [&](const ast::PoseItem& p) {
-                std::string joints;
-                for (const auto& j : p.joints) joints += " " + Expr(j.get());
-                Line(1, "pose " + p.name.name + (p.is_joint_pose ? " joints" + joints : "") +
-                            " at " + OptVec(p.at) + " " + OptVec(p.rpy));
+                Line(1, "pose " + p.name.name + (p.is_joint_pose ? Values(" joints", p.joints) : "") +
+                            " at " + OptVec(p.at) + " " + OptVec(p.rpy) + Values(" near", p.near));
               },
               [&](const ast::BindItem& b) {
                 Line(1, "bind " + b.interface_name.ToString() + " " + b.device.name);

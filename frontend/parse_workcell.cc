@@ -18,6 +18,29 @@ std::optional<ast::Vec3> Parser::ParseVec3(std::string_view context) {
   return vec;
 }
 
+std::optional<ast::LinkName> Parser::ParseLinkName(std::string_view context) {
+  if (At(TokenKind::kStringLiteral)) {
+    const Span span = current_.span;
+    ast::StringLiteral link = ParseStringLiteral();
+    return ast::LinkName{ast::Identifier{link.value, span}, true};
+  }
+  auto link = ParseIdentifier(context);
+  if (!link) return std::nullopt;
+  return ast::LinkName{std::move(*link), false};
+}
+
+bool Parser::ParseTuple(std::string_view context, std::vector<ast::ExprPtr>& values, Span& span) {
+  const std::uint32_t begin = current_.span.begin;
+  if (!Expect(TokenKind::kLeftParen, context)) return false;
+  do {
+    values.push_back(ParseExpression());
+    if (panic_) return false;
+  } while (Accept(TokenKind::kComma));
+  if (!Expect(TokenKind::kRightParen, "to close the values")) return false;
+  span = SpanFrom(begin);
+  return true;
+}
+
 std::optional<ast::Placement> Parser::ParsePlacement(std::string_view context) {
   if (!ExpectWord("at", context)) return std::nullopt;
   ast::Placement place;
@@ -129,7 +152,20 @@ bool Parser::ParseWorkcellItem(ast::Workcell& cell) {
     if (!ExpectWord("urdf", "after the robot name")) return false;
     robot.urdf_span = current_.span;
     robot.urdf = ParseStringLiteral();
-    if (panic_ || !ExpectWord("base", "after the URDF file")) return false;
+    if (panic_) return false;
+    if (AtWord("srdf")) {
+      Advance();
+      robot.srdf_span = current_.span;
+      robot.srdf = ParseStringLiteral();
+      if (panic_) return false;
+    }
+    if (AtWord("tip")) {
+      Advance();
+      auto tip = ParseLinkName("as the flange link after `tip`");
+      if (!tip) return false;
+      robot.tip = std::move(*tip);
+    }
+    if (!ExpectWord("base", "after the URDF file")) return false;
     auto base = ParseVec3("after `base`");
     if (!base) return false;
     robot.base = std::move(*base);
@@ -150,15 +186,21 @@ bool Parser::ParseWorkcellItem(ast::Workcell& cell) {
     tool.urdf_span = current_.span;
     tool.urdf = ParseStringLiteral();
     if (panic_ || !ExpectWord("mount", "after the URDF file")) return false;
-    if (At(TokenKind::kStringLiteral)) {
-      const Span span = current_.span;
-      ast::StringLiteral link = ParseStringLiteral();
-      tool.mount = ast::Identifier{link.value, span};
-      tool.mount_is_string = true;
-    } else {
-      auto link = ParseIdentifier("as the link the tool is mounted on");
-      if (!link) return false;
-      tool.mount = std::move(*link);
+    auto mount = ParseLinkName("as the link the tool is mounted on");
+    if (!mount) return false;
+    tool.mount = std::move(mount->name);
+    tool.mount_is_string = mount->is_string;
+    if (AtWord("at")) {
+      Advance();
+      auto at = ParseVec3("after `at`");
+      if (!at) return false;
+      tool.mount_at = std::move(*at);
+    }
+    if (AtWord("rpy")) {
+      Advance();
+      auto rpy = ParseVec3("after `rpy`");
+      if (!rpy) return false;
+      tool.mount_rpy = std::move(*rpy);
     }
     if (!ExpectWord("tcp", "after the mount link")) return false;
     auto tcp = ParseVec3("after `tcp`");
@@ -169,6 +211,14 @@ bool Parser::ParseWorkcellItem(ast::Workcell& cell) {
       auto rpy = ParseVec3("after `rpy`");
       if (!rpy) return false;
       tool.rpy = std::move(*rpy);
+    }
+    if (AtWord("open")) {
+      Advance();
+      if (!ParseTuple("after `open`", tool.open, tool.open_span)) return false;
+    }
+    if (AtWord("suction")) {
+      Advance();
+      tool.suction = true;
     }
     item.item = std::move(tool);
   } else if (AtWord("box") || AtWord("cylinder") || AtWord("sphere") || AtWord("mesh")) {
@@ -191,6 +241,17 @@ bool Parser::ParseWorkcellItem(ast::Workcell& cell) {
     if (!second) return false;
     contact.second = std::move(*second);
     item.item = std::move(contact);
+  } else if (AtWord("allow")) {
+    Advance();
+    ast::AllowItem allow;
+    auto first = ParseLinkName("after `allow`");
+    if (!first) return false;
+    allow.first = std::move(*first);
+    if (!ExpectWord("with", "between the two bodies")) return false;
+    auto second = ParseLinkName("after `with`");
+    if (!second) return false;
+    allow.second = std::move(*second);
+    item.item = std::move(allow);
   } else if (AtWord("pose")) {
     Advance();
     ast::PoseItem pose;
@@ -200,14 +261,7 @@ bool Parser::ParseWorkcellItem(ast::Workcell& cell) {
     if (AtWord("joints")) {
       Advance();
       pose.is_joint_pose = true;
-      const std::uint32_t joints_begin = current_.span.begin;
-      if (!Expect(TokenKind::kLeftParen, "after `joints`")) return false;
-      do {
-        pose.joints.push_back(ParseExpression());
-        if (panic_) return false;
-      } while (Accept(TokenKind::kComma));
-      if (!Expect(TokenKind::kRightParen, "to close the joint values")) return false;
-      pose.joints_span = SpanFrom(joints_begin);
+      if (!ParseTuple("after `joints`", pose.joints, pose.joints_span)) return false;
     } else if (AtWord("at")) {
       Advance();
       auto at = ParseVec3("after `at`");
@@ -217,6 +271,10 @@ bool Parser::ParseWorkcellItem(ast::Workcell& cell) {
       auto rpy = ParseVec3("after `rpy`");
       if (!rpy) return false;
       pose.rpy = std::move(*rpy);
+      if (AtWord("near")) {
+        Advance();
+        if (!ParseTuple("after `near`", pose.near, pose.near_span)) return false;
+      }
     } else {
       ErrorExpected("`joints` or `at`", "after the pose name");
       return false;
@@ -236,7 +294,7 @@ bool Parser::ParseWorkcellItem(ast::Workcell& cell) {
   } else {
     ErrorExpected(
         "a workcell item (`robot`, `tool`, `box`, `cylinder`, `sphere`, `mesh`, `object`, "
-        "`contact`, `pose` or `bind`)");
+        "`contact`, `allow`, `pose` or `bind`)");
     return false;
   }
   if (!Expect(TokenKind::kSemicolon, "after the workcell item")) return false;

@@ -223,6 +223,19 @@ class Printer {
     return "(" + Expr(v.x) + ", " + Expr(v.y) + ", " + Expr(v.z) + ")";
   }
 
+  std::string Tuple(const std::vector<ast::ExprPtr>& values) const {
+    std::string out = "(";
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (k > 0) out += ", ";
+      out += Expr(values[k]);
+    }
+    return out + ")";
+  }
+
+  static std::string Link(const ast::LinkName& link) {
+    return link.is_string ? "\"" + link.name.name + "\"" : link.name.name;
+  }
+
   void Parameters(const ast::ParameterBlock& block) {
     if (!block.present) return;
     OpenBlock("parameters", block.span);
@@ -351,15 +364,21 @@ class Printer {
       std::visit(
           Overloaded{
               [&](const ast::RobotItem& r) {
-                out_ += "robot " + r.name.name + " urdf " + r.urdf.spelling + " base " +
-                        Vec(r.base);
+                out_ += "robot " + r.name.name + " urdf " + r.urdf.spelling;
+                if (r.srdf) out_ += " srdf " + r.srdf->spelling;
+                if (r.tip) out_ += " tip " + Link(*r.tip);
+                out_ += " base " + Vec(r.base);
                 if (r.rpy) out_ += " rpy " + Vec(*r.rpy);
               },
               [&](const ast::ToolItem& t) {
                 out_ += "tool " + t.name.name + " urdf " + t.urdf.spelling + " mount " +
-                        (t.mount_is_string ? "\"" + t.mount.name + "\"" : t.mount.name) +
-                        " tcp " + Vec(t.tcp);
+                        Link(ast::LinkName{t.mount, t.mount_is_string});
+                if (t.mount_at) out_ += " at " + Vec(*t.mount_at);
+                if (t.mount_rpy) out_ += " rpy " + Vec(*t.mount_rpy);
+                out_ += " tcp " + Vec(t.tcp);
                 if (t.rpy) out_ += " rpy " + Vec(*t.rpy);
+                if (!t.open.empty()) out_ += " open " + Tuple(t.open);
+                if (t.suction) out_ += " suction";
               },
               [&](const ast::ShapeItem& s) {
                 if (s.movable) out_ += "object ";
@@ -381,17 +400,16 @@ class Printer {
               [&](const ast::ContactItem& c) {
                 out_ += "contact " + c.first.name + " with " + c.second.name;
               },
+              [&](const ast::AllowItem& a) {
+                out_ += "allow " + Link(a.first) + " with " + Link(a.second);
+              },
               [&](const ast::PoseItem& p) {
                 out_ += "pose " + p.name.name;
                 if (p.is_joint_pose) {
-                  out_ += " joints (";
-                  for (std::size_t k = 0; k < p.joints.size(); ++k) {
-                    if (k > 0) out_ += ", ";
-                    out_ += Expr(p.joints[k]);
-                  }
-                  out_ += ")";
+                  out_ += " joints " + Tuple(p.joints);
                 } else {
                   out_ += " at " + Vec(*p.at) + " rpy " + Vec(*p.rpy);
+                  if (!p.near.empty()) out_ += " near " + Tuple(p.near);
                 }
               },
               [&](const ast::BindItem& b) {

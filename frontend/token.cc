@@ -29,8 +29,10 @@ TokenKind KeywordKind(std::string_view text) {
 }
 
 bool IsWorkcellKeyword(std::string_view text) {
-  static constexpr std::array<std::string_view, 23> kWords = {
-      "robot", "urdf", "base", "rpy", "tool", "mount", "tcp", "box", "cylinder", "sphere", "mesh", "file", "scale", "size", "radius", "length", "at", "object", "contact", "with", "pose", "joints", "bind"};
+  static constexpr std::array<std::string_view, 29> kWords = {
+      "robot", "urdf", "srdf", "tip", "base", "rpy", "tool", "mount", "tcp", "open", "suction",
+      "box", "cylinder", "sphere", "mesh", "file", "scale", "size", "radius", "length", "at",
+      "object", "contact", "allow", "with", "pose", "joints", "near", "bind"};
   for (std::string_view word : kWords) {
     if (word == text) return true;
   }

@@ -75,6 +75,10 @@ class Parser {
   std::optional<ast::Vec3> ParseVec3(std::string_view context);
   std::optional<ast::ShapeItem> ParseShape(bool movable);
   std::optional<ast::Placement> ParsePlacement(std::string_view context);
+  /// A URDF link or body name: an identifier or a string literal.
+  std::optional<ast::LinkName> ParseLinkName(std::string_view context);
+  /// `( Expr { , Expr } )` into `values`; false after a syntax error.
+  bool ParseTuple(std::string_view context, std::vector<ast::ExprPtr>& values, Span& span);
 
   /// Parses `{ item* }` calling `item` until `}`; recovers after each failed item.
   template <typename ItemFn>

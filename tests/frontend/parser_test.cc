@@ -109,6 +109,34 @@ workcell ScrewCell {
   EXPECT_EQ(home.joints.size(), 7u);
 }
 
+TEST(Parser, WorkcellRobotPackageItems) {
+  auto p = ParseText(R"(package cells;
+workcell PandaCell {
+  robot panda urdf "panda.urdf" srdf "panda.srdf" tip panda_link8 base (0 m, 0 m, 0 m);
+  tool hand urdf "hand.urdf" mount "panda_link8" at (0 m, 0 m, 0.1 m) rpy (0 deg, 0 deg, -45 deg) tcp (0 m, 0 m, 0.2 m) open (40 mm, 40 mm) suction;
+  allow panda_link0 with "table";
+  pose pick at (0.5 m, 0 m, 0.3 m) rpy (180 deg, 0 deg, 0 deg) near (0 deg, 0 deg, 0 deg, -90 deg, 0 deg, 90 deg, 45 deg);
+}
+)");
+  EXPECT_TRUE(p->codes.empty()) << ::testing::PrintToString(p->codes);
+  const auto& cell = std::get<ast::Workcell>(p->file.model);
+  ASSERT_EQ(cell.items.size(), 4u);
+  const auto& robot = std::get<ast::RobotItem>(cell.items[0].item);
+  ASSERT_TRUE(robot.srdf && robot.tip);
+  EXPECT_EQ(robot.srdf->value, "panda.srdf");
+  EXPECT_EQ(robot.tip->name.name, "panda_link8");
+  const auto& tool = std::get<ast::ToolItem>(cell.items[1].item);
+  EXPECT_TRUE(tool.mount_is_string);
+  EXPECT_TRUE(tool.mount_at && tool.mount_rpy);
+  EXPECT_EQ(tool.open.size(), 2u);
+  EXPECT_TRUE(tool.suction);
+  const auto& allow = std::get<ast::AllowItem>(cell.items[2].item);
+  EXPECT_EQ(allow.first.name.name, "panda_link0");
+  EXPECT_TRUE(allow.second.is_string);
+  const auto& pick = std::get<ast::PoseItem>(cell.items[3].item);
+  EXPECT_EQ(pick.near.size(), 7u);
+}
+
 TEST(Parser, ReportsEveryErrorOfAFile) {
   auto p = ParseText(R"(package s;
 skill Bad {

@@ -75,6 +75,19 @@ TEST(Printer, CanonicalSpacingAndParentheses) {
   EXPECT_EQ(Format(expected), expected);
 }
 
+TEST(Printer, WorkcellRobotPackageItemsRoundTrip) {
+  const std::string text = R"(package cells;
+
+workcell PandaCell {
+  robot panda urdf "panda.urdf" srdf "panda.srdf" tip panda_link8 base (0 m, 0 m, 0 m);
+  tool hand urdf "hand.urdf" mount "panda_link8" at (0 m, 0 m, 0.1 m) rpy (0 deg, 0 deg, -45 deg) tcp (0 m, 0 m, 0.2 m) open (40 mm, 40 mm) suction;
+  allow panda_link0 with "table";
+  pose pick at (0.5 m, 0 m, 0.3 m) rpy (180 deg, 0 deg, 0 deg) near (0 deg, 90 deg);
+}
+)";
+  EXPECT_EQ(Format(text), text);
+}
+
 TEST(Printer, KeepsParenthesesThatChangeMeaning) {
   const std::string text =
       "package a;\n\naction A {\n  execution {\n    a.b(1 - 2 - 3, 1 - (2 - 3), (1 + 2) * 3, -(1 + 2));\n"
