@@ -190,9 +190,13 @@ int main(int argc, char** argv) {
               colliding / rounds, checks / (Micros(t0, t1) * 1e-6));
 
   // --- 3. Motions ----------------------------------------------------------------------------
-  std::vector<WorldBody> cell = {
-      {"post", {CollisionShape::Kind::kCylinder, Eigen::Vector3d::Zero(), 0.05, 0.5, "", Eigen::Vector3d::Ones(),
-                Eigen::Isometry3d(Eigen::Translation3d(0.62, 0, 0.25))}, false}};
+  WorldBody post;
+  post.name = "post";
+  post.shape.kind = CollisionShape::Kind::kCylinder;
+  post.shape.radius = 0.05;
+  post.shape.length = 0.5;
+  post.shape.X_LG = Eigen::Isometry3d(Eigen::Translation3d(0.62, 0, 0.25));
+  std::vector<WorldBody> cell = {post};
   CollisionWorld motion_world(*robot, X_WB, &*tool, robot->tip_link, cell);
   Eigen::Isometry3d left = Eigen::Isometry3d::Identity(), right = Eigen::Isometry3d::Identity();
   left.linear() = RotationFromRpy(M_PI, 0, M_PI);

@@ -2,10 +2,14 @@
 /// The sub-commands behind `lightrocks`, callable in-process (tests use them directly).
 /// Each returns the process exit code: 0 no errors, 1 errors found, 2 usage or I/O error.
 
+#include <optional>
+#include "verification/verify_options.h"
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "analysis/outcome_stats.h"
@@ -46,6 +50,11 @@ struct VerifyCommandOptions {
 };
 
 int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// The tolerances and folders of `verify`, `simulate` and `report` in the units verification
+/// uses; nullopt after a usage error written to `err`.
+std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options,
+                                             std::ostream& err);
 
 struct SimulateCommandOptions {
   VerifyCommandOptions verify;  // workcell, models, tolerances; explore defaults to `first`
@@ -122,6 +131,26 @@ struct StatechartCommandOptions {
 
 int RunStatechartCommand(const StatechartCommandOptions& options, std::ostream& out,
                          std::ostream& err);
+
+/// `lightrocks robot acm` (lightrocks-verify): the self-collision matrix of a robot (and a tool
+/// mounted on it) as an SRDF of `<disable_collisions>`, as MoveIt's setup assistant writes it.
+struct RobotAcmCommandOptions {
+  std::string robot;                  // the robot's URDF
+  std::string tool;                   // a tool's URDF, empty for none
+  std::string mount;                  // the robot link the tool is mounted on
+  std::vector<std::string> packages;  // NAME=DIR
+  std::size_t samples = 10'000;       // random configurations, at least 1
+  std::uint64_t seed = 1;
+  std::string output;                 // the SRDF file; empty: stdout (the summary goes to stderr)
+};
+
+int RunRobotAcmCommand(const RobotAcmCommandOptions& options, std::ostream& out,
+                       std::ostream& err);
+
+/// Reads `text`, the value of option `flag`, as a whole decimal number of at least `min`; false
+/// after a one-line error on `err`.
+bool ParseCountOption(std::string_view flag, std::string_view text, std::uint64_t min,
+                      std::uint64_t& value, std::ostream& err);
 
 /// `code` empty with `all` set: every explanation as one Markdown document (docs/diagnostics.md).
 int RunExplainCommand(const std::string& code, bool all, std::ostream& out, std::ostream& err);

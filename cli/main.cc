@@ -18,8 +18,8 @@ constexpr const char* kDescription =
     "class diagrams, workcells) before they reach a robot.\n\n"
     "Exit codes: 0 no errors, 1 errors found, 2 usage or I/O error.";
 
-// Replaces this process by `lightrocks-verify` beside this executable (for `verify` and
-// `simulate`); returns only on failure.
+// Replaces this process by `lightrocks-verify` beside this executable (for `verify`,
+// `simulate`, `report` and `robot`); returns only on failure.
 int ExecVerify(int argc, char** argv) {
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -39,7 +39,7 @@ int ExecVerify(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && (std::string_view(argv[1]) == "verify" || std::string_view(argv[1]) == "simulate" ||
-                   std::string_view(argv[1]) == "report")) {
+                   std::string_view(argv[1]) == "report" || std::string_view(argv[1]) == "robot")) {
     return ExecVerify(argc, argv);
   }
   // `analyze --workcell` takes its durations from the simulation, in the kinematic executable.
@@ -94,6 +94,10 @@ int main(int argc, char** argv) {
   app.add_subcommand("simulate",
                      "run a process, task or skill in a workcell and print its steps and trace; "
                      "`lightrocks simulate --help`");
+
+  app.add_subcommand("robot",
+                     "commands on a robot description: `robot acm` writes its self-collision "
+                     "matrix as an SRDF; `lightrocks robot acm --help`");
 
   app.add_subcommand("report",
                      "check, analyze and (with --workcell) verify and simulate, as one "

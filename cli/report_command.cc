@@ -126,19 +126,9 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
     }
     data.workcell = check.workcell;
     if (workcell != nullptr) {
-      VerifyOptions verify;
-      verify.min_clearance = options.verify.min_clearance;
-      verify.joint_limit_margin = options.verify.joint_limit_margin_deg * std::numbers::pi / 180;
-      verify.resolution = options.verify.resolution;
-      verify.plan_budget = options.verify.plan_budget;
-      for (const std::string& package : options.verify.packages) {
-        const auto eq = package.find('=');
-        if (eq == std::string::npos) {
-          err << "lightrocks: error: `--package " << package << "`: expected NAME=DIR\n";
-          return 2;
-        }
-        verify.packages.push_back({package.substr(0, eq), package.substr(eq + 1)});
-      }
+      std::optional<VerifyOptions> converted = ToVerifyOptions(options.verify, err);
+      if (!converted) return 2;
+      const VerifyOptions& verify = *converted;
       std::optional<Scenario> scenario;
       if (!options.verify.scenario.empty()) {
         std::ifstream in(options.verify.scenario, std::ios::binary);

@@ -50,18 +50,9 @@ int Prepare(const VerifyCommandOptions& options, KinematicRun& k, DiagnosticSink
     if (k.run->error_count() > 0) return -1;
     return 2;
   }
-  k.verify.min_clearance = options.min_clearance;
-  k.verify.joint_limit_margin = options.joint_limit_margin_deg * std::numbers::pi / 180;
-  k.verify.resolution = options.resolution;
-  k.verify.plan_budget = options.plan_budget;
-  for (const std::string& package : options.packages) {
-    const auto eq = package.find('=');
-    if (eq == std::string::npos) {
-      err << "lightrocks: error: `--package " << package << "`: expected NAME=DIR\n";
-      return 2;
-    }
-    k.verify.packages.push_back({package.substr(0, eq), package.substr(eq + 1)});
-  }
+  std::optional<VerifyOptions> verify = ToVerifyOptions(options, err);
+  if (!verify) return 2;
+  k.verify = std::move(*verify);
   if (options.max_cycles < 1) {
     err << "lightrocks: error: `--max-cycles` must be at least 1\n";
     return 2;
@@ -100,9 +91,18 @@ std::string ResultsJson(const VerifyReport& verify, const std::vector<Simulation
   using Json = nlohmann::ordered_json;
   Json poses = Json::array();
   for (const PoseRow& row : verify.poses) {
-    poses.push_back(Json{{"pose", row.pose}, {"verdict", row.verdict}, {"joints", row.joints},
-                         {"clearance", std::isfinite(row.clearance) ? Json(row.clearance) : Json()},
-                         {"closest", row.closest}});
+    // Joint values as numbers in rad (m for prismatic joints) at full precision: what a user
+    // re-teaches from. The text tables keep 0.1°.
+    Json joints = Json::array();
+    for (double value : row.q) joints.push_back(value);
+    Json pose{{"pose", row.pose},
+              {"verdict", row.verdict},
+              {"joints", std::move(joints)},
+              {"solved_from", row.solved_from},
+              {"clearance", std::isfinite(row.clearance) ? Json(row.clearance) : Json()},
+              {"closest", row.closest}};
+    if (row.verdict == "collides") pose["penetration"] = row.penetration;
+    poses.push_back(std::move(pose));
   }
   Json motions = Json::array();
   for (const MotionRow& row : verify.motions) {
@@ -168,6 +168,29 @@ DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::os
     }
     return durations;
   };
+}
+
+std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options,
+                                             std::ostream& err) {
+  VerifyOptions verify;
+  verify.min_clearance = options.min_clearance;
+  verify.joint_limit_margin = options.joint_limit_margin_deg * std::numbers::pi / 180;
+  verify.resolution = options.resolution;
+  verify.plan_budget = options.plan_budget;
+  for (const std::string& package : options.packages) {
+    const auto eq = package.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      err << "lightrocks: error: `--package " << package << "`: expected NAME=DIR\n";
+      return std::nullopt;
+    }
+    verify.packages.push_back({package.substr(0, eq), package.substr(eq + 1)});
+  }
+  // Meshes reached by relative paths may lie in the model roots and the checked folders.
+  verify.model_roots = options.check.check.roots;
+  for (const std::string& path : options.check.check.paths) {
+    verify.model_roots.push_back(fs::is_directory(path) ? path : fs::path(path).parent_path().string());
+  }
+  return verify;
 }
 
 int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {

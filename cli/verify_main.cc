@@ -1,5 +1,5 @@
-// `lightrocks verify`, `simulate` and `report` (run as `lightrocks-verify verify|simulate|report …`
-// by `lightrocks`): the kinematic commands. A separate executable, so that the other sub-commands
+// `lightrocks verify`, `simulate`, `report` and `robot` (run as `lightrocks-verify verify|…` by
+// `lightrocks`): the kinematic commands. A separate executable, so that the other sub-commands
 // do not load the robot libraries.
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -122,6 +122,25 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   report_cmd->add_option("--config", report_config, "configuration file");
 
+  // `robot acm`: sampled self-collision matrix of a URDF, written as an SRDF.
+  lr::RobotAcmCommandOptions acm;
+  std::string acm_samples = "10000", acm_seed = "1";
+  CLI::App* robot_cmd = app.add_subcommand("robot", "commands on a robot description");
+  robot_cmd->require_subcommand(1);
+  CLI::App* acm_cmd = robot_cmd->add_subcommand(
+      "acm", "the self-collision matrix of a URDF (every moving joint sampled), written as the "
+             "`<disable_collisions>` of an SRDF as MoveIt's setup assistant does");
+  acm_cmd->add_option("robot", acm.robot, "the robot's URDF")->required();
+  acm_cmd->add_option("--tool", acm.tool, "a tool's URDF, mounted on --mount");
+  acm_cmd->add_option("--mount", acm.mount, "the robot link the tool's root is fixed to");
+  acm_cmd->add_option("--samples", acm_samples, "random configurations (default 10000)");
+  acm_cmd->add_option("--seed", acm_seed, "seed of the random configurations (default 1)");
+  acm_cmd->add_option("--package", acm.packages,
+                      "resolve package://NAME/… meshes in DIR (NAME=DIR, repeatable)")
+      ->allow_extra_args(false);
+  acm_cmd->add_option("-o,--output", acm.output,
+                      "write the SRDF to FILE (the summary then goes to stdout)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -129,6 +148,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "lightrocks: error: " << e.what() << " (see `lightrocks --help`)\n";
     return 2;
+  }
+  if (acm_cmd->parsed()) {
+    std::uint64_t samples = 0;
+    if (!lr::ParseCountOption("--samples", acm_samples, 1, samples, std::cerr) ||
+        !lr::ParseCountOption("--seed", acm_seed, 0, acm.seed, std::cerr)) {
+      return 2;
+    }
+    acm.samples = static_cast<std::size_t>(samples);
+    return lr::RunRobotAcmCommand(acm, std::cout, std::cerr);
   }
   if (analyze_cmd->parsed()) {
     if (!lr::FinishAnalyzeOptions(analyze, analyze_format, analyze_config)) return 2;

@@ -483,6 +483,8 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     const KinematicCell::PoseSolution solution = cell_.Solve(target, start_q_, layout);
     execution.note = "not checked: the configuration before it is not known";
     Unchecked(state, kind, target, held, execution.note);
+    // Not the first motion of a cell without `home` (LR611): an earlier motion was not checked.
+    if (cell_.home()) ++report_.motions_blocked;
     robot.known = solution.reachable && solution.collision_free;
     robot.q = solution.q;
     robot.at = robot.known ? target : std::string();
@@ -520,6 +522,8 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     execution.note = "not checked: the target pose is " +
                      std::string(solution.reachable ? "in collision" : "unreachable");
     Unchecked(state, kind, target, held, execution.note);
+    ++report_.motions_blocked;
+    report_.blocking_poses.insert(target);
     robot.known = false;
     robot.at.clear();
     return;
@@ -563,9 +567,40 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
                          : duration / std::min(1.0, speed->number);
   }
   execution.duration = duration;
-  if (fresh) report_.motions.back().duration = duration;
+  if (fresh) {
+    report_.motions.back().duration = duration;
+    CheckJointMargins(state, target, result.q_end, at, witness);
+  }
   robot.q = result.q_end;
   robot.at = target;
+}
+
+void Machine::CheckJointMargins(const State& state, const std::string& target, const Joints& q,
+                                Span at, const std::vector<WitnessStep>& witness) {
+  // The pose table checks the configuration solved from `home` in the initial layout; a path
+  // that reaches the pose on another branch, or a linear motion that ends where IK along the
+  // line ends, can sit nearer a limit: checked here, where the robot actually is.
+  auto taught = taught_q_.find(target);
+  if (taught == taught_q_.end()) {
+    const Joints from = cell_.home().value_or(start_q_);
+    taught = taught_q_.emplace(target, cell_.Solve(target, from, cell_.InitialLayout()).q).first;
+  }
+  bool same = taught->second.size() == q.size();
+  for (std::size_t j = 0; same && j < q.size(); ++j) same = std::abs(taught->second[j] - q[j]) < 1e-6;
+  if (same) return;
+  for (const KinematicCell::TightJoint& tight : cell_.TightJoints(q)) {
+    char buffer[240];
+    std::snprintf(buffer, sizeof buffer,
+                  "on this path `%s` reaches `%s` with joint `%s` %.1f° from its limit (%.0f°); "
+                  "the margin is %.0f°",
+                  chart_.states[state.stack.back().state].name.c_str(), target.c_str(),
+                  tight.joint.c_str(), tight.margin * 180 / M_PI, tight.limit * 180 / M_PI,
+                  cell_.options().joint_limit_margin * 180 / M_PI);
+    if (Diagnostic* d = Report(Code::LR608, at, buffer, witness, state)) {
+      d->notes.push_back({"joints " + KinematicCell::Degrees(q), Span{}});
+      d->notes.push_back({"pose `" + target + "` is taught here", cell_.PoseSpan(target)});
+    }
+  }
 }
 
 void Machine::Unchecked(const State& state, const std::string& kind, const std::string& to,

@@ -246,6 +246,24 @@ SimulationReport Simulate(const Program& program, const ModelSymbol& root, Kinem
     d.help = "verify the process or task that assigns the poses (give it on the command line "
              "with this model)";
   }
+  if (report.motions_blocked > 0) {
+    // The poses are findings of their own (LR601, LR602); this says what they kept from being
+    // checked, so that turning those codes off never hides it and `--werror` can demand that
+    // every motion was checked.
+    std::string poses;
+    for (const std::string& pose : report.blocking_poses) {
+      poses += (poses.empty() ? "`" : ", `") + pose + "`";
+    }
+    Diagnostic& d = sink.Report(
+        Code::LR618, root.file->model_name()->span,
+        "on the simulated paths of `" + root.name + "`, " + std::to_string(report.motions_blocked) +
+            (report.motions_blocked == 1 ? " motion run was" : " motion runs were") +
+            " not checked: " + (poses.empty() ? std::string("they start where an unchecked motion ends")
+                                              : "their target poses " + poses +
+                                                    " are unreachable or in collision, and the "
+                                                    "motions after them start there"));
+    d.help = "fix the poses; the motions to and from them are then checked";
+  }
   // Every path explored, none cut and none stopped (those have their own findings): a declared
   // outcome no path reaches is unreachable in this workcell, whatever the net analysis says from
   // the outcomes alone.

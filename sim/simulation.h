@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +76,10 @@ struct SimulationReport {
   double motion_seconds = 0;        // wall time spent checking them
   std::size_t motions_unknown = 0;  // motion executions not checked (target or start not known)
   std::size_t targets_unknown = 0;  // of them: the target's value was not known (LR616)
+  /// Of them: the target pose is unreachable or in collision, or an earlier such motion left
+  /// the start unknown (LR618), with those target poses.
+  std::size_t motions_blocked = 0;
+  std::set<std::string> blocking_poses;
   bool complete = true;             // false when `max_states` stopped the exploration
   std::optional<double> min_cycle, max_cycle;  // s over complete paths
   std::vector<std::string> outcomes;  // root outcomes reached, in declaration order

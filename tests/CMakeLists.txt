@@ -31,6 +31,14 @@ target_compile_definitions(lr_cli_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_
 add_dependencies(lr_cli_tests lightrocks lightrocks-verify)
 gtest_discover_tests(lr_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
+# `lightrocks robot acm` through the binary, on the published robots in ../shared/robots.
+add_executable(lr_robot_cli_tests cli/robot_acm_test.cc)
+target_link_libraries(lr_robot_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(lr_robot_cli_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LR_BINARY="$<TARGET_FILE:lightrocks>")
+add_dependencies(lr_robot_cli_tests lightrocks lightrocks-verify)
+gtest_discover_tests(lr_robot_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+
 if(LR_FUZZ)
   add_executable(lr_fuzz_frontend fuzz/fuzz_frontend.cc)
   target_link_libraries(lr_fuzz_frontend PRIVATE lr_analysis)
@@ -48,6 +56,8 @@ add_executable(lr_verification_tests
   verification/kinematics_test.cc
   verification/collision_test.cc
   verification/verify_test.cc
+  verification/robot_loading_test.cc
+  verification/self_collision_test.cc
 )
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 target_link_libraries(lr_verification_tests PRIVATE lr_verify_driver lr_verification Eigen3::Eigen

@@ -11,10 +11,26 @@ add_library(lr_verification
   collision_world.cc
   kinematic_cell.cc
   kinematics.cc
+  link_graph.cc
   motion.cc
   robot_model.cc
+  self_collision_sampler.cc
   verify.cc
   workcell_world.cc
+  # The robot description loader (internal/urdf_loader.h says what each file reads).
+  drake_filters.cc
+  mesh.cc
+  srdf.cc
+  urdf_build.cc
+  urdf_chain.cc
+  urdf_joints.cc
+  urdf_links.cc
+  urdf_open.cc
+  urdf_paths.cc
+  urdf_read.cc
+  urdf_tree.cc
+  xacro.cc
+  xml_file.cc
 )
 target_include_directories(lr_verification PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})

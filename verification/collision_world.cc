@@ -5,6 +5,11 @@
 #include <assimp/scene.h>
 #include <fcl/fcl.h>
 
+#include <map>
+#include <mutex>
+
+#include "verification/internal/link_graph.h"
+
 namespace lr::verification {
 namespace {
 
@@ -17,6 +22,27 @@ fcl::Transform3d ToFcl(const Eigen::Isometry3d& X) {
   return T;
 }
 
+// One BVH per mesh, shared by every part and world that uses it: building it is the costly part.
+std::shared_ptr<fcl::CollisionGeometryd> MeshGeometry(const std::shared_ptr<const TriangleMesh>& mesh) {
+  static std::mutex mutex;
+  static std::map<const TriangleMesh*, std::pair<std::weak_ptr<const TriangleMesh>,
+                                                 std::weak_ptr<fcl::BVHModel<fcl::OBBRSSd>>>>
+      cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& [owner, weak] = cache[mesh.get()];
+  if (auto cached = weak.lock(); cached && !owner.expired()) return cached;
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  model->beginModel(static_cast<int>(mesh->triangles.size()), static_cast<int>(mesh->vertices.size()));
+  for (const auto& t : mesh->triangles) {
+    model->addTriangle(mesh->vertices[t[0]], mesh->vertices[t[1]], mesh->vertices[t[2]]);
+  }
+  model->endModel();
+  model->computeLocalAABB();
+  owner = mesh;
+  weak = model;
+  return model;
+}
+
 std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& shape) {
   switch (shape.kind) {
     case CollisionShape::Kind::kBox:
@@ -25,39 +51,35 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& shap
       return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
     case CollisionShape::Kind::kSphere: return std::make_shared<fcl::Sphered>(shape.radius);
     case CollisionShape::Kind::kMesh: {
-      Assimp::Importer importer;
-      const aiScene* scene = importer.ReadFile(
-          shape.mesh_file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-      if (scene == nullptr) return nullptr;
-      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-      model->beginModel();
-      for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* mesh = scene->mMeshes[m];
-        for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-          const aiFace& face = mesh->mFaces[f];
-          if (face.mNumIndices != 3) continue;
-          fcl::Vector3d v[3];
-          for (int k = 0; k < 3; ++k) {
-            const aiVector3D& p = mesh->mVertices[face.mIndices[k]];
-            v[k] = fcl::Vector3d(p.x * shape.scale.x(), p.y * shape.scale.y(), p.z * shape.scale.z());
-          }
-          model->addTriangle(v[0], v[1], v[2]);
-        }
-      }
-      model->endModel();
-      return model;
+      std::shared_ptr<const TriangleMesh> mesh = shape.mesh;
+      if (!mesh) mesh = LoadMesh(shape.mesh_file, shape.scale).mesh;
+      if (!mesh || mesh->triangles.empty()) return nullptr;
+      return MeshGeometry(mesh);
     }
   }
   return nullptr;
+}
+
+// How deep two colliding objects overlap: the deepest contact FCL reports.
+double PenetrationDepth(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
+  fcl::CollisionRequestd request(8, true);
+  fcl::CollisionResultd result;
+  fcl::collide(a, b, request, result);
+  double depth = 0;
+  for (std::size_t k = 0; k < result.numContacts(); ++k) {
+    depth = std::max(depth, result.getContact(k).penetration_depth);
+  }
+  return depth;
 }
 
 struct Part {
   std::string body;  // robot link, tool link or world body name
   bool movable = false;  // world bodies: an `object`
   CollisionObjectPtr object;
-  Eigen::Isometry3d X_LG;
-  int link = -1;       // robot link index, or -1
+  Eigen::Isometry3d X_LG;  // robot parts: in the robot link; tool parts: in the mount link
+  int link = -1;       // robot link index that places the part (the mount link for the tool)
   bool tool = false;   // a tool link (rigid with the mount link)
+  int graph_link = -1;  // index in the LinkGraph (robot and tool parts)
 };
 
 }  // namespace
@@ -73,8 +95,9 @@ struct CollisionWorld::Impl {
   std::vector<WorldBody> bodies;
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> world;
   std::vector<std::pair<int, int>> self_pairs;  // indices into `moving`
-  std::set<std::pair<std::string, std::string>> allowed;
+  std::set<std::pair<std::string, std::string>> allowed;  // contacts in compliant motions
   std::set<std::pair<std::string, std::string>> ignored;
+  CollisionFilters filters;
   int attached = -1;  // index into `fixed`
   Eigen::Isometry3d X_MO = Eigen::Isometry3d::Identity();  // attached object in the mount link
   std::optional<Eigen::AlignedBox3d> grasp_zone;  // in the mount link frame
@@ -85,7 +108,9 @@ struct CollisionWorld::Impl {
     return allowed.contains({a, b}) || allowed.contains({b, a});
   }
   bool Ignored(const std::string& a, const std::string& b) const {
-    return !ignored.empty() && (ignored.contains({a, b}) || ignored.contains({b, a}));
+    return (!ignored.empty() && (ignored.contains({a, b}) || ignored.contains({b, a}))) ||
+           (!filters.allowed.empty() &&
+            (filters.allowed.contains({a, b}) || filters.allowed.contains({b, a})));
   }
   int FindBody(const std::string& name) const {
     for (std::size_t i = 0; i < fixed.size(); ++i) {
@@ -111,32 +136,37 @@ struct CollisionWorld::Impl {
 
 CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d& X_WB,
                                const RobotModel* tool, int mount_link,
-                               std::vector<WorldBody> bodies)
+                               std::vector<WorldBody> bodies, const Eigen::Isometry3d& X_MTool,
+                               CollisionFilters filters)
     : impl_(std::make_unique<Impl>(robot)) {
   Impl& w = *impl_;
   w.X_WB = X_WB;
   w.tool = tool;
   w.mount_link = mount_link;
   w.bodies = std::move(bodies);
+  w.filters = std::move(filters);
   for (std::size_t l = 0; l < robot.links.size(); ++l) {
     for (const CollisionShape& shape : robot.links[l].shapes) {
       auto geometry = MakeGeometry(shape);
       if (!geometry) continue;
       w.moving.push_back({robot.links[l].name, false,
                           std::make_shared<fcl::CollisionObjectd>(geometry), shape.X_LG,
-                          static_cast<int>(l), false});
+                          static_cast<int>(l), false, static_cast<int>(l)});
     }
   }
   if (tool != nullptr && mount_link >= 0) {
     const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tool->dof()));
-    const std::vector<Eigen::Isometry3d> X_ToolL = tool->LinkPoses(none);
+    // Tool links in the mount link's frame: the tool's root sits at X_MTool.
+    std::vector<Eigen::Isometry3d> X_ToolL = tool->LinkPoses(none);
+    for (Eigen::Isometry3d& X : X_ToolL) X = X_MTool * X;
     for (std::size_t l = 0; l < tool->links.size(); ++l) {
       for (const CollisionShape& shape : tool->links[l].shapes) {
         auto geometry = MakeGeometry(shape);
         if (!geometry) continue;
         w.moving.push_back({tool->links[l].name, false,
                             std::make_shared<fcl::CollisionObjectd>(geometry),
-                            X_ToolL[l] * shape.X_LG, mount_link, true});
+                            X_ToolL[l] * shape.X_LG, mount_link, true,
+                            static_cast<int>(robot.links.size() + l)});
       }
     }
     // The grasp zone: between the open fingers (links on prismatic joints) along the axis
@@ -190,17 +220,25 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
       if (!zone.isEmpty()) w.grasp_zone = zone;
     }
   }
-  // Self-collision pairs: robot links that are not adjacent; tool parts against robot links
-  // other than the mount and its neighbour (the tool sits on the mount, and its parts are rigid
-  // with each other).
+  // Self-collision pairs: parts that move relative to each other, on bodies that are not
+  // adjacent, in no filter of the robot's package (SRDF, drake groups) and not allowed by the
+  // workcell. The tool's root is fixed to the mount link, so it is one body with it.
+  const LinkGraph graph(robot, tool, mount_link);
+  std::set<std::pair<std::string, std::string>> filtered;
+  for (const RobotModel* model : {&robot, tool}) {
+    if (model == nullptr) continue;
+    for (const FilteredPair& pair : model->filtered_pairs) {
+      filtered.insert({pair.link_a, pair.link_b});
+      filtered.insert({pair.link_b, pair.link_a});
+    }
+  }
   for (std::size_t a = 0; a < w.moving.size(); ++a) {
     for (std::size_t b = a + 1; b < w.moving.size(); ++b) {
       const Part& pa = w.moving[a];
       const Part& pb = w.moving[b];
-      if (pa.tool && pb.tool) continue;
-      if (pa.link == pb.link) continue;
-      if (robot.Adjacent(pa.link, pb.link)) continue;
-      // Links joined through fixed joints only are rigid with each other.
+      if (!graph.MoveRelative(pa.graph_link, pb.graph_link)) continue;
+      if (graph.Adjacent(pa.graph_link, pb.graph_link)) continue;
+      if (filtered.contains({pa.body, pb.body}) || w.Ignored(pa.body, pb.body)) continue;
       w.self_pairs.push_back({static_cast<int>(a), static_cast<int>(b)});
     }
   }
@@ -292,63 +330,81 @@ StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
   w.Place(q);
   StateCheck result;
   result.clearance = std::numeric_limits<double>::infinity();
-  auto pair_check = [&](const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b,
-                        const std::string& name_a, const std::string& name_b) {
-    if (allow_contacts && w.Allowed(name_a, name_b)) return false;
-    if (w.Ignored(name_a, name_b)) return false;
+  const Part* attached = w.attached >= 0 ? &w.fixed[w.attached] : nullptr;
+  // Returns true when the pair collides (and records it); touching within the contact tolerance
+  // is not a collision, and for a movable object it is a contact that has no clearance to keep.
+  auto pair_check = [&](const Part& pa, const Part& pb) {
+    if (allow_contacts && w.Allowed(pa.body, pb.body)) return false;
+    if (w.Ignored(pa.body, pb.body)) return false;
+    const bool object_pair = pa.movable || pb.movable;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd collision;
-    if (fcl::collide(a, b, request, collision) > 0) {
-      if (!result.in_collision) {
-        result.in_collision = true;
-        result.body_a = name_a;
-        result.body_b = name_b;
+    if (fcl::collide(pa.object.get(), pb.object.get(), request, collision) > 0) {
+      const double tolerance = w.filters.suction && object_pair && (pa.tool || pb.tool)
+                                   ? w.filters.suction_tolerance
+                                   : w.filters.contact_tolerance;
+      const double depth = PenetrationDepth(pa.object.get(), pb.object.get());
+      if (depth > tolerance) {
+        if (!result.in_collision) {
+          result.in_collision = true;
+          result.body_a = pa.body;
+          result.body_b = pb.body;
+          result.self_collision = pa.link >= 0 && pb.link >= 0 && &pa != attached && &pb != attached;
+          result.penetration = depth;
+        }
+        return true;
       }
-      return true;
+      if (with_clearance && !object_pair && 0 < result.clearance) {
+        result.clearance = 0;
+        result.closest_a = pa.body;
+        result.closest_b = pb.body;
+      }
+      return false;
     }
     if (with_clearance) {
       fcl::DistanceRequestd distance_request;
       fcl::DistanceResultd distance;
-      fcl::distance(a, b, distance_request, distance);
-      if (distance.min_distance < result.clearance) {
+      fcl::distance(pa.object.get(), pb.object.get(), distance_request, distance);
+      if (distance.min_distance < result.clearance &&
+          !(object_pair && distance.min_distance <= w.filters.contact_tolerance)) {
         result.clearance = distance.min_distance;
-        result.closest_a = name_a;
-        result.closest_b = name_b;
+        result.closest_a = pa.body;
+        result.closest_b = pb.body;
       }
     }
     return false;
   };
+  auto part_of = [&](const fcl::CollisionObjectd* object) -> const Part* {
+    for (const Part& f : w.fixed) {
+      if (f.object.get() == object) return &f;
+    }
+    return nullptr;
+  };
   // Robot and tool against the world: the broad phase picks candidates.
-  std::vector<const Part*> movers;
-  for (const Part& part : w.moving) movers.push_back(&part);
-  const Part* attached = w.attached >= 0 ? &w.fixed[w.attached] : nullptr;
-  for (const Part* part : movers) {
-    struct Candidates {
-      std::vector<fcl::CollisionObjectd*> objects;
-    } candidates;
+  for (const Part& part : w.moving) {
+    std::vector<const Part*> candidates;
     if (with_clearance) {
       for (const Part& f : w.fixed) {
-        if (attached != &f) candidates.objects.push_back(f.object.get());
+        if (attached != &f) candidates.push_back(&f);
       }
     } else {
       struct Query {
         const fcl::CollisionObjectd* self;
-        Candidates* out;
-      } query{part->object.get(), &candidates};
+        std::vector<fcl::CollisionObjectd*> found;
+      } query{part.object.get(), {}};
       // The broad phase hands over both objects of a candidate pair, in either order.
-      w.world->collide(part->object.get(), &query,
+      w.world->collide(part.object.get(), &query,
                        [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
                          auto* q = static_cast<Query*>(data);
-                         q->out->objects.push_back(a == q->self ? b : a);
+                         q->found.push_back(a == q->self ? b : a);
                          return false;
                        });
-    }
-    for (fcl::CollisionObjectd* object : candidates.objects) {
-      std::string name;
-      for (const Part& f : w.fixed) {
-        if (f.object.get() == object) name = f.body;
+      for (fcl::CollisionObjectd* object : query.found) {
+        if (const Part* f = part_of(object)) candidates.push_back(f);
       }
-      pair_check(part->object.get(), object, part->body, name);
+    }
+    for (const Part* f : candidates) {
+      pair_check(part, *f);
       if (result.in_collision && !with_clearance) return result;
     }
   }
@@ -357,25 +413,28 @@ StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
     if (!with_clearance && !w.moving[a].object->getAABB().overlap(w.moving[b].object->getAABB())) {
       continue;
     }
-    pair_check(w.moving[a].object.get(), w.moving[b].object.get(), w.moving[a].body,
-               w.moving[b].body);
+    pair_check(w.moving[a], w.moving[b]);
     if (result.in_collision && !with_clearance) return result;
   }
   if (attached != nullptr) {
     for (const Part& f : w.fixed) {
       if (&f == attached) continue;
-      pair_check(attached->object.get(), f.object.get(), attached->body, f.body);
+      pair_check(*attached, f);
+      if (result.in_collision && !with_clearance) return result;
     }
     for (const Part& part : w.moving) {
       if (part.tool) continue;  // held between the fingers
       if (part.link == w.mount_link) continue;
-      pair_check(attached->object.get(), part.object.get(), attached->body, part.body);
+      pair_check(*attached, part);
+      if (result.in_collision && !with_clearance) return result;
     }
   }
   return result;
 }
 
-bool CollisionWorld::has_grasp_zone() const { return impl_->grasp_zone.has_value(); }
+bool CollisionWorld::has_grasp_zone() const {
+  return impl_->grasp_zone.has_value() || impl_->filters.suction;
+}
 
 std::vector<std::string> CollisionWorld::ObjectsInGraspZone(const Eigen::VectorXd& q) const {
   const Impl& w = *impl_;
@@ -397,6 +456,40 @@ std::vector<std::string> CollisionWorld::ObjectsInGraspZone(const Eigen::VectorX
 }
 
 bool CollisionWorld::Free(const Eigen::VectorXd& q) const { return !Check(q, false).in_collision; }
+
+std::vector<std::string> CollisionWorld::ObjectsAtPoint(const Eigen::Vector3d& p_W,
+                                                        double tolerance) const {
+  const Impl& w = *impl_;
+  std::vector<std::pair<double, std::string>> found;
+  fcl::CollisionObjectd point(std::make_shared<fcl::Sphered>(1e-6),
+                              ToFcl(Eigen::Isometry3d(Eigen::Translation3d(p_W))));
+  for (const Part& part : w.fixed) {
+    if (!part.movable || (w.attached >= 0 && &part == &w.fixed[w.attached])) continue;
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::distance(&point, part.object.get(), request, result);
+    // A point inside the object is at distance 0 (FCL reports -1 or 0 for overlap).
+    const double distance = std::max(0.0, result.min_distance);
+    if (distance <= tolerance) found.push_back({distance, part.body});
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::string> names;
+  for (auto& [distance, name] : found) names.push_back(std::move(name));
+  return names;
+}
+
+std::vector<std::pair<std::string, std::string>> CollisionWorld::SelfCollisionPairs() const {
+  const Impl& w = *impl_;
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const auto& [a, b] : w.self_pairs) {
+    const std::string& x = w.moving[a].body;
+    const std::string& y = w.moving[b].body;
+    pairs.insert(x < y ? std::make_pair(x, y) : std::make_pair(y, x));
+  }
+  return {pairs.begin(), pairs.end()};
+}
+
+const CollisionFilters& CollisionWorld::filters() const { return impl_->filters; }
 
 std::vector<double> CollisionWorld::SweepRadii() const {
   const Impl& w = *impl_;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "verification/internal/motion.h"
+#include "verification/internal/self_collision_sampler.h"
 #include "verification/internal/workcell_world.h"
 
 namespace lr {
@@ -172,9 +173,12 @@ KinematicCell::PoseSolution KinematicCell::Solve(const std::string& pose, const 
     solution.collision_free = cell_->world->Free(taught.q);
     return solution;
   }
+  // `near (…)` fixes the branch: the solution closest to those joints, wherever the robot comes
+  // from.
+  const Eigen::VectorXd from = taught.near ? *taught.near : ToEigen(q_from);
   bool accepted = false;
   const auto verdict = kin.Solve(
-      taught.X_WT, ToEigen(q_from), [&](const Eigen::VectorXd& q) { return cell_->world->Free(q); },
+      taught.X_WT, from, [&](const Eigen::VectorXd& q) { return cell_->world->Free(q); },
       &accepted);
   if (const auto* unreachable = std::get_if<verification::Unreachable>(&verdict)) {
     solution.why = unreachable->detail;
@@ -184,6 +188,20 @@ KinematicCell::PoseSolution KinematicCell::Solve(const std::string& pose, const 
   solution.collision_free = accepted;
   solution.q = FromEigen(std::get<verification::Reachable>(verdict).q);
   return solution;
+}
+
+std::vector<KinematicCell::TightJoint> KinematicCell::TightJoints(const Joints& q) const {
+  std::vector<TightJoint> tight;
+  const auto& kin = *cell_->kinematics;
+  for (std::size_t j = 0; j < q.size() && j < kin.dof(); ++j) {
+    const auto index = static_cast<Eigen::Index>(j);
+    const double margin = kin.Margin(index, q[j]);
+    if (margin >= options_.joint_limit_margin) continue;
+    const bool lower = q[j] - kin.lower()[index] < kin.upper()[index] - q[j];
+    tight.push_back({kin.robot().joints[kin.robot().dof_joints[j]].name, margin,
+                     lower ? kin.lower()[index] : kin.upper()[index]});
+  }
+  return tight;
 }
 
 Placement KinematicCell::Tcp(const Joints& q) const {
@@ -215,7 +233,11 @@ int KinematicCell::ObjectInGraspZone(const Joints& q, const ObjectLayout& layout
   const Eigen::Vector3d tcp = cell_->kinematics->X_WT(qe).translation();
   int best = -1;
   double best_distance = 0;
-  for (const std::string& name : cell_->world->ObjectsInGraspZone(qe)) {
+  // A suction cup holds what its TCP touches; a gripper what lies between its open fingers.
+  const std::vector<std::string> candidates =
+      cell_->suction ? cell_->world->ObjectsAtPoint(tcp, options_.suction_tolerance)
+                     : cell_->world->ObjectsInGraspZone(qe);
+  for (const std::string& name : candidates) {
     for (std::size_t i = 0; i < object_names_.size(); ++i) {
       if (object_names_[i] != name || static_cast<int>(i) == layout.held) continue;
       const double distance = (cell_->world->BodyPose(name).translation() - tcp).norm();
@@ -237,7 +259,7 @@ ObjectLayout KinematicCell::Grasp(const Joints& q, int object, const ObjectLayou
   next.held = object;
   next.held_in_mount = ToPlacement(X_WM.inverse() * X_WO);
   // An object resting on a table touches it; lifting it off is not a collision.
-  next.lifting_off = cell_->world->BodiesNear(object_names_[object], 1e-4);
+  next.lifting_off = cell_->world->BodiesNear(object_names_[object], options_.contact_tolerance);
   return next;
 }
 
@@ -411,7 +433,9 @@ std::vector<BodyOutline> KinematicCell::Outlines(const Joints& q, const ObjectLa
     for (std::size_t l = 0; l < cell_->tool->links.size() && l < X_ToolL.size(); ++l) {
       for (const auto& shape : cell_->tool->links[l].shapes) {
         BodyOutline body{cell_->tool->links[l].name, BodyOutline::Kind::kToolLink, {}};
-        if (BoxCorners(shape, X_WM * X_ToolL[l] * shape.X_LG, body.corners)) out.push_back(body);
+        if (BoxCorners(shape, X_WM * cell_->X_MTool * X_ToolL[l] * shape.X_LG, body.corners)) {
+          out.push_back(body);
+        }
       }
     }
   }
@@ -437,6 +461,31 @@ std::vector<BodyOutline> KinematicCell::Outlines(const Joints& q, const ObjectLa
     if (BoxCorners(*shape, X_WO, body.corners)) out.push_back(body);
   }
   return out;
+}
+
+void KinematicCell::ExplainSelfCollision(const std::string& a, const std::string& b,
+                                         Diagnostic& d) {
+  if (!usable()) return;
+  if (!sampler_) {
+    sampler_ = std::make_unique<verification::SelfCollisionSampler>(
+        *cell_->robot, cell_->tool ? &*cell_->tool : nullptr, cell_->mount_link, cell_->X_MTool);
+  }
+  double rate = 0;
+  try {
+    rate = sampler_->PairCollisionRate(a, b);
+  } catch (const std::invalid_argument&) {
+    return;  // not two links (a held object): nothing to say about the robot's geometry
+  }
+  if (rate <= 0.5) return;
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer,
+                "`%s` and `%s` collide in %.0f %% of random configurations: overlapping geometry?",
+                a.c_str(), b.c_str(), 100 * rate);
+  d.notes.push_back({buffer, Span{}});
+  if (!d.help) {
+    d.help = "disable the pair with an SRDF (`srdf \"…\"` on the robot line) or `allow " + a +
+             " with " + b + ";` in the workcell";
+  }
 }
 
 std::string KinematicCell::Degrees(const Joints& q) {

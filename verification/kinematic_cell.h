@@ -19,6 +19,7 @@ namespace lr {
 
 namespace verification {
 struct Cell;
+class SelfCollisionSampler;
 }
 
 /// Joint values in SI units (rad, m), in the order of the robot's moving joints.
@@ -116,6 +117,14 @@ class KinematicCell {
   /// The configuration for a taught pose coming from `q_from` (IK for a Cartesian pose,
   /// preferring collision-free solutions in `layout`).
   PoseSolution Solve(const std::string& pose, const Joints& q_from, const ObjectLayout& layout);
+  /// A joint within the configured margin of a limit (LR608).
+  struct TightJoint {
+    std::string joint;
+    double margin = 0;  // rad or m to the nearer limit
+    double limit = 0;   // that limit
+  };
+  /// The joints of `q` within `options().joint_limit_margin` of a limit (unbounded joints never).
+  std::vector<TightJoint> TightJoints(const Joints& q) const;
   /// The TCP in the world.
   Placement Tcp(const Joints& q) const;
   /// True when the TCP at `q` is at the taught pose (0.1 mm, 0.01°).
@@ -152,6 +161,11 @@ class KinematicCell {
   /// without reading the file again).
   std::vector<BodyOutline> Outlines(const Joints& q, const ObjectLayout& layout) const;
 
+  /// For a self-collision between links `a` and `b` at one configuration: when that pair
+  /// collides in more than half of seeded random configurations, a note saying how often (the
+  /// geometry overlaps; the pair is one to filter) and a help to filter it.
+  void ExplainSelfCollision(const std::string& a, const std::string& b, Diagnostic& d);
+
   /// "(0.0, 30.0, …) deg"
   static std::string Degrees(const Joints& q);
 
@@ -164,6 +178,7 @@ class KinematicCell {
   MotionResult Finish(const Joints& q0, MotionResult result) const;
 
   std::unique_ptr<verification::Cell> cell_;
+  std::unique_ptr<verification::SelfCollisionSampler> sampler_;  // made on first use
   VerifyOptions options_;
   std::vector<std::string> object_names_;
   ObjectLayout applied_;  // what the collision world currently holds

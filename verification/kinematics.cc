@@ -39,19 +39,29 @@ Eigen::Matrix3d RotationFromRpy(double roll, double pitch, double yaw) {
 }
 
 Kinematics::Kinematics(const RobotModel& robot, const Eigen::Isometry3d& X_WB,
-                       const Eigen::Isometry3d& X_ET)
+                       const Eigen::Isometry3d& X_ET, int tcp_link)
     : robot_(robot), X_WB_(X_WB), X_ET_(X_ET) {
+  if (tcp_link < 0) tcp_link = robot.tip_link;
   lower_.resize(static_cast<Eigen::Index>(robot.dof()));
   upper_.resize(static_cast<Eigen::Index>(robot.dof()));
   for (std::size_t k = 0; k < robot.dof(); ++k) {
     lower_[k] = robot.joints[robot.dof_joints[k]].lower;
     upper_[k] = robot.joints[robot.dof_joints[k]].upper;
   }
-  for (int j = robot.links[robot.tip_link].parent_joint; j >= 0;
+  for (int j = robot.links[tcp_link].parent_joint; j >= 0;
        j = robot.links[robot.joints[j].parent_link].parent_joint) {
     chain_.push_back(j);
   }
   std::reverse(chain_.begin(), chain_.end());
+}
+
+std::pair<double, double> Kinematics::SampleRange(Eigen::Index j, double center) const {
+  if (std::isfinite(lower_[j]) && std::isfinite(upper_[j])) return {lower_[j], upper_[j]};
+  return {center - M_PI, center + M_PI};
+}
+
+double Kinematics::Margin(Eigen::Index j, double value) const {
+  return std::min(value - lower_[j], upper_[j] - value);
 }
 
 std::vector<Eigen::Isometry3d> Kinematics::X_WL(const Eigen::VectorXd& q) const {
@@ -66,7 +76,7 @@ Eigen::Isometry3d Kinematics::X_WT(const Eigen::VectorXd& q) const {
   for (int j : chain_) {
     const Joint& joint = robot_.joints[j];
     X = X * joint.X_PJ;
-    const double value = joint.dof >= 0 ? q[joint.dof] : joint.fixed_value;
+    const double value = robot_.JointValue(j, q);
     if (joint.type == Joint::Type::kPrismatic) {
       X.translate(value * joint.axis);
     } else if (joint.type != Joint::Type::kFixed) {
@@ -86,10 +96,12 @@ Eigen::MatrixXd Kinematics::Jacobian(const Eigen::VectorXd& q) const {
     const Joint& joint = robot_.joints[j];
     X = X * joint.X_PJ;
     if (joint.dof >= 0) {
-      origins.push_back(X.translation());
-      axes.push_back(X.linear() * joint.axis);
+      origins.resize(std::max<std::size_t>(origins.size(), joint.dof + 1), Eigen::Vector3d::Zero());
+      axes.resize(std::max<std::size_t>(axes.size(), joint.dof + 1), Eigen::Vector3d::Zero());
+      origins[joint.dof] = X.translation();
+      axes[joint.dof] = X.linear() * joint.axis;
     }
-    const double value = joint.dof >= 0 ? q[joint.dof] : joint.fixed_value;
+    const double value = robot_.JointValue(j, q);
     if (joint.type == Joint::Type::kPrismatic) {
       X.translate(value * joint.axis);
     } else if (joint.type != Joint::Type::kFixed) {
@@ -97,6 +109,9 @@ Eigen::MatrixXd Kinematics::Jacobian(const Eigen::VectorXd& q) const {
     }
   }
   const Eigen::Vector3d p_WT = (X * X_ET_).translation();
+  // Degrees of freedom that do not lie between the root and the TCP do not move it.
+  origins.resize(dof(), Eigen::Vector3d::Zero());
+  axes.resize(dof(), Eigen::Vector3d::Zero());
   Eigen::MatrixXd J(6, static_cast<Eigen::Index>(dof()));
   for (std::size_t k = 0; k < dof(); ++k) {
     const Joint& joint = robot_.joints[robot_.dof_joints[k]];
@@ -116,11 +131,13 @@ void Kinematics::ForwardWithJacobian(const Eigen::VectorXd& q, Eigen::Isometry3d
                                      JacobianMatrix& J) const {
   const auto n = static_cast<Eigen::Index>(dof());
   Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDof> origins(3, n), axes(3, n);
+  origins.setZero();
+  axes.setZero();
   Eigen::Isometry3d X = X_WB_;
   for (int j : chain_) {
     const Joint& joint = robot_.joints[j];
     X = X * joint.X_PJ;
-    const double value = joint.dof >= 0 ? q[joint.dof] : joint.fixed_value;
+    const double value = robot_.JointValue(j, q);
     if (joint.dof >= 0) {
       origins.col(joint.dof) = X.translation();
       axes.col(joint.dof) = X.linear() * joint.axis;
@@ -192,9 +209,8 @@ bool Kinematics::Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& 
   return false;
 }
 
-std::pair<double, double> Kinematics::ShoulderDistanceAndReach(const Eigen::Vector3d& p_W) const {
-  // The shoulder is the second moving joint's origin (where the first two axes meet on
-  // anthropomorphic arms); the reach sums the link offsets after it and the TCP offset.
+Eigen::Vector3d Kinematics::ShoulderPoint() const {
+  if (dof() == 0) return X_WB_.translation();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dof()));
   const std::vector<Eigen::Isometry3d> X = X_WL(zero);
   // The shoulder is the first moving joint, or the second when it lies on the first one's axis
@@ -209,15 +225,70 @@ std::pair<double, double> Kinematics::ShoulderDistanceAndReach(const Eigen::Vect
     if ((offset - offset.dot(axis) * axis).norm() < 1e-9) shoulder_index = 1;
   }
   const Joint& shoulder = robot_.joints[robot_.dof_joints[shoulder_index]];
-  const Eigen::Vector3d p_WS = (X[shoulder.parent_link] * shoulder.X_PJ).translation();
-  double reach = X_ET_.translation().norm();
-  bool after = false;
-  for (int j = robot_.links[robot_.tip_link].parent_joint; j >= 0;
-       j = robot_.links[robot_.joints[j].parent_link].parent_joint) {
-    if (j == robot_.dof_joints[shoulder_index]) after = true;
-    if (!after) reach += robot_.joints[j].X_PJ.translation().norm();
-  }
-  return {(p_W - p_WS).norm(), reach};
+  return (X[shoulder.parent_link] * shoulder.X_PJ).translation();
+}
+
+double Kinematics::Reach() const {
+  // The farthest the TCP gets from the shoulder within the joint limits: the largest of seeded
+  // Halton samples, then a coordinate ascent from the best few (a sum of link lengths overstates
+  // the reach of arms with offsets, such as the UR5, by a third).
+  std::call_once(reach_once_, [this] {
+    const Eigen::Vector3d p_WS = ShoulderPoint();
+    const auto n = static_cast<Eigen::Index>(dof());
+    auto distance = [&](const Eigen::VectorXd& q) { return (X_WT(q).translation() - p_WS).norm(); };
+    if (n == 0) {
+      reach_ = distance(Eigen::VectorXd());
+      return;
+    }
+    constexpr int kSamples = 4096;
+    constexpr std::size_t kAscents = 8;
+    std::vector<std::pair<double, Eigen::VectorXd>> best;
+    for (int k = 1; k <= kSamples; ++k) {
+      Eigen::VectorXd q(n);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const auto [lo, hi] = SampleRange(j);
+        q[j] = lo + Halton(k, kPrimes[j % 12]) * (hi - lo);
+      }
+      best.push_back({distance(q), q});
+      std::push_heap(best.begin(), best.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+      if (best.size() > kAscents) {
+        std::pop_heap(best.begin(), best.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first; });
+        best.pop_back();
+      }
+    }
+    double reach = 0;
+    for (auto& [value, q] : best) {
+      for (double step = 0.1; step > 1e-5; step *= 0.5) {
+        bool improved = true;
+        while (improved) {
+          improved = false;
+          for (Eigen::Index j = 0; j < n; ++j) {
+            const auto [lo, hi] = SampleRange(j, q[j]);
+            for (double sign : {1.0, -1.0}) {
+              Eigen::VectorXd trial = q;
+              trial[j] = std::clamp(q[j] + sign * step * (hi - lo), std::max(lo, lower_[j]),
+                                    std::min(hi, upper_[j]));
+              const double d = distance(trial);
+              if (d > value + 1e-12) {
+                value = d;
+                q = trial;
+                improved = true;
+              }
+            }
+          }
+        }
+      }
+      reach = std::max(reach, value);
+    }
+    reach_ = reach;
+  });
+  return reach_;
+}
+
+std::pair<double, double> Kinematics::ShoulderDistanceAndReach(const Eigen::Vector3d& p_W) const {
+  return {(p_W - ShoulderPoint()).norm(), Reach()};
 }
 
 IkVerdict Kinematics::Solve(const Eigen::Isometry3d& X_WT_target, const Eigen::VectorXd& q_from,
@@ -232,7 +303,13 @@ IkVerdict Kinematics::Solve(const Eigen::Isometry3d& X_WT_target, const Eigen::V
     const double margin = std::min((q - lower_).minCoeff(), (upper_ - q).minCoeff());
     return std::make_pair(margin < kComfortableMargin, (q - q_from).norm());
   };
-  auto consider = [&](const Eigen::VectorXd& q) {
+  auto consider = [&](Eigen::VectorXd q) {
+    // An unbounded joint takes the turn nearest to where it comes from.
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (!std::isfinite(lower_[j]) && !std::isfinite(upper_[j])) {
+        q[j] = q_from[j] + std::remainder(q[j] - q_from[j], 2 * M_PI);
+      }
+    }
     const bool ok = !accept || accept(q);
     auto& slot = ok ? best_accepted : best_rejected;
     if (!slot || key(q) < key(*slot)) slot = q;
@@ -252,7 +329,8 @@ IkVerdict Kinematics::Solve(const Eigen::Isometry3d& X_WT_target, const Eigen::V
     for (Eigen::Index j = 0; j < n; ++j) {
       const double u = 2 * Halton(k, kPrimes[j % 12]) - 1;  // in [-1, 1)
       const double center = std::clamp(q_from[j], lower_[j], upper_[j]);
-      seed[j] = std::clamp(center + u * reach * (upper_[j] - lower_[j]), lower_[j], upper_[j]);
+      const auto [lo, hi] = SampleRange(j, center);
+      seed[j] = std::clamp(center + u * reach * (hi - lo), lower_[j], upper_[j]);
     }
     if (Descend(X_WT_target, seed, true, options)) consider(seed);
   }
@@ -272,7 +350,8 @@ IkVerdict Kinematics::Solve(const Eigen::Isometry3d& X_WT_target, const Eigen::V
   for (int k = 0; k <= options.restarts / 2; ++k) {
     Eigen::VectorXd seed(n);
     for (Eigen::Index j = 0; j < n; ++j) {
-      seed[j] = k == 0 ? q_from[j] : lower_[j] + Halton(k, kPrimes[j % 12]) * (upper_[j] - lower_[j]);
+      const auto [lo, hi] = SampleRange(j, q_from[j]);
+      seed[j] = k == 0 ? q_from[j] : lo + Halton(k, kPrimes[j % 12]) * (hi - lo);
     }
     if (Descend(X_WT_target, seed, false, options)) {
       std::string joints;

@@ -88,14 +88,33 @@ MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
     const double sigma_min = svd.singularValues().minCoeff();
     // A joint jump: the joints move much more than the TCP step needs.
     const std::size_t joint_steps = StepsFor(radii, next - q, options.resolution);
-    if (sigma_min < options.min_singular_value || joint_steps > 8) {
+    // Two rules, and the finding says which fired, with its value and threshold: the Jacobian's
+    // smallest singular value, and a joint jump (the joints move more between two TCP steps of
+    // half the resolution than 8 resolution steps of the robot, as near a singularity or a
+    // branch change).
+    constexpr std::size_t kMaxJointSteps = 8;
+    if (sigma_min < options.min_singular_value || joint_steps > kMaxJointSteps) {
       result.verdict = MotionCheck::Verdict::kSingular;
       result.fraction = t;
-      char buffer[160];
-      std::snprintf(buffer, sizeof buffer,
-                    "the arm passes a singularity at %.0f%% of the line (smallest singular value "
-                    "of the Jacobian %.2g, largest joint step %.1f°)",
-                    100 * t, sigma_min, (next - q).cwiseAbs().maxCoeff() * 180 / M_PI);
+      char buffer[240];
+      if (sigma_min < options.min_singular_value) {
+        std::snprintf(buffer, sizeof buffer,
+                      "the arm passes a singularity at %.0f%% of the line: the smallest singular "
+                      "value of the Jacobian is %.2g, below the threshold %.2g",
+                      100 * t, sigma_min, options.min_singular_value);
+      } else {
+        Eigen::Index joint = 0;
+        const double jump = (next - q).cwiseAbs().maxCoeff(&joint);
+        const Joint& j = kinematics.robot().joints[kinematics.robot().dof_joints[joint]];
+        const double allowed = static_cast<double>(kMaxJointSteps) * options.resolution;
+        std::snprintf(buffer, sizeof buffer,
+                      "the joints jump at %.0f%% of the line: `%s` turns %.1f° for a TCP step of "
+                      "%.1f mm, moving the robot %.1f mm where %.1f mm is the most (8 steps of "
+                      "the %.1f mm resolution)",
+                      100 * t, j.name.c_str(), jump * 180 / M_PI, 0.5 * options.resolution * 1000,
+                      static_cast<double>(joint_steps) * options.resolution * 1000, allowed * 1000,
+                      options.resolution * 1000);
+      }
       result.detail = buffer;
       return result;
     }
@@ -202,7 +221,7 @@ std::optional<std::vector<Eigen::VectorXd>> PlanDetour(const CollisionWorld& wor
   // The same no-gap resolution as the direct check: the longest joint-space segment between
   // checks is the resolution over the largest sweep radius, as a fraction of the space extent.
   const std::vector<double> radii = world.SweepRadii();
-  const double max_radius = *std::max_element(radii.begin(), radii.end());
+  const double max_radius = radii.empty() ? 1.0 : *std::max_element(radii.begin(), radii.end());
   setup.getSpaceInformation()->setStateValidityCheckingResolution(
       std::max(1e-4, 0.002 / std::max(max_radius, 1e-3) / space->getMaximumExtent()));
   ob::ScopedState<> start(space), goal(space);

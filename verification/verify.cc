@@ -30,9 +30,14 @@ std::string Meters(double value) {
 
 class Verifier {
  public:
-  Verifier(const Program& program, Cell& cell, const std::vector<bool>& requested,
-           DiagnosticSink& sink, const VerifyOptions& options)
-      : program_(program), cell_(cell), requested_(requested), sink_(sink), options_(options) {}
+  Verifier(const Program& program, KinematicCell& kinematic_cell,
+           const std::vector<bool>& requested, DiagnosticSink& sink, const VerifyOptions& options)
+      : program_(program),
+        kinematic_cell_(kinematic_cell),
+        cell_(kinematic_cell.internal()),
+        requested_(requested),
+        sink_(sink),
+        options_(options) {}
 
   void CheckBindings();
   void CheckPoses();
@@ -54,6 +59,7 @@ class Verifier {
                      PoseRow& row);
 
   const Program& program_;
+  KinematicCell& kinematic_cell_;
   Cell& cell_;
   const std::vector<bool>& requested_;
   DiagnosticSink& sink_;
@@ -104,16 +110,19 @@ void Verifier::StateFindings(const std::string& name, const Eigen::VectorXd& q, 
                              Span taught, PoseRow& row) {
   const auto& kin = *cell_.kinematics;
   const verification::StateCheck state = cell_.world->Check(q, true);
-  row.clearance = state.clearance;
+  row.clearance = state.in_collision ? std::numeric_limits<double>::quiet_NaN() : state.clearance;
   row.closest = state.in_collision ? state.body_a + " – " + state.body_b
                                    : state.closest_a + " – " + state.closest_b;
   if (state.in_collision) {
     row.verdict = "collides";
+    row.penetration = state.penetration;
     Diagnostic& d = sink_.Report(Code::LR602, use,
                                  "at taught pose `" + name + "` `" + state.body_a +
-                                     "` collides with `" + state.body_b + "`");
+                                     "` collides with `" + state.body_b + "` (" +
+                                     Meters(state.penetration) + " deep)");
     d.notes.push_back({"pose `" + name + "` is taught here", taught});
     d.notes.push_back({"joints " + Degrees(q), Span{}});
+    if (state.self_collision) kinematic_cell_.ExplainSelfCollision(state.body_a, state.body_b, d);
     return;
   }
   if (state.clearance < options_.min_clearance) {
@@ -124,24 +133,19 @@ void Verifier::StateFindings(const std::string& name, const Eigen::VectorXd& q, 
                                      Meters(options_.min_clearance));
     d.notes.push_back({"pose `" + name + "` is taught here", taught});
   }
-  // Joint-limit margins.
+  // Joint-limit margins (an unbounded joint has none to keep).
   double worst = std::numeric_limits<double>::infinity();
-  for (Eigen::Index j = 0; j < q.size(); ++j) {
-    const double margin = std::min(q[j] - kin.lower()[j], kin.upper()[j] - q[j]);
-    worst = std::min(worst, margin);
-    if (margin < options_.joint_limit_margin) {
-      const auto& joint = kin.robot().joints[kin.robot().dof_joints[j]];
-      char buffer[200];
-      std::snprintf(buffer, sizeof buffer,
-                    "at taught pose `%s` joint `%s` is %.1f° from its limit (%.0f°); the margin is "
-                    "%.0f°",
-                    name.c_str(), joint.name.c_str(), margin * 180 / M_PI,
-                    (q[j] - kin.lower()[j] < kin.upper()[j] - q[j] ? kin.lower()[j] : kin.upper()[j]) *
-                        180 / M_PI,
-                    options_.joint_limit_margin * 180 / M_PI);
-      Diagnostic& d = sink_.Report(Code::LR608, use, buffer);
-      d.notes.push_back({"pose `" + name + "` is taught here", taught});
-    }
+  for (Eigen::Index j = 0; j < q.size(); ++j) worst = std::min(worst, kin.Margin(j, q[j]));
+  for (const KinematicCell::TightJoint& tight :
+       kinematic_cell_.TightJoints(Joints(q.data(), q.data() + q.size()))) {
+    char buffer[200];
+    std::snprintf(buffer, sizeof buffer,
+                  "at taught pose `%s` joint `%s` is %.1f° from its limit (%.0f°); the margin is "
+                  "%.0f°",
+                  name.c_str(), tight.joint.c_str(), tight.margin * 180 / M_PI,
+                  tight.limit * 180 / M_PI, options_.joint_limit_margin * 180 / M_PI);
+    Diagnostic& d = sink_.Report(Code::LR608, use, buffer);
+    d.notes.push_back({"pose `" + name + "` is taught here", taught});
   }
   row.worst_margin = worst;
 }
@@ -170,29 +174,35 @@ const Verifier::PoseState& Verifier::Pose(const std::string& name, Span use) {
         d.notes.push_back({"pose `" + name + "` is taught here", taught.span});
         row.verdict = "outside joint limits";
         row.joints = Degrees(state.q);
+        row.q = Joints(state.q.data(), state.q.data() + state.q.size());
+        row.solved_from = "taught joints";
         report_.poses.push_back(row);
         return state;
       }
     }
+    row.solved_from = taught.from_srdf ? "SRDF group state" : "taught joints";
   } else {
-    bool accepted = false;
-    const auto verdict = kin.Solve(
-        taught.X_WT, cell_.home,
-        [&](const Eigen::VectorXd& q) { return cell_.world->Free(q); }, &accepted);
-    if (const auto* unreachable = std::get_if<verification::Unreachable>(&verdict)) {
+    // The same solve as the simulation's first motion from `home`: one answer per start.
+    const KinematicCell::PoseSolution solution = kinematic_cell_.Solve(
+        name, Joints(cell_.home.data(), cell_.home.data() + cell_.home.size()),
+        kinematic_cell_.InitialLayout());
+    if (!solution.reachable) {
       Diagnostic& d = sink_.Report(Code::LR601, use,
-                                   "taught pose `" + name + "` is unreachable: " +
-                                       unreachable->detail);
+                                   "taught pose `" + name + "` is unreachable: " + solution.why);
       d.notes.push_back({"pose `" + name + "` is taught here", taught.span});
       row.verdict = "unreachable";
       report_.poses.push_back(row);
       return state;
     }
-    state.q = std::get<verification::Reachable>(verdict).q;
+    state.q = Eigen::Map<const Eigen::VectorXd>(solution.q.data(),
+                                                static_cast<Eigen::Index>(solution.q.size()));
+    row.solved_from = taught.near ? "IK near " + Degrees(*taught.near)
+                                  : std::string(cell_.has_home ? "IK from `home`" : "IK from zero joints");
   }
   state.reachable = true;
   row.verdict = "ok";
   row.joints = Degrees(state.q);
+  row.q = Joints(state.q.data(), state.q.data() + state.q.size());
   const std::size_t before = sink_.diagnostics().size();
   StateFindings(name, state.q, use, taught.span, row);
   state.collision_free = row.verdict != "collides";
@@ -253,7 +263,7 @@ auto Verify(const Program& program, KinematicCell& cell, const std::vector<bool>
             DiagnosticSink& sink) -> VerifyReport {
   if (!cell.usable()) return {};
   const VerifyOptions& options = cell.options();
-  Verifier verifier(program, cell.internal(), requested, sink, options);
+  Verifier verifier(program, cell, requested, sink, options);
   verifier.CheckBindings();
   verifier.CheckPoses();
   VerifyReport report = verifier.Take();
@@ -277,16 +287,20 @@ std::unique_ptr<KinematicCell> BuildKinematicCell(const Program& program,
 }
 
 std::string RenderVerifyTables(const VerifyReport& report) {
-  std::string out = "\n| pose | verdict | joints | min clearance | closest bodies |\n|---|---|---|---:|---|\n";
+  std::string out =
+      "\n| pose | verdict | joints | solved from | min clearance | closest bodies |\n"
+      "|---|---|---|---|---:|---|\n";
   char buffer[64];
   for (const PoseRow& row : report.poses) {
-    if (std::isfinite(row.clearance)) {
+    if (row.verdict == "collides") {
+      std::snprintf(buffer, sizeof buffer, "%.1f mm deep", row.penetration * 1000);
+    } else if (std::isfinite(row.clearance)) {
       std::snprintf(buffer, sizeof buffer, "%.1f mm", row.clearance * 1000);
     } else {
       std::snprintf(buffer, sizeof buffer, "-");
     }
-    out += "| " + row.pose + " | " + row.verdict + " | " + row.joints + " | " + buffer + " | " +
-           row.closest + " |\n";
+    out += "| " + row.pose + " | " + row.verdict + " | " + row.joints + " | " + row.solved_from +
+           " | " + buffer + " | " + row.closest + " |\n";
   }
   out += "\n| action | from | to | kind | holding | verdict | states checked | duration |\n|---|---|---|---|---|---|---:|---:|\n";
   for (const MotionRow& row : report.motions) {

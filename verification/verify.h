@@ -18,9 +18,13 @@ namespace lr {
 struct PoseRow {
   std::string pose;
   std::string verdict;  // "ok", "unreachable", "collides", …
-  std::string joints;   // degrees
-  double clearance = 0;  // m
-  std::string closest;   // "a – b"
+  std::string joints;   // degrees, for text tables (0.1°)
+  Joints q;             // the configuration, rad or m at full precision (JSON, re-teaching)
+  /// How the configuration was found: "taught joints", "IK from `home`", "IK near (…)".
+  std::string solved_from;
+  double clearance = 0;    // m; NaN when it was not measured
+  double penetration = 0;  // m, when the verdict is "collides": how deep the pair overlaps
+  std::string closest;     // "a – b"
   double worst_margin = 0;  // rad to the nearest joint limit
 };
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "analysis/constant.h"
+#include "frontend/lexer.h"
 
 namespace lr::verification {
 namespace {
@@ -27,6 +28,100 @@ Eigen::Isometry3d Place(const ast::Vec3& at, const std::optional<ast::Vec3>& rpy
 }  // namespace
 
 std::optional<double> Evaluate(const ast::Expr* expr) { return ConstantValue(expr); }
+
+namespace {
+
+std::vector<double> Values(const std::vector<ast::ExprPtr>& exprs) {
+  std::vector<double> values;
+  for (const ast::ExprPtr& expr : exprs) values.push_back(Evaluate(expr.get()).value_or(0));
+  return values;
+}
+
+Eigen::VectorXd VectorOf(const std::vector<double>& values) {
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+// "did you mean `x`?" for the closest of `names` within two edits (or a third of the length).
+std::optional<std::string> Closest(const std::string& name, const std::vector<std::string>& names) {
+  std::optional<std::string> best;
+  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
+  for (const std::string& candidate : names) {
+    const std::size_t distance = EditDistance(name, candidate);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+// `allow A with B;` as pairs of collision bodies: a robot or tool name stands for all its links.
+std::set<std::pair<std::string, std::string>> AllowedPairs(const ast::Workcell& workcell,
+                                                           const Cell& cell,
+                                                           const std::vector<WorldBody>& bodies,
+                                                           DiagnosticSink& sink) {
+  std::map<std::string, std::vector<std::string>> members;  // name -> collision bodies
+  std::vector<std::string> names;
+  auto add = [&](const std::string& name, const std::string& member) {
+    members[name].push_back(member);
+  };
+  for (const RobotModel* model : {cell.robot ? &*cell.robot : nullptr, cell.tool ? &*cell.tool : nullptr}) {
+    if (model == nullptr) continue;
+    const std::string& device = model == &*cell.robot ? cell.robot_name : cell.tool_name;
+    for (const Link& link : model->links) {
+      add(link.name, link.name);
+      add(device, link.name);
+    }
+  }
+  for (const WorldBody& body : bodies) add(body.name, body.name);
+  for (const auto& [name, list] : members) names.push_back(name);
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const ast::WorkcellItem& item : workcell.items) {
+    const auto* allow = std::get_if<ast::AllowItem>(&item.item);
+    if (allow == nullptr) continue;
+    bool known = true;
+    for (const ast::LinkName* name : {&allow->first, &allow->second}) {
+      if (members.contains(name->name.name)) continue;
+      known = false;
+      Diagnostic& d = sink.Report(Code::LR105, name->name.span,
+                                  "`" + name->name.name + "` is no link of the robot or the tool "
+                                  "and no obstacle or object of workcell `" +
+                                      workcell.name.name + "`");
+      if (auto suggestion = Closest(name->name.name, names)) {
+        d.help = "did you mean `" + *suggestion + "`?";
+      }
+    }
+    if (!known) continue;
+    for (const std::string& a : members[allow->first.name.name]) {
+      for (const std::string& b : members[allow->second.name.name]) {
+        if (a != b) pairs.insert({a, b});
+      }
+    }
+  }
+  return pairs;
+}
+
+// SRDF group states become taught joint poses (a workcell pose of the same name wins); joints the
+// state does not name keep the `home` values.
+void AddNamedStates(Cell& cell) {
+  const RobotModel& robot = *cell.robot;
+  for (const NamedState& state : robot.named_states) {
+    if (cell.poses.contains(state.name)) continue;
+    TaughtPose taught;
+    taught.name = state.name;
+    taught.span = state.span;
+    taught.joints = true;
+    taught.from_srdf = true;
+    taught.q = cell.home;
+    for (const auto& [joint_name, value] : state.values) {
+      const int joint = robot.FindJoint(joint_name);
+      if (joint >= 0 && robot.joints[joint].dof >= 0) taught.q[robot.joints[joint].dof] = value;
+    }
+    cell.poses[taught.name] = std::move(taught);
+  }
+}
+
+}  // namespace
 
 std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string& workcell_path,
                                 SourceManager& sources, DiagnosticSink& sink,
@@ -63,15 +158,17 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
         case ast::ShapeKind::kMesh: {
           body.shape.kind = CollisionShape::Kind::kMesh;
           const fs::path mesh = folder / shape->file.value;
-          if (!fs::is_regular_file(mesh)) {
+          const double scale = shape->scale ? Evaluate(shape->scale.get()).value_or(1) : 1;
+          body.shape.scale = Eigen::Vector3d::Constant(scale);
+          const MeshLoad load = LoadMesh(mesh.string(), body.shape.scale);
+          if (!load.mesh) {
             sink.Report(Code::LR610, shape->file_span,
-                        "mesh `" + shape->file.value + "` of `" + shape->name.name +
-                            "` cannot be found (relative to the workcell)");
+                        "mesh `" + shape->file.value + "` of `" + shape->name.name + "` (relative to "
+                        "the workcell): " + load.problem);
             continue;
           }
           body.shape.mesh_file = mesh.string();
-          const double scale = shape->scale ? Evaluate(shape->scale.get()).value_or(1) : 1;
-          body.shape.scale = Eigen::Vector3d::Constant(scale);
+          body.shape.mesh = load.mesh;
           break;
         }
       }
@@ -94,29 +191,65 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
   }
   UrdfOptions robot_options;
   robot_options.packages = options.packages;
-  if (tool_item != nullptr) robot_options.tip_link = tool_item->mount.name;
+  robot_options.allowed_dirs = options.model_roots;
+  if (robot_item->tip) {
+    robot_options.tip_link = robot_item->tip->name.name;
+    robot_options.tip_span = robot_item->tip->name.span;
+  }
+  if (tool_item != nullptr) {
+    robot_options.mount_link = tool_item->mount.name;
+    robot_options.mount_span = tool_item->mount.span;
+  }
+  if (robot_item->srdf) {
+    robot_options.srdf_path = (folder / robot_item->srdf->value).string();
+    robot_options.srdf_referenced_at = robot_item->srdf_span;
+  }
   cell->robot_name = robot_item->name.name;
   cell->robot = LoadUrdf((folder / robot_item->urdf.value).string(), robot_options, sources, sink,
                          robot_item->urdf_span);
   if (!cell->robot) return cell;
   Eigen::Isometry3d X_WB = Place(robot_item->base, robot_item->rpy);
   Eigen::Isometry3d X_ET = Eigen::Isometry3d::Identity();
-  int mount = cell->robot->tip_link;
+  cell->mount_link = cell->robot->tip_link;
   if (tool_item != nullptr) {
+    cell->mount_link = cell->robot->FindLink(tool_item->mount.name);
+    if (cell->mount_link < 0) return cell;  // LR610 from LoadUrdf, with the robot's links
     cell->tool_name = tool_item->name.name;
     UrdfOptions tool_options;
     tool_options.packages = options.packages;
+    tool_options.allowed_dirs = options.model_roots;
     tool_options.chain = false;  // a tool is rigid during verification: fingers open
+    tool_options.open = Values(tool_item->open);
+    tool_options.open_span = tool_item->open_span;
     cell->tool = LoadUrdf((folder / tool_item->urdf.value).string(), tool_options, sources, sink,
                           tool_item->urdf_span);
     X_ET = Place(tool_item->tcp, tool_item->rpy);
+    if (tool_item->mount_at) cell->X_MTool = Place(*tool_item->mount_at, tool_item->mount_rpy);
+    if (!tool_item->mount_at && tool_item->mount_rpy) {
+      const Eigen::Vector3d angles = Vec(*tool_item->mount_rpy);
+      cell->X_MTool.linear() = RotationFromRpy(angles.x(), angles.y(), angles.z());
+    }
+    cell->suction = tool_item->suction;
   }
-  cell->kinematics = std::make_unique<Kinematics>(*cell->robot, X_WB, X_ET);
+  cell->kinematics = std::make_unique<Kinematics>(*cell->robot, X_WB, X_ET, cell->mount_link);
+  CollisionFilters filters;
+  filters.allowed = AllowedPairs(workcell, *cell, bodies, sink);
+  filters.contact_tolerance = options.contact_tolerance;
+  filters.suction = cell->suction;
+  filters.suction_tolerance = options.suction_tolerance;
   cell->world = std::make_unique<CollisionWorld>(*cell->robot, X_WB,
-                                                 cell->tool ? &*cell->tool : nullptr, mount,
-                                                 std::move(bodies));
+                                                 cell->tool ? &*cell->tool : nullptr,
+                                                 cell->mount_link, std::move(bodies),
+                                                 cell->X_MTool, std::move(filters));
   cell->world->SetAllowedContacts(contacts);
   const std::size_t dof = cell->robot->dof();
+  auto joint_count_matches = [&](std::size_t count, Span span, const std::string& what) {
+    if (count == dof) return true;
+    sink.Report(Code::LR610, span,
+                what + " has " + std::to_string(count) + " joint values; robot `" +
+                    cell->robot->name + "` has " + std::to_string(dof) + " moving joints");
+    return false;
+  };
   for (const ast::WorkcellItem& item : workcell.items) {
     const auto* pose = std::get_if<ast::PoseItem>(&item.item);
     if (pose == nullptr) continue;
@@ -125,19 +258,18 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
     taught.span = item.span;
     taught.joints = pose->is_joint_pose;
     if (pose->is_joint_pose) {
-      taught.q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pose->joints.size()));
-      for (std::size_t j = 0; j < pose->joints.size(); ++j) {
-        taught.q[static_cast<Eigen::Index>(j)] = Evaluate(pose->joints[j].get()).value_or(0);
-      }
-      if (pose->joints.size() != dof) {
-        sink.Report(Code::LR610, pose->joints_span,
-                    "pose `" + pose->name.name + "` has " + std::to_string(pose->joints.size()) +
-                        " joint values; robot `" + cell->robot->name + "` has " +
-                        std::to_string(dof) + " moving joints");
+      taught.q = VectorOf(Values(pose->joints));
+      if (!joint_count_matches(pose->joints.size(), pose->joints_span,
+                               "pose `" + pose->name.name + "`")) {
         continue;
       }
     } else {
       taught.X_WT = Place(*pose->at, pose->rpy);
+      if (!pose->near.empty() &&
+          joint_count_matches(pose->near.size(), pose->near_span,
+                              "`near` of pose `" + pose->name.name + "`")) {
+        taught.near = VectorOf(Values(pose->near));
+      }
     }
     if (taught.name == "home" && taught.joints) {
       cell->home = taught.q;
@@ -146,6 +278,11 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
     cell->poses[taught.name] = std::move(taught);
   }
   if (!cell->has_home) cell->home = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dof));
+  AddNamedStates(*cell);
+  if (!cell->has_home && cell->poses.contains("home")) {
+    cell->home = cell->poses.at("home").q;
+    cell->has_home = true;
+  }
   return cell;
 }
 

@@ -102,6 +102,10 @@ class Machine {
   void ReportMotion(const State& state, const std::string& kind, const std::string& to,
                     Span at, const MotionResult& result, const Joints& q_target,
                     const ObjectLayout& layout, const std::vector<WitnessStep>& witness);
+  /// LR608 at the configuration a motion to `target` ends in, when it is not the one the pose
+  /// table checked.
+  void CheckJointMargins(const State& state, const std::string& target, const Joints& q, Span at,
+                         const std::vector<WitnessStep>& witness);
   Diagnostic* Report(Code code, Span span, const std::string& message,
                      const std::vector<WitnessStep>& witness, const State& state);
   std::string FromName(const Robot& robot) const;
@@ -117,6 +121,7 @@ class Machine {
   std::set<std::string> reported_;                            // findings already given
   std::set<std::string> unchecked_;                           // rows of unchecked motions
   std::map<std::string, MotionResult> motions_;               // checked motions by key
+  std::map<std::string, Joints> taught_q_;                    // pose -> the pose table's solution
   Joints start_q_;
 };
 

@@ -22,7 +22,10 @@ namespace fs = std::filesystem;
 // Examples that need a phase this build does not run from `check` and `verify`: the
 // probabilistic gates (LR502, LR503) and the simulation, which starts at `home` and so checks
 // the motion to a skill's first target (the LR603–LR605 examples, LR611).
-const std::set<std::string> kNotFromCheck = {"LR614", "LR615"};
+// Codes whose example cannot be free of other errors (LR618 follows an LR601 or LR602) or needs
+// a run too large for an example (LR615): their examples are checked for well-formedness here,
+// and the codes by the simulation tests.
+const std::set<std::string> kNotFromCheck = {"LR614", "LR615", "LR618"};
 
 struct ExampleFile {
   std::string path;

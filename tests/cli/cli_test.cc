@@ -377,7 +377,7 @@ TEST(CliAnalyze, ProbabilitiesGatesAndFormats) {
 TEST(CliVerify, ExitCodesAndTables) {
   Result clean = Lightrocks("verify --workcell models/cells/ScrewCell.workcell models/assembly/screwing");
   EXPECT_EQ(clean.status, 0) << clean.out;
-  EXPECT_NE(clean.out.find("| pose | verdict | joints | min clearance | closest bodies |"),
+  EXPECT_NE(clean.out.find("| pose | verdict | joints | solved from | min clearance | closest bodies |"),
             std::string::npos)
       << clean.out;
   EXPECT_NE(clean.out.find("| aboveScrew | ok |"), std::string::npos) << clean.out;

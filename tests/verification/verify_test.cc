@@ -103,9 +103,12 @@ TEST(Verify, CrossLayerFaultsAreFoundOnTheirPaths) {
        "models/assembly/screwing/ScrewAssembly.process:17:94: error[LR603]\n"
        "models/assembly/screwing/Screwing.skill:20:3: note[LR409]\n"},
       {"models/examples/faulty/crosslayer/cells/StackCellLowTower4.workcell", "models/assembly/stacking",
+       // The colliding placement, and (LR618) the motions it kept from being checked.
+       "models/assembly/stacking/StackBlocks.process:4:9: warning[LR618]\n"
        "models/assembly/stacking/StackTower.task:38:61: error[LR602]\n"},
       {"models/cells/SocketCell.workcell",
        "models/examples/faulty/crosslayer/PlugSafetySocketsCopied.process",
+       "models/examples/faulty/crosslayer/PlugSafetySocketsCopied.process:8:9: warning[LR618]\n"
        "models/examples/faulty/crosslayer/PlugSafetySocketsCopied.process:21:138: error[LR602]\n"},
       {"models/cells/LightbulbCell.workcell",
        "models/examples/faulty/crosslayer/ScrewInLightbulbReseat.process",

@@ -23,16 +23,34 @@ struct WorldBody {
 struct StateCheck {
   bool in_collision = false;
   std::string body_a, body_b;     // the colliding pair, when in collision
+  bool self_collision = false;    // both bodies are links of the robot or the tool
+  double penetration = 0;         // m, how deep the colliding pair overlaps (with clearance)
   double clearance = 0;           // smallest distance between bodies that must stay apart (m)
   std::string closest_a, closest_b;
+};
+
+/// What never counts as colliding beyond the robot's own structure (rigid bodies, adjacent
+/// links, the SRDF's and drake's filters), and the one contact tolerance.
+struct CollisionFilters {
+  /// `allow A with B;` pairs by body name: robot or tool links, obstacles, objects.
+  std::set<std::pair<std::string, std::string>> allowed;
+  /// Bodies that overlap by at most this much (m) touch; they do not collide. Objects set down
+  /// on a support touch it within numerical noise; this keeps the verdict off that noise.
+  double contact_tolerance = 1e-4;
+  /// A vacuum gripper: its links may press into movable objects by up to `suction_tolerance`.
+  bool suction = false;
+  double suction_tolerance = 0.002;
 };
 
 class CollisionWorld {
  public:
   /// `robot`'s links are placed by configuration; `tool` (optional) is rigidly mounted on
-  /// `mount_link` of the robot. The static world is built once.
+  /// `mount_link` of the robot, its root at `X_MTool` in that link's frame. The static world is
+  /// built once.
   CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d& X_WB, const RobotModel* tool,
-                 int mount_link, std::vector<WorldBody> bodies);
+                 int mount_link, std::vector<WorldBody> bodies,
+                 const Eigen::Isometry3d& X_MTool = Eigen::Isometry3d::Identity(),
+                 CollisionFilters filters = {});
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
@@ -64,6 +82,12 @@ class CollisionWorld {
   bool has_grasp_zone() const;
   /// The movable objects that intersect the grasp zone at configuration `q`.
   std::vector<std::string> ObjectsInGraspZone(const Eigen::VectorXd& q) const;
+  /// The movable objects whose surface lies within `tolerance` of the point `p_W` (a suction
+  /// cup's TCP), nearest first.
+  std::vector<std::string> ObjectsAtPoint(const Eigen::Vector3d& p_W, double tolerance) const;
+  /// The pairs of robot and tool links checked against each other (the others never collide).
+  std::vector<std::pair<std::string, std::string>> SelfCollisionPairs() const;
+  const CollisionFilters& filters() const;
   /// For each degree of freedom, a bound on how far any point of the robot, tool or attached
   /// object moves per radian (or metre) of that joint: the motion-checking resolution bound.
   std::vector<double> SweepRadii() const;

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <variant>
 
@@ -33,14 +34,22 @@ struct IkOptions {
 
 class Kinematics {
  public:
-  /// `X_WB`: the robot base in the world; `X_ET`: the TCP in the chain's tip link.
+  /// `X_WB`: the robot base in the world; `X_ET`: the TCP in link `tcp_link` (the tool's mount
+  /// link; -1: the chain's tip link). Joints between the root and `tcp_link` that are not degrees
+  /// of freedom sit at their fixed (or mimicked) positions.
   Kinematics(const RobotModel& robot, const Eigen::Isometry3d& X_WB,
-             const Eigen::Isometry3d& X_ET);
+             const Eigen::Isometry3d& X_ET, int tcp_link = -1);
 
   const RobotModel& robot() const { return robot_; }
   std::size_t dof() const { return robot_.dof(); }
+  /// Joint limits; an unbounded (continuous) joint has -inf and +inf.
   Eigen::VectorXd lower() const { return lower_; }
   Eigen::VectorXd upper() const { return upper_; }
+  /// The range restarts and samplers draw joint `j` from: its limits, or one turn about `center`
+  /// for an unbounded joint.
+  std::pair<double, double> SampleRange(Eigen::Index j, double center = 0) const;
+  /// The margin (rad or m) of joint `j` at value `value` to its nearer limit; +inf unbounded.
+  double Margin(Eigen::Index j, double value) const;
 
   Eigen::Isometry3d X_WT(const Eigen::VectorXd& q) const;
   /// Geometric Jacobian of the TCP in the world frame: rows vx vy vz wx wy wz.
@@ -59,7 +68,9 @@ class Kinematics {
   bool Descend(const Eigen::Isometry3d& X_WT_target, Eigen::VectorXd& q, bool respect_limits,
                const IkOptions& options) const;
 
-  /// Distance from the shoulder to `p_W`, and the arm's reach from the shoulder.
+  /// Distance from the shoulder to `p_W`, and the arm's reach from the shoulder: the largest
+  /// distance of the TCP from the shoulder within the joint limits, found by seeded sampling and
+  /// refined by local ascent (computed once).
   std::pair<double, double> ShoulderDistanceAndReach(const Eigen::Vector3d& p_W) const;
 
  private:
@@ -67,7 +78,11 @@ class Kinematics {
   Eigen::Isometry3d X_WB_;
   Eigen::Isometry3d X_ET_;
   Eigen::VectorXd lower_, upper_;
-  std::vector<int> chain_;  // joints from the root to the tip link, root first
+  std::vector<int> chain_;  // joints from the root to the TCP link, root first
+  Eigen::Vector3d ShoulderPoint() const;
+  double Reach() const;
+  mutable std::once_flag reach_once_;
+  mutable double reach_ = 0;
 
  public:
   /// Fixed-capacity types for the IK inner loop (no heap allocation per iteration).

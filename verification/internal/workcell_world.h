@@ -15,10 +15,12 @@ namespace lr::verification {
 
 struct TaughtPose {
   std::string name;
-  Span span;  // the `pose` item in the workcell
+  Span span;  // the `pose` item in the workcell, or the SRDF `<group_state>`
   bool joints = false;
+  bool from_srdf = false;    // an SRDF group state
   Eigen::VectorXd q;         // joint pose
   Eigen::Isometry3d X_WT;    // Cartesian pose
+  std::optional<Eigen::VectorXd> near;  // `near (…)`: IK takes the solution closest to these
 };
 
 struct Cell {
@@ -26,6 +28,9 @@ struct Cell {
   std::optional<RobotModel> robot;
   std::optional<RobotModel> tool;
   std::string robot_name, tool_name;
+  int mount_link = -1;  // robot link the tool (and so the TCP) is on
+  Eigen::Isometry3d X_MTool = Eigen::Isometry3d::Identity();  // tool root in the mount link
+  bool suction = false;
   std::unique_ptr<Kinematics> kinematics;
   std::unique_ptr<CollisionWorld> world;
   std::map<std::string, TaughtPose> poses;
