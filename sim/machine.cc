@@ -163,6 +163,7 @@ std::optional<State> Machine::Start(PathEnd& end) {
                                    "the robot starts every run at taught pose `home`, where `" +
                                        clash.body_a + "` collides with `" + clash.body_b + "`");
       d.help = "teach `home` where the robot is clear of the cell";
+      report_.blocking_poses.insert("home");
       state.robot.known = false;
       state.robot.at.clear();
     }

@@ -260,8 +260,9 @@ SimulationReport Simulate(const Program& program, const ModelSymbol& root, Kinem
             (report.motions_blocked == 1 ? " motion run was" : " motion runs were") +
             " not checked: " + (poses.empty() ? std::string("they start where an unchecked motion ends")
                                               : "their target poses " + poses +
-                                                    " are unreachable or in collision, and the "
-                                                    "motions after them start there"));
+                                                    " are unreachable or in collision (or the "
+                                                    "robot starts there), and the motions after "
+                                                    "them start there"));
     d.help = "fix the poses; the motions to and from them are then checked";
   }
   // Every path explored, none cut and none stopped (those have their own findings): a declared
