@@ -254,15 +254,17 @@ SimulationReport Simulate(const Program& program, const ModelSymbol& root, Kinem
     for (const std::string& pose : report.blocking_poses) {
       poses += (poses.empty() ? "`" : ", `") + pose + "`";
     }
+    const bool several = report.blocking_poses.size() > 1;
     Diagnostic& d = sink.Report(
         Code::LR618, root.file->model_name()->span,
         "on the simulated paths of `" + root.name + "`, " + std::to_string(report.motions_blocked) +
             (report.motions_blocked == 1 ? " motion run was" : " motion runs were") +
             " not checked: " + (poses.empty() ? std::string("they start where an unchecked motion ends")
-                                              : "their target poses " + poses +
-                                                    " are unreachable or in collision (or the "
-                                                    "robot starts there), and the motions after "
-                                                    "them start there"));
+                                              : std::string(several ? "their target poses " : "their target pose ") +
+                                                    poses + (several ? " are" : " is") +
+                                                    " unreachable or in collision (or the robot "
+                                                    "starts there), and the motions after them "
+                                                    "start there"));
     d.help = "fix the poses; the motions to and from them are then checked";
   }
   // Every path explored, none cut and none stopped (those have their own findings): a declared

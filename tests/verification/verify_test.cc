@@ -92,6 +92,23 @@ TEST(Verify, BrokenRobotDescriptionIsLR610AtTheUrdfLine) {
 
 // Faults only a path across the layers shows: each case study with one change, and the one
 // finding it causes (models/examples/faulty/README.md, "Cross-layer findings").
+TEST(Verify, ToolMountedOnTheRootVerifiesWithoutCrashing) {
+  // Mounting on the root used to crash (exit 139): no joint lies between the root and the TCP.
+  const Outcome outcome = Verify("models/examples/faulty/cells/RootMountCell.workcell",
+                                 "models/assembly/screwing");
+  EXPECT_EQ(outcome.status, 1);
+  EXPECT_EQ(outcome.findings,
+            "models/assembly/screwing/ScrewAssembly.process:6:9: warning[LR618]\n"
+            "models/assembly/screwing/ScrewAssembly.process:15:32: error[LR601]\n"
+            "models/assembly/screwing/ScrewAssembly.process:15:57: error[LR601]\n"
+            "models/assembly/screwing/ScrewAssembly.process:15:84: error[LR601]\n"
+            "models/assembly/screwing/ScrewAssembly.process:15:111: error[LR601]\n"
+            "models/assembly/screwing/Screwing.skill:20:3: note[LR409]\n")
+      << outcome.text;
+  // The TCP is fixed 0.2 m in front of the base: that is all the "arm" reaches.
+  EXPECT_NE(outcome.text.find("the arm reaches 0.312 m"), std::string::npos) << outcome.text;
+}
+
 TEST(Verify, CrossLayerFaultsAreFoundOnTheirPaths) {
   const struct {
     const char* cell;
