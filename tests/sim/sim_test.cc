@@ -443,3 +443,34 @@ TEST(SimulatedRobot, ChoosesReadingsThatTakeTheRunsOutcome) {
 
 }  // namespace
 }  // namespace lr
+
+namespace lr {
+namespace {
+
+TEST(Near, FixesTheIkBranchWhereverTheRobotComesFrom) {
+  Bench bench("tests/sim/models/cells/NearCell.workcell");
+  ASSERT_TRUE(bench.ready());
+  KinematicCell& cell = bench.cell();
+  const ObjectLayout layout = cell.InitialLayout();
+  const Joints home = *cell.home();
+  const KinematicCell::PoseSolution free = cell.Solve("front", home, layout);
+  const KinematicCell::PoseSolution near = cell.Solve("frontOverShoulder", home, layout);
+  ASSERT_TRUE(free.reachable && near.reachable) << free.why << near.why;
+  // With `near`, the branch closest to those joints (joint 1 at 160°, joint 2 back), whatever
+  // the start.
+  const Joints wanted = {160 * M_PI / 180, -40 * M_PI / 180, 0, 80 * M_PI / 180, 0,
+                         -60 * M_PI / 180, 0};
+  EXPECT_NEAR(near.q[0], wanted[0], 0.35) << KinematicCell::Degrees(near.q);
+  EXPECT_LT(near.q[1], 0) << KinematicCell::Degrees(near.q);
+  EXPECT_NE(near.q, free.q) << KinematicCell::Degrees(free.q);
+  const KinematicCell::PoseSolution again = cell.Solve("frontOverShoulder", free.q, layout);
+  ASSERT_TRUE(again.reachable);
+  EXPECT_EQ(again.q, near.q);
+  // Both reach the same TCP (re-checked by FK).
+  const Placement a = cell.Tcp(free.q), b = cell.Tcp(near.q);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.position[k], b.position[k], 1e-4);
+  EXPECT_TRUE(cell.AtPose(near.q, "front"));
+}
+
+}  // namespace
+}  // namespace lr
