@@ -51,12 +51,12 @@ Diagnostic& DiagnosticSink::Report(Code code, Span span, std::string message) {
     if (errors_per_file_.size() <= span.file) errors_per_file_.resize(span.file + 1, 0);
     std::uint32_t& count = errors_per_file_[span.file];
     if (count > error_limit_) {
-      discarded_ = Diagnostic{code, severity, {}, span, {}, {}, {}, {}};
+      discarded_ = Diagnostic{code, severity, {}, span, {}, {}, {}, {}, {}};
       return discarded_;
     }
     if (count == error_limit_) {
       ++count;
-      diagnostics_.push_back(Diagnostic{code, severity, std::move(message), span, {}, {}, {}, {}});
+      diagnostics_.push_back(Diagnostic{code, severity, std::move(message), span, {}, {}, {}, {}, {}});
       diagnostics_.back().notes.push_back(DiagnosticNote{
           "this file has more than " + std::to_string(error_limit_) +
               " errors; the rest of its errors are not shown",
@@ -65,7 +65,7 @@ Diagnostic& DiagnosticSink::Report(Code code, Span span, std::string message) {
     }
     ++count;
   }
-  diagnostics_.push_back(Diagnostic{code, severity, std::move(message), span, {}, {}, {}, {}});
+  diagnostics_.push_back(Diagnostic{code, severity, std::move(message), span, {}, {}, {}, {}, {}});
   return diagnostics_.back();
 }
 

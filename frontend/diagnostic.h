@@ -61,6 +61,9 @@ struct Diagnostic {
   std::optional<std::string> help;
   std::optional<Fix> fix;
   std::vector<WitnessStep> witness;
+  /// The robot configuration a kinematic finding is about (rad, m for prismatic joints, in the
+  /// order of the robot's moving joints, full precision), for JSON and SARIF; empty otherwise.
+  std::vector<double> joints;
 };
 
 /// Collects findings. Phases never stop at the first error; the sink counts errors per file so

@@ -48,6 +48,7 @@ std::string RenderJson(const std::vector<Diagnostic>& diagnostics, const SourceM
       witness.push_back(Json{{"step", step.label}, {"location", LocationJson(sources, step.span)}});
     }
     finding["witness"] = std::move(witness);
+    if (!d.joints.empty()) finding["joints"] = d.joints;
     findings.push_back(std::move(finding));
   }
   Json root{{"tool", {{"name", "lightrocks"}, {"version", LR_VERSION}}},

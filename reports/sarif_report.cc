@@ -94,6 +94,7 @@ std::string RenderSarif(const std::vector<Diagnostic>& diagnostics, const Source
                 {"threadFlows", Json::array({Json{{"locations", std::move(steps)}}})}}});
     }
     result["partialFingerprints"] = Json{{"lightrocks/v1", Fingerprint(d, sources)}};
+    if (!d.joints.empty()) result["properties"] = Json{{"joints", d.joints}};
     results.push_back(std::move(result));
   }
   Json root{{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},

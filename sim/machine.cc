@@ -353,8 +353,11 @@ Execution Machine::Execute(const State& state, const std::vector<WitnessStep>& w
   if (empty_grasp && !decided) {
     if (Diagnostic* d = Report(
             Code::LR606, node.span,
-            "`" + node.name + "` (action `" + node.model->name + "`) closes the gripper at " +
-                FromName(execution.robot) + ", where no object lies between the fingers, and `" +
+            "`" + node.name + "` (action `" + node.model->name + "`) " +
+                (cell_.suction() ? "sucks at " : "closes the gripper at ") +
+                FromName(execution.robot) +
+                (cell_.suction() ? ", where no object's surface is within 2 mm of the cup's TCP, and `"
+                                 : ", where no object lies between the fingers, and `") +
                 node.model->name + "` has no outcome for an empty grasp",
             witness, state)) {
       if (!execution.robot.at.empty() && cell_.HasPose(execution.robot.at)) {
@@ -362,7 +365,9 @@ Execution Machine::Execute(const State& state, const std::vector<WitnessStep>& w
                             cell_.PoseSpan(execution.robot.at)});
       }
       d->help = "teach the pose where the object is, or give `" + node.model->name +
-                "` an exit such as `exit empty: !gripper.holding();` and handle it";
+                "` an exit for an empty grasp (one that is then true, such as `exit empty: "
+                "!" + (cell_.tool_name().empty() ? std::string("gripper") : cell_.tool_name()) +
+                ".holding();`) and handle it";
     }
     if (execution.outcomes.empty()) execution.stopped = true;
     return execution;
@@ -514,6 +519,7 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
                             SpanOf(state)});
         d->notes.push_back({"pose `" + target + "` is taught here", cell_.PoseSpan(target)});
         d->notes.push_back({"joints " + KinematicCell::Degrees(solution.q), Span{}});
+        d->joints = solution.q;
       }
     }
   }
@@ -599,6 +605,7 @@ void Machine::CheckJointMargins(const State& state, const std::string& target, c
                   cell_.options().joint_limit_margin * 180 / M_PI);
     if (Diagnostic* d = Report(Code::LR608, at, buffer, witness, state)) {
       d->notes.push_back({"joints " + KinematicCell::Degrees(q), Span{}});
+      d->joints = q;
       d->notes.push_back({"pose `" + target + "` is taught here", cell_.PoseSpan(target)});
     }
   }

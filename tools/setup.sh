@@ -10,7 +10,7 @@ $sudo apt-get install -y $(cat tools/debian-packages.txt)
 cmake -S . -B build -G Ninja
 cmake --build build
 build/cli/lightrocks check models/
-# The four LBR case studies, simulated on every path in their workcells.
-for study in ScrewCell:screwing StackCell:stacking SocketCell:sockets LightbulbCell:lightbulb; do
+# The LBR case studies, simulated on every path in their workcells.
+for study in ScrewCell:screwing StackCell:stacking SocketCell:sockets LightbulbCell:lightbulb ConveyorCell:conveyor; do
   build/cli/lightrocks verify --workcell "models/cells/${study%%:*}.workcell" "models/assembly/${study#*:}"
 done

@@ -365,8 +365,13 @@ StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
       fcl::DistanceRequestd distance_request;
       fcl::DistanceResultd distance;
       fcl::distance(pa.object.get(), pb.object.get(), distance_request, distance);
+      // A movable object touching within the contact tolerance (the suction tolerance for a
+      // cup) is a contact, not a clearance to keep.
+      const double touching = w.filters.suction && object_pair && (pa.tool || pb.tool)
+                                  ? w.filters.suction_tolerance
+                                  : w.filters.contact_tolerance;
       if (distance.min_distance < result.clearance &&
-          !(object_pair && distance.min_distance <= w.filters.contact_tolerance)) {
+          !(object_pair && distance.min_distance <= touching)) {
         result.clearance = distance.min_distance;
         result.closest_a = pa.body;
         result.closest_b = pb.body;
@@ -476,6 +481,21 @@ std::vector<std::string> CollisionWorld::ObjectsAtPoint(const Eigen::Vector3d& p
   std::vector<std::string> names;
   for (auto& [distance, name] : found) names.push_back(std::move(name));
   return names;
+}
+
+std::optional<Eigen::Vector3d> CollisionWorld::NearestPointOn(const std::string& name,
+                                                              const Eigen::Vector3d& p_W) const {
+  const Impl& w = *impl_;
+  const int index = w.FindBody(name);
+  if (index < 0) return std::nullopt;
+  fcl::CollisionObjectd point(std::make_shared<fcl::Sphered>(1e-9),
+                              ToFcl(Eigen::Isometry3d(Eigen::Translation3d(p_W))));
+  fcl::DistanceRequestd request(true);
+  fcl::DistanceResultd result;
+  fcl::distance(&point, w.fixed[index].object.get(), request, result);
+  if (result.min_distance <= 0) return p_W;
+  // FCL gives the nearest points in the world frame for primitive pairs.
+  return Eigen::Vector3d(result.nearest_points[1]);
 }
 
 std::vector<std::pair<std::string, std::string>> CollisionWorld::SelfCollisionPairs() const {

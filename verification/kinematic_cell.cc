@@ -226,6 +226,7 @@ ObjectLayout KinematicCell::InitialLayout() const {
 }
 
 bool KinematicCell::has_grasp_zone() const { return cell_->world->has_grasp_zone(); }
+bool KinematicCell::suction() const { return cell_->suction; }
 
 int KinematicCell::ObjectInGraspZone(const Joints& q, const ObjectLayout& layout) {
   Apply(layout);
@@ -255,7 +256,14 @@ ObjectLayout KinematicCell::Grasp(const Joints& q, int object, const ObjectLayou
   if (object < 0 || object >= static_cast<int>(object_names_.size())) return next;
   Apply(layout);
   const Eigen::Isometry3d X_WM = cell_->world->MountPose(ToEigen(q));
-  const Eigen::Isometry3d X_WO = FromPlacement(layout.poses[object]);
+  Eigen::Isometry3d X_WO = FromPlacement(layout.poses[object]);
+  if (cell_->suction) {
+    // The vacuum draws the object onto the cup: its surface point nearest the TCP moves there.
+    const Eigen::Vector3d p_WT = cell_->kinematics->X_WT(ToEigen(q)).translation();
+    if (const auto nearest = cell_->world->NearestPointOn(object_names_[object], p_WT)) {
+      X_WO.pretranslate(p_WT - *nearest);
+    }
+  }
   next.held = object;
   next.held_in_mount = ToPlacement(X_WM.inverse() * X_WO);
   // An object resting on a table touches it; lifting it off is not a collision.

@@ -135,6 +135,8 @@ class KinematicCell {
   /// The movable object between the open fingers at `q` (the one nearest the TCP), or -1.
   int ObjectInGraspZone(const Joints& q, const ObjectLayout& layout);
   bool has_grasp_zone() const;
+  /// True for a vacuum gripper (`tool … suction;`).
+  bool suction() const;
   /// `layout` after the tool at `q` closes on `object`: held, in the mount frame, lifting off
   /// what it rests on.
   ObjectLayout Grasp(const Joints& q, int object, const ObjectLayout& layout);

@@ -122,6 +122,7 @@ void Verifier::StateFindings(const std::string& name, const Eigen::VectorXd& q, 
                                      Meters(state.penetration) + " deep)");
     d.notes.push_back({"pose `" + name + "` is taught here", taught});
     d.notes.push_back({"joints " + Degrees(q), Span{}});
+    d.joints.assign(q.data(), q.data() + q.size());
     if (state.self_collision) kinematic_cell_.ExplainSelfCollision(state.body_a, state.body_b, d);
     return;
   }
@@ -146,6 +147,7 @@ void Verifier::StateFindings(const std::string& name, const Eigen::VectorXd& q, 
                   tight.limit * 180 / M_PI, options_.joint_limit_margin * 180 / M_PI);
     Diagnostic& d = sink_.Report(Code::LR608, use, buffer);
     d.notes.push_back({"pose `" + name + "` is taught here", taught});
+    d.joints.assign(q.data(), q.data() + q.size());
   }
   row.worst_margin = worst;
 }

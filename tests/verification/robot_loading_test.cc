@@ -907,6 +907,9 @@ struct Defect {
   const char* says;    // a part of the message
 };
 
+// gtest prints a parameter's bytes otherwise, which puts addresses into the test names.
+void PrintTo(const Defect& defect, std::ostream* out) { *out << defect.name; }
+
 const Defect kDefects[] = {
     {"MalformedXml", "<link name=\"tip\"/>", "<link name=\"tip\">", "</robot>",
      "not well-formed XML"},

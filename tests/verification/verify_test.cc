@@ -153,5 +153,50 @@ TEST(Verify, EveryLbrCaseStudyVerifiesCleanInItsCell) {
   }
 }
 
+// The suction-cup case study: two boxes from a conveyor into the two slots of a tray, every
+// motion checked, nothing left unchecked.
+TEST(Verify, ConveyorSuctionStudyVerifiesClean) {
+  const Outcome outcome = Verify("models/cells/ConveyorCell.workcell", "models/assembly/conveyor");
+  EXPECT_EQ(outcome.status, 0) << outcome.text;
+  EXPECT_EQ(outcome.findings, "") << outcome.text;
+  EXPECT_NE(outcome.text.find("\"motions_checked\": 12,"), std::string::npos) << outcome.text;
+  EXPECT_NE(outcome.text.find("\"motions_not_checked\": 0,"), std::string::npos) << outcome.text;
+}
+
+// The pick pose of box 1 taught 15 mm above the box's top: the cup's face is not within 2 mm of
+// any object, so the suck grasps nothing, and `Suck` has no outcome for that.
+TEST(Verify, SuckingAboveTheBoxIsLR606AtTheGrasp) {
+  const Outcome outcome =
+      Verify("models/examples/faulty/conveyor/cells/ConveyorCellHighPick.workcell",
+             "models/assembly/conveyor");
+  EXPECT_EQ(outcome.status, 1);
+  EXPECT_EQ(outcome.findings, "models/assembly/conveyor/PickBox.skill:16:3: error[LR606]\n")
+      << outcome.text;
+}
+
+// Objects set down where they rest: each box is picked from its slot on the conveyor, set back
+// into it and picked again. The two slots are the same geometry 150 mm apart, so box 1 and box 2
+// must get the same verdict: clean (the regression was box 1 passing and box 2 failing).
+TEST(Verify, BoxesSetBackIntoTheirSlotsArePickedAgainAlike) {
+  const Outcome outcome =
+      Verify("models/examples/faulty/conveyor/cells/TwoSlotConveyorCell.workcell",
+             "models/examples/faulty/conveyor/ReturnBoxes.process");
+  EXPECT_EQ(outcome.status, 0) << outcome.text;
+  EXPECT_EQ(outcome.findings, "") << outcome.text;
+  // All 24 motions were checked, and both boxes were grasped again from where they were set down.
+  EXPECT_NE(outcome.text.find("\"motions_checked\": 24,"), std::string::npos) << outcome.text;
+  EXPECT_NE(outcome.text.find("\"motions_not_checked\": 0,"), std::string::npos) << outcome.text;
+  for (const std::string box : {"box1", "box2"}) {
+    for (const char* round : {"First", "Again"}) {
+      const std::string lift = "\"action\": \"" + box + round + "/pick/lift\"";
+      const auto at = outcome.text.find(lift);
+      ASSERT_NE(at, std::string::npos) << lift << "\n" << outcome.text;
+      const std::string motion = outcome.text.substr(at, outcome.text.find('}', at) - at);
+      EXPECT_NE(motion.find("\"held\": \"" + box + "\""), std::string::npos) << motion;
+      EXPECT_NE(motion.find("\"verdict\": \"ok\""), std::string::npos) << motion;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lr

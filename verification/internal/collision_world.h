@@ -85,6 +85,10 @@ class CollisionWorld {
   /// The movable objects whose surface lies within `tolerance` of the point `p_W` (a suction
   /// cup's TCP), nearest first.
   std::vector<std::string> ObjectsAtPoint(const Eigen::Vector3d& p_W, double tolerance) const;
+  /// The point of world body `name`'s surface nearest to `p_W` (`p_W` itself when it lies
+  /// inside), or nullopt for an unknown name.
+  std::optional<Eigen::Vector3d> NearestPointOn(const std::string& name,
+                                                const Eigen::Vector3d& p_W) const;
   /// The pairs of robot and tool links checked against each other (the others never collide).
   std::vector<std::pair<std::string, std::string>> SelfCollisionPairs() const;
   const CollisionFilters& filters() const;
