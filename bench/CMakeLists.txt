@@ -24,3 +24,8 @@ target_link_libraries(lr_bench_probability PRIVATE lr_driver lr_analysis Eigen3:
 # Every code generation target over one checked library (issue 7's 3 s goal).
 add_executable(lr_bench_codegen bench_codegen.cc)
 target_link_libraries(lr_bench_codegen PRIVATE lr_driver lr_codegen)
+
+# `lightrocks verify` and collision checks on the published robots in ../shared/robots.
+add_executable(lr_bench_real_robots bench_real_robots.cc)
+target_link_libraries(lr_bench_real_robots PRIVATE lr_verify_driver lr_verification Eigen3::Eigen
+                      nlohmann_json::nlohmann_json)

@@ -58,10 +58,11 @@ add_executable(lr_verification_tests
   verification/verify_test.cc
   verification/robot_loading_test.cc
   verification/self_collision_test.cc
+  verification/real_robots_test.cc
 )
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 target_link_libraries(lr_verification_tests PRIVATE lr_verify_driver lr_verification Eigen3::Eigen
-                      GTest::gtest_main)
+                      GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(lr_verification_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
