@@ -365,3 +365,51 @@ TEST(RealRobots, ExampleRobotDataPandaWithoutTipIsLR610) {
 
 }  // namespace
 }  // namespace lr
+
+namespace lr {
+namespace {
+
+// The primitive iiwa's link 5 cylinder and link 7 mesh overlap by about 1 mm: without `allow`
+// the finding says how often the pair collides and which `allow` to add; a misspelt `allow`
+// is LR105 with a suggestion.
+TEST(RealRobots, OverlappingPairSaysHowOftenItCollides) {
+  REQUIRE_ROBOTS();
+  const RealSetup s = Iiwa("iiwa-overlap", "iiwa14_primitive_collision.urdf",
+                           "  allow iiwa_link_5 with iiwa_lnk_7;\n");
+  const std::string poses = JointsItem("home", s.home) + JointsItem("p1", s.p1) +
+                            JointsItem("p2", s.p2) + JointsItem("p3", s.p3);
+  double seconds = 0;
+  const nlohmann::json out = VerifyJson(WriteCell(s.name, "cell", Workcell(s, poses, "")), &seconds);
+  ASSERT_TRUE(out.is_object());
+  bool rate_note = false, typo = false;
+  for (const auto& finding : out["findings"]) {
+    const std::string code = finding["code"];
+    if (code == "LR105") {
+      typo = finding["message"].get<std::string>().find("`iiwa_lnk_7`") != std::string::npos &&
+             finding["help"] == "did you mean `iiwa_link_7`?";
+    }
+    if (code != "LR602") continue;
+    EXPECT_NE(finding["message"].get<std::string>().find("mm deep"), std::string::npos);
+    EXPECT_EQ(finding["joints"].size(), 7u);  // the configuration, in rad
+    for (const auto& note : finding["notes"]) {
+      const std::string text = note["message"];
+      if (text.find("`iiwa_link_5` and `iiwa_link_7` collide in") != std::string::npos &&
+          text.find("% of random configurations") != std::string::npos) {
+        rate_note = true;
+      }
+    }
+    EXPECT_NE(finding["help"].get<std::string>().find("allow iiwa_link_5 with iiwa_link_7;"),
+              std::string::npos);
+  }
+  EXPECT_TRUE(rate_note) << out.dump(1);
+  EXPECT_TRUE(typo) << out.dump(1);
+  // The pose table shows the depth of the colliding pair, never a clearance.
+  for (const auto& row : out["results"]["poses"]) {
+    if (row["verdict"] != "collides") continue;
+    EXPECT_TRUE(row["clearance"].is_null());
+    EXPECT_GT(row["penetration"].get<double>(), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace lr
