@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "analysis/constant.h"
-#include "frontend/lexer.h"
+#include "verification/internal/urdf_loader.h"
 
 namespace lr::verification {
 namespace {
@@ -41,20 +41,6 @@ Eigen::VectorXd VectorOf(const std::vector<double>& values) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-// "did you mean `x`?" for the closest of `names` within two edits (or a third of the length).
-std::optional<std::string> Closest(const std::string& name, const std::vector<std::string>& names) {
-  std::optional<std::string> best;
-  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
-  for (const std::string& candidate : names) {
-    const std::size_t distance = EditDistance(name, candidate);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = candidate;
-    }
-  }
-  return best;
-}
-
 // `allow A with B;` as pairs of collision bodies: a robot or tool name stands for all its links.
 std::set<std::pair<std::string, std::string>> AllowedPairs(const ast::Workcell& workcell,
                                                            const Cell& cell,
@@ -87,8 +73,8 @@ std::set<std::pair<std::string, std::string>> AllowedPairs(const ast::Workcell& 
                                   "`" + name->name.name + "` is no link of the robot or the tool "
                                   "and no obstacle or object of workcell `" +
                                       workcell.name.name + "`");
-      if (auto suggestion = Closest(name->name.name, names)) {
-        d.help = "did you mean `" + *suggestion + "`?";
+      if (const std::string close = detail::ClosestName(name->name.name, names); !close.empty()) {
+        d.help = "did you mean `" + close + "`?";
       }
     }
     if (!known) continue;
