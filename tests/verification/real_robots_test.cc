@@ -413,3 +413,25 @@ TEST(RealRobots, OverlappingPairSaysHowOftenItCollides) {
 
 }  // namespace
 }  // namespace lr
+
+namespace lr {
+namespace {
+
+// The SRDF's `<group_state name="default">` is a taught joint pose: its seven arm joints, in rad.
+TEST(RealRobots, SrdfGroupStateIsATaughtPose) {
+  REQUIRE_ROBOTS();
+  const RealSetup s = Panda("erd-panda-states", std::string(kErdPanda) + " tip panda_link8 base (0 m, 0 m, 0 m);\n");
+  auto built = Build(WriteCell(s.name, "states", Workcell(s, JointsItem("home", s.home), "")));
+  ASSERT_TRUE(built->cell && built->cell->usable()) << built->findings;
+  KinematicCell& cell = *built->cell;
+  ASSERT_TRUE(cell.HasPose("default"));
+  const KinematicCell::PoseSolution state =
+      cell.Solve("default", *cell.home(), cell.InitialLayout());
+  ASSERT_TRUE(state.reachable);
+  const Joints expected = {0, -0.785398, 0, -2.35619, 0, 1.5707, 0.785398};
+  ASSERT_EQ(state.q.size(), expected.size());
+  for (std::size_t j = 0; j < expected.size(); ++j) EXPECT_NEAR(state.q[j], expected[j], 1e-12);
+}
+
+}  // namespace
+}  // namespace lr
