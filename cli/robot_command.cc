@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "reports/html/html_writer.h"  // Escape: also right for XML attributes
 #include "reports/text_report.h"
 #include "verification/collision_matrix.h"
 
@@ -34,36 +35,14 @@ std::string_view ReasonName(PairReason reason) {
   return "checked";
 }
 
-std::string XmlAttribute(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string RenderSrdf(const CollisionMatrix& matrix) {
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<robot name=\"" + XmlAttribute(matrix.robot_name) + "\">\n";
+  out += "<robot name=\"" + html::Escape(matrix.robot_name) + "\">\n";
   for (const ClassifiedPair& pair : matrix.pairs) {
     if (pair.reason == PairReason::kChecked) continue;
-    out += "  <disable_collisions link1=\"" + XmlAttribute(pair.link_a) + "\" link2=\"" +
-           XmlAttribute(pair.link_b) + "\" reason=\"" + std::string(ReasonName(pair.reason)) +
+    out += "  <disable_collisions link1=\"" + html::Escape(pair.link_a) + "\" link2=\"" +
+           html::Escape(pair.link_b) + "\" reason=\"" + std::string(ReasonName(pair.reason)) +
            "\"/>\n";
   }
   out += "</robot>\n";
