@@ -39,10 +39,11 @@ int EmitRun(CheckRun& run, const CheckCommandOptions& options, const std::string
 
 struct VerifyCommandOptions {
   CheckCommandOptions check;  // check.check.workcell is the workcell
-  double min_clearance = 0.010;
+  // In the units of the command line; ToVerifyOptions converts them once.
+  double min_clearance_mm = 10;
   double joint_limit_margin_deg = 5;
-  double resolution = 0.002;
-  double plan_budget = 1.0;
+  double resolution_mm = 2;
+  double plan_budget = 1.0;  // s
   std::vector<std::string> packages;  // NAME=DIR
   std::string explore = "exhaustive";  // exhaustive | first | scenario (with `scenario`)
   int max_cycles = 2;                  // K

@@ -73,7 +73,7 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   data.inputs = check.paths;
   data.title = options.title.empty() ? "LightRocks report: " + Join(check.paths) : options.title;
   data.files_checked = run->requested_files;
-  data.min_clearance = options.verify.min_clearance;
+  data.min_clearance = options.verify.min_clearance_mm / 1000;
   data.gate_rule = options.verify.check.werror ? "errors and warnings fail" : "errors fail";
   if (options.timestamp) {
     const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -249,11 +249,11 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   data.config.push_back({"workcell", check.workcell.empty() ? "(none)" : check.workcell});
   if (!check.workcell.empty()) {
     data.config.push_back(
-        {"minimum clearance", FormatG(options.verify.min_clearance * 1000) + " mm"});
+        {"minimum clearance", FormatG(options.verify.min_clearance_mm) + " mm"});
     data.config.push_back(
         {"joint-limit margin", FormatG(options.verify.joint_limit_margin_deg) + " deg"});
     data.config.push_back(
-        {"collision-check resolution", FormatG(options.verify.resolution * 1000) + " mm"});
+        {"collision-check resolution", FormatG(options.verify.resolution_mm) + " mm"});
     data.config.push_back({"planning budget", FormatG(options.verify.plan_budget) + " s"});
     data.config.push_back({"cycle bound K", std::to_string(options.verify.max_cycles)});
     data.config.push_back(

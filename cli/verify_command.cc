@@ -172,10 +172,21 @@ DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::os
 
 std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options,
                                              std::ostream& err) {
+  // CLI11's range checks let NaN through (every comparison with it is false).
+  for (const auto& [name, value] :
+       {std::pair{"--min-clearance-mm", options.min_clearance_mm},
+        {"--joint-margin-deg", options.joint_limit_margin_deg},
+        {"--resolution-mm", options.resolution_mm}, {"--plan-budget", options.plan_budget}}) {
+    if (!std::isfinite(value) || (std::string_view(name) == "--resolution-mm" && value <= 0) ||
+        value < 0) {
+      err << "lightrocks: error: " << name << ": expected a finite, positive number\n";
+      return std::nullopt;
+    }
+  }
   VerifyOptions verify;
-  verify.min_clearance = options.min_clearance;
+  verify.min_clearance = options.min_clearance_mm / 1000;
   verify.joint_limit_margin = options.joint_limit_margin_deg * std::numbers::pi / 180;
-  verify.resolution = options.resolution;
+  verify.resolution = options.resolution_mm / 1000;
   verify.plan_budget = options.plan_budget;
   for (const std::string& package : options.packages) {
     const auto eq = package.find('=');

@@ -9,6 +9,24 @@
 
 namespace {
 
+// The tolerances, parsed by CLI11 as numbers (a value that is none is a usage error, exit 2)
+// within ranges that keep a run finite: a resolution of 1 µm would check a motion billions of
+// times.
+void AddToleranceOptions(CLI::App& app, lr::VerifyCommandOptions& verify) {
+  app.add_option("--min-clearance-mm", verify.min_clearance_mm,
+                 "minimum clearance in mm (LR607; default 10)")
+      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--joint-margin-deg", verify.joint_limit_margin_deg,
+                 "joint-limit margin in degrees (LR608; default 5)")
+      ->check(CLI::Range(0.0, 90.0));
+  app.add_option("--resolution-mm", verify.resolution_mm,
+                 "largest robot motion between collision checks in mm (0.1 to 100; default 2)")
+      ->check(CLI::Range(0.1, 100.0));
+  app.add_option("--plan-budget", verify.plan_budget,
+                 "seconds of motion planning per colliding motion (default 1)")
+      ->check(CLI::Range(0.001, 600.0));
+}
+
 // The options both commands take.
 void AddKinematicOptions(CLI::App& app, lr::VerifyCommandOptions& verify, std::string& format,
                          std::string& config) {
@@ -19,21 +37,13 @@ void AddKinematicOptions(CLI::App& app, lr::VerifyCommandOptions& verify, std::s
       ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
   app.add_option("-o,--output", verify.check.output, "write the report to FILE");
   app.add_flag("--werror", verify.check.werror, "warnings make the run fail (exit 1)");
-  app.add_option("--min-clearance-mm", verify.min_clearance,
-                 "minimum clearance in mm (LR607; default 10)")
-      ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
-  app.add_option("--joint-margin-deg", verify.joint_limit_margin_deg,
-                 "joint-limit margin in degrees (LR608; default 5)");
-  app.add_option("--resolution-mm", verify.resolution,
-                 "largest robot motion between collision checks in mm (default 2)")
-      ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
-  app.add_option("--plan-budget", verify.plan_budget,
-                 "seconds of motion planning per colliding motion (default 1)");
+  AddToleranceOptions(app, verify);
   app.add_option("--package", verify.packages,
                  "resolve package://NAME/… meshes in DIR (NAME=DIR, repeatable)")
       ->allow_extra_args(false);
   app.add_option("--max-cycles", verify.max_cycles,
-                 "how often one cycle of a net is run at most on an explored path (K, default 2)");
+                 "how often one cycle of a net is run at most on an explored path (K, default 2)")
+      ->check(CLI::Range(1, 100));
   app.add_option("--scenario", verify.scenario,
                  "follow the outcomes this file names (docs/simulation.md)");
   app.add_option("--config", config, "configuration file");
@@ -93,7 +103,8 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--workcell", analyze_verify.check.check.workcell, "the workcell")
       ->required();
   analyze_cmd->add_option("--max-cycles", analyze_verify.max_cycles,
-                          "cycle bound K of the simulation that measures the durations");
+                          "cycle bound K of the simulation that measures the durations")
+      ->check(CLI::Range(1, 100));
 
   lr::ReportCommandOptions report;
   std::string report_config;
@@ -112,12 +123,9 @@ int main(int argc, char** argv) {
   report_cmd->add_flag("--werror", report.verify.check.werror, "warnings fail the gate too (exit 1)");
   report_cmd->add_option("--scenario", report.verify.scenario,
                          "replay the outcomes this file names (for the first simulated model)");
-  report_cmd->add_option("--max-cycles", report.verify.max_cycles, "cycle bound K (default 2)");
-  report_cmd->add_option("--min-clearance-mm", report.verify.min_clearance, "minimum clearance in mm")
-      ->transform([](std::string value) { return std::to_string(std::stod(value) / 1000); });
-  report_cmd->add_option("--joint-margin-deg", report.verify.joint_limit_margin_deg,
-                         "joint-limit margin in degrees");
-  report_cmd->add_option("--plan-budget", report.verify.plan_budget, "seconds of motion planning per motion");
+  report_cmd->add_option("--max-cycles", report.verify.max_cycles, "cycle bound K (default 2)")
+      ->check(CLI::Range(1, 100));
+  AddToleranceOptions(*report_cmd, report.verify);
   report_cmd->add_option("--package", report.verify.packages, "NAME=DIR for package:// meshes")
       ->allow_extra_args(false);
   report_cmd->add_option("--config", report_config, "configuration file");

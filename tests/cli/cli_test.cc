@@ -1,5 +1,6 @@
 // End-to-end tests of the `lightrocks` binary: exit codes, output, and that nothing a user
 // wrote changes unless asked.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -372,6 +373,21 @@ TEST(CliAnalyze, ProbabilitiesGatesAndFormats) {
       << simulated.out;
   EXPECT_EQ(Lightrocks("analyze models --outcome-stats /does/not/exist.csv").status, 2);
   fs::remove_all(dir);
+}
+
+TEST(CliVerify, NumericOptionsAreCheckedNumbersInRange) {
+  // A word, a value that rounds to nothing or would never end, NaN: one line, exit 2 (these
+  // aborted or hung before).
+  for (const char* option : {"--resolution-mm abc", "--resolution-mm 0.0000001", "--resolution-mm nan",
+                             "--min-clearance-mm -1", "--plan-budget nan", "--max-cycles 0",
+                             "--joint-margin-deg x"}) {
+    const Result bad = Lightrocks(std::string("verify ") + option +
+                                      " --workcell models/cells/ScrewCell.workcell models/assembly/screwing",
+                                  true);
+    EXPECT_EQ(bad.status, 2) << option << ": " << bad.out;
+    EXPECT_EQ(std::count(bad.out.begin(), bad.out.end(), '\n'), 1) << option << ": " << bad.out;
+    EXPECT_EQ(bad.out.rfind("lightrocks: error: ", 0), 0u) << option << ": " << bad.out;
+  }
 }
 
 TEST(CliVerify, ExitCodesAndTables) {
