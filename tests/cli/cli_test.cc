@@ -159,6 +159,29 @@ std::string TempFile(const std::string& name) {
   return (fs::temp_directory_path() / ("lr-cli-" + name)).string();
 }
 
+TEST(CliReports, SarifOfVerifyCarriesConfigurationsAsNumbers) {
+  const std::string out = TempFile("faulty-verify.sarif");
+  Result r = Lightrocks("verify --workcell models/examples/faulty/cells/FaultyCell.workcell "
+                        "models/examples/faulty/motions/Sweep.skill --format sarif -o " + out);
+  EXPECT_EQ(r.status, 1);
+  const std::string validate =
+      "/usr/bin/python3 -c \"import json, jsonschema, sys; "
+      "jsonschema.validate(json.load(open(sys.argv[1])), json.load(open(sys.argv[2])))\" " + out +
+      " '" LR_SOURCE_DIR "/tests/schemas/sarif-schema-2.1.0.json' 2>&1";
+  EXPECT_EQ(std::system(validate.c_str()), 0) << "SARIF does not validate";
+  const auto sarif = nlohmann::json::parse(Read(out));
+  bool found = false;
+  for (const auto& result : sarif["runs"][0]["results"]) {
+    if (result["ruleId"] != "LR602" && result["ruleId"] != "LR608") continue;
+    ASSERT_TRUE(result.contains("properties")) << result.dump();
+    const auto& joints = result["properties"]["joints"];
+    ASSERT_EQ(joints.size(), 7u) << result.dump();
+    for (const auto& value : joints) EXPECT_TRUE(value.is_number_float()) << result.dump();
+    found = true;
+  }
+  EXPECT_TRUE(found);
+}
+
 TEST(CliReports, SarifValidatesAgainstTheSchema) {
   const std::string out = TempFile("faulty.sarif");
   Result r = Lightrocks("check models/examples/faulty --format sarif -o " + out);
