@@ -592,10 +592,13 @@ void Machine::CheckJointMargins(const State& state, const std::string& target, c
     const Joints from = cell_.home().value_or(start_q_);
     taught = taught_q_.emplace(target, cell_.Solve(target, from, cell_.InitialLayout()).q).first;
   }
-  bool same = taught->second.size() == q.size();
-  for (std::size_t j = 0; same && j < q.size(); ++j) same = std::abs(taught->second[j] - q[j]) < 1e-6;
-  if (same) return;
+  // A joint the table's configuration already has near its limit is the table's finding.
+  std::set<std::string> reported_by_table;
+  for (const KinematicCell::TightJoint& tight : cell_.TightJoints(taught->second)) {
+    reported_by_table.insert(tight.joint);
+  }
   for (const KinematicCell::TightJoint& tight : cell_.TightJoints(q)) {
+    if (reported_by_table.contains(tight.joint)) continue;
     char buffer[240];
     std::snprintf(buffer, sizeof buffer,
                   "on this path `%s` reaches `%s` with joint `%s` %.1f° from its limit (%.0f°); "

@@ -102,8 +102,8 @@ class Machine {
   void ReportMotion(const State& state, const std::string& kind, const std::string& to,
                     Span at, const MotionResult& result, const Joints& q_target,
                     const ObjectLayout& layout, const std::vector<WitnessStep>& witness);
-  /// LR608 at the configuration a motion to `target` ends in, when it is not the one the pose
-  /// table checked.
+  /// LR608 at the configuration a motion to `target` ends in, for the joints near a limit there
+  /// that the pose table's configuration (solved from `home`) keeps clear.
   void CheckJointMargins(const State& state, const std::string& target, const Joints& q, Span at,
                          const std::vector<WitnessStep>& witness);
   Diagnostic* Report(Code code, Span span, const std::string& message,
