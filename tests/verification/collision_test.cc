@@ -262,3 +262,28 @@ endsolid t
 
 }  // namespace
 }  // namespace lr::verification
+
+namespace lr::verification {
+namespace {
+
+TEST(Motion, SingularLinSaysWhichRuleFiredWithValueAndThreshold) {
+  Fixture f(PlanarArm());
+  ASSERT_TRUE(f.robot);
+  CollisionWorld world(*f.robot, Eigen::Isometry3d::Identity(), nullptr, f.robot->tip_link, {});
+  const Kinematics kin(*f.robot, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  Eigen::VectorXd q0(2), q1(2);
+  q0 << 0.3, 0.6;
+  q1 << 0.4, 0.5;
+  // A threshold above every singular value of this arm's Jacobian: the singularity rule fires at
+  // the first step, and the finding names it with both numbers.
+  MotionOptions options;
+  options.min_singular_value = 100;
+  const MotionCheck check = CheckLin(world, kin, q0, kin.X_WT(q1), options);
+  ASSERT_EQ(check.verdict, MotionCheck::Verdict::kSingular) << check.detail;
+  EXPECT_NE(check.detail.find("smallest singular value of the Jacobian is"), std::string::npos)
+      << check.detail;
+  EXPECT_NE(check.detail.find("below the threshold 1e+02"), std::string::npos) << check.detail;
+}
+
+}  // namespace
+}  // namespace lr::verification
