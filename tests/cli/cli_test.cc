@@ -159,16 +159,21 @@ std::string TempFile(const std::string& name) {
   return (fs::temp_directory_path() / ("lr-cli-" + name)).string();
 }
 
+// True when the file validates against the official SARIF 2.1.0 schema (python3-jsonschema).
+bool ValidatesAsSarif(const std::string& path) {
+  const std::string validate =
+      "/usr/bin/python3 -c \"import json, jsonschema, sys; "
+      "jsonschema.validate(json.load(open(sys.argv[1])), json.load(open(sys.argv[2])))\" " + path +
+      " '" LR_SOURCE_DIR "/tests/schemas/sarif-schema-2.1.0.json' 2>&1";
+  return std::system(validate.c_str()) == 0;
+}
+
 TEST(CliReports, SarifOfVerifyCarriesConfigurationsAsNumbers) {
   const std::string out = TempFile("faulty-verify.sarif");
   Result r = Lightrocks("verify --workcell models/examples/faulty/cells/FaultyCell.workcell "
                         "models/examples/faulty/motions/Sweep.skill --format sarif -o " + out);
   EXPECT_EQ(r.status, 1);
-  const std::string validate =
-      "/usr/bin/python3 -c \"import json, jsonschema, sys; "
-      "jsonschema.validate(json.load(open(sys.argv[1])), json.load(open(sys.argv[2])))\" " + out +
-      " '" LR_SOURCE_DIR "/tests/schemas/sarif-schema-2.1.0.json' 2>&1";
-  EXPECT_EQ(std::system(validate.c_str()), 0) << "SARIF does not validate";
+  EXPECT_TRUE(ValidatesAsSarif(out)) << "SARIF does not validate";
   const auto sarif = nlohmann::json::parse(Read(out));
   bool found = false;
   for (const auto& result : sarif["runs"][0]["results"]) {
@@ -186,11 +191,7 @@ TEST(CliReports, SarifValidatesAgainstTheSchema) {
   const std::string out = TempFile("faulty.sarif");
   Result r = Lightrocks("check models/examples/faulty --format sarif -o " + out);
   EXPECT_EQ(r.status, 1);
-  const std::string validate =
-      "/usr/bin/python3 -c \"import json, jsonschema, sys; "
-      "jsonschema.validate(json.load(open(sys.argv[1])), json.load(open(sys.argv[2])))\" " + out +
-      " '" LR_SOURCE_DIR "/tests/schemas/sarif-schema-2.1.0.json' 2>&1";
-  EXPECT_EQ(std::system(validate.c_str()), 0) << "SARIF does not validate";
+  EXPECT_TRUE(ValidatesAsSarif(out)) << "SARIF does not validate";
   const auto sarif = nlohmann::json::parse(Read(out));
   const auto& run = sarif["runs"][0];
   EXPECT_EQ(run["tool"]["driver"]["name"], "lightrocks");
