@@ -2,6 +2,7 @@
 // attach and detach in the collision world, run-time stops, and deterministic traces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -470,6 +471,32 @@ TEST(Near, FixesTheIkBranchWhereverTheRobotComesFrom) {
   const Placement a = cell.Tcp(free.q), b = cell.Tcp(near.q);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.position[k], b.position[k], 1e-4);
   EXPECT_TRUE(cell.AtPose(near.q, "front"));
+}
+
+TEST(JointMargins, AreCheckedWhereThePathLeavesTheRobotNotOnlyInThePoseTable) {
+  Bench bench("tests/sim/models/cells/NearCell.workcell");
+  ASSERT_TRUE(bench.ready());
+  KinematicCell& cell = bench.cell();
+  // The pose table's configuration of `front`, solved from `home`, keeps every joint clear.
+  const KinematicCell::PoseSolution table = cell.Solve("front", *cell.home(), cell.InitialLayout());
+  ASSERT_TRUE(table.reachable && table.collision_free);
+  EXPECT_TRUE(cell.TightJoints(table.q).empty()) << KinematicCell::Degrees(table.q);
+  // Over the shoulder first, the linear motion to `front` stays on that branch and ends with
+  // joint 1 at its limit: LR608 on the motion, with the joints where it ends.
+  bench.Run("OverTheShoulder", SimOptions{});
+  const Diagnostic* margin = nullptr;
+  for (const Diagnostic& d : bench.sink.diagnostics()) {
+    if (d.code == Code::LR608) margin = &d;
+  }
+  ASSERT_NE(margin, nullptr) << testing::PrintToString(bench.Codes());
+  EXPECT_NE(margin->message.find("`again` reaches `front` with joint `iiwa_joint_1`"),
+            std::string::npos)
+      << margin->message;
+  ASSERT_EQ(margin->joints.size(), 7u);
+  EXPECT_GT(margin->joints[0], 165 * M_PI / 180);
+  EXPECT_TRUE(cell.AtPose(margin->joints, "front"));
+  const std::vector<std::string> codes = bench.Codes();
+  EXPECT_EQ(std::count(codes.begin(), codes.end(), "LR608"), 1) << testing::PrintToString(codes);
 }
 
 }  // namespace

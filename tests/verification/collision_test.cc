@@ -287,3 +287,67 @@ TEST(Motion, SingularLinSaysWhichRuleFiredWithValueAndThreshold) {
 
 }  // namespace
 }  // namespace lr::verification
+
+namespace lr::verification {
+namespace {
+
+// A planar arm of three links (0.5 m, 0.5 m, 0.1 m) turning about z, each joint by up to half a
+// turn either way: it holds any position and heading in its plane.
+std::string ThreeLinkPlanarArm() {
+  std::string urdf = R"(<?xml version="1.0"?>
+<robot name="planar3">
+  <link name="base"/><link name="tip"/>
+)";
+  // Each link a bar in its own layer, so that the folded arm does not collide with itself.
+  const char* links[][3] = {{"upper", "0.25 0 0", "0.5"}, {"fore", "0.25 0 0.05", "0.5"},
+                            {"hand", "0.05 0 0.1", "0.1"}};
+  for (const auto& l : links) {
+    urdf += std::string("  <link name=\"") + l[0] + "\"><collision><origin xyz=\"" + l[1] +
+            "\"/><geometry><box size=\"" + l[2] + " 0.02 0.02\"/></geometry></collision></link>\n";
+  }
+  const char* joints[][4] = {{"shoulder", "base", "upper", "0 0 0"},
+                             {"elbow", "upper", "fore", "0.5 0 0"},
+                             {"wrist", "fore", "hand", "0.5 0 0"}};
+  for (const auto& j : joints) {
+    urdf += std::string("  <joint name=\"") + j[0] + "\" type=\"revolute\"><parent link=\"" + j[1] +
+            "\"/><child link=\"" + j[2] + "\"/><origin xyz=\"" + j[3] +
+            "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3.14159\" upper=\"3.14159\" velocity=\"1\" "
+            "effort=\"1\"/></joint>\n";
+  }
+  urdf += R"(  <joint name="flange" type="fixed"><parent link="hand"/><child link="tip"/><origin xyz="0.1 0 0"/></joint>
+</robot>
+)";
+  return urdf;
+}
+
+TEST(Motion, LinPastTheShoulderAxisSaysTheJointsJumpWithValueAndThreshold) {
+  Fixture f(ThreeLinkPlanarArm(), "planar3.urdf");
+  ASSERT_TRUE(f.robot);
+  CollisionWorld world(*f.robot, Eigen::Isometry3d::Identity(), nullptr, f.robot->tip_link, {});
+  const Kinematics kin(*f.robot, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  // The tool points along y and the wrist passes 20 mm from the shoulder axis: the shoulder must
+  // turn half a turn while the TCP moves a centimetre, far more than the line's steps allow; the
+  // Jacobian is still regular there.
+  Eigen::Isometry3d start(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  Eigen::Isometry3d end = start;
+  start.translation() = Eigen::Vector3d(-0.2, 0.12, 0);
+  end.translation() = Eigen::Vector3d(0.2, 0.12, 0);
+  Eigen::VectorXd seed(3);
+  seed << 1.0, 2.5, 0.0;
+  const IkVerdict at_start = kin.Solve(start, seed);
+  ASSERT_TRUE(std::holds_alternative<Reachable>(at_start));
+  const Eigen::VectorXd q0 = std::get<Reachable>(at_start).q;
+  ASSERT_LT((kin.X_WT(q0).translation() - start.translation()).norm(), IkOptions{}.position_tolerance);
+  const MotionCheck check = CheckLin(world, kin, q0, end);
+  ASSERT_EQ(check.verdict, MotionCheck::Verdict::kSingular) << check.detail;
+  EXPECT_NE(check.detail.find("the joints jump at"), std::string::npos) << check.detail;
+  EXPECT_NE(check.detail.find("`shoulder` turns"), std::string::npos) << check.detail;
+  EXPECT_NE(check.detail.find("where 16.0 mm is the most (8 steps of the 2.0 mm resolution)"),
+            std::string::npos)
+      << check.detail;
+  EXPECT_GT(check.fraction, 0.2);
+  EXPECT_LT(check.fraction, 0.5);
+}
+
+}  // namespace
+}  // namespace lr::verification
