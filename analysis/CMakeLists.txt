@@ -1,5 +1,6 @@
 add_library(lr_analysis
   constant.cc
+  internal/closest_name.cc
   internal/expr_checker.cc
   markov_chain.cc
   outcome_stats.cc

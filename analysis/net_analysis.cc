@@ -478,6 +478,10 @@ OutcomeSummary NetAnalyzer::Run() {
     }
   }
   if (!started || !complete_) return OutcomeSummary{info_.outcomes, false};
+  // A net with errors of its own (a misspelt node, a syntax error) is not analysed: its
+  // reachability findings would be consequences of those errors, and its declared outcomes
+  // stand in for its parents.
+  if (sink_.ErrorCount(model_.file->file) > 0) return OutcomeSummary{info_.outcomes, false};
   Explore();
   CoReachability();
   ReportFindings();

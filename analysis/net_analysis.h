@@ -1,8 +1,8 @@
 #pragma once
-/// Outcome summaries and net analyses (LANGUAGE.md §9, end): computed bottom-up over all models
-/// once (actions, then skills, tasks, processes — the layers make the order well founded), each
-/// model summarised once and memoized. Reports LR401–LR407 and LR409, with witnesses: the
-/// shortest `node:outcome` path from `start` that shows the finding.
+/// Outcome summaries and net analyses (docs/language.md, Reachability): computed bottom-up over
+/// all models once (actions, then skills, tasks, processes — the layers make the order well
+/// founded), each model summarised once and memoized. Reports LR401–LR407 and LR409, with
+/// witnesses: the shortest `node:outcome` path from `start` that shows the finding.
 
 #include <string>
 #include <vector>

@@ -25,6 +25,77 @@ std::string Percent(double p) {
   return buffer;
 }
 
+bool IsNet(const ModelSymbol& model) {
+  return model.kind == ast::ModelKind::kSkill || model.kind == ast::ModelKind::kTask ||
+         model.kind == ast::ModelKind::kProcess;
+}
+
+// The instance paths of `measured` as the analysis reads them. A net that another measured net
+// uses is measured in that net's runs, where its parameters (the taught poses above all) are
+// bound; its own run as a root has them unbound, and its motions measure nothing. So a net
+// that a measured net uses takes the durations of its instances there, the mean over its
+// instances at each relative path, and the root itself keeps its own: every net's expected
+// time then comes from the same runs as the top-level one's.
+std::map<std::string, double> DurationsByRoot(const Program& program,
+                                              const std::map<std::string, double>& measured) {
+  // Measured paths begin with the root's simple name; an ambiguous name is left as it is.
+  std::map<std::string, const ModelSymbol*> net_named;
+  for (const ModelSymbol& model : program.symbols().models()) {
+    if (!IsNet(model)) continue;
+    auto [it, added] = net_named.emplace(model.name, &model);
+    if (!added) it->second = nullptr;
+  }
+  auto root_of = [&](const std::string& path) -> const ModelSymbol* {
+    const auto it = net_named.find(path.substr(0, path.find('/')));
+    return it == net_named.end() ? nullptr : it->second;
+  };
+  // Calls `visit(net, rest)` for every net instance on `path` below its root, `rest` being the
+  // path below that instance.
+  auto walk = [&](const std::string& path, auto&& visit) {
+    const ModelSymbol* model = root_of(path);
+    std::size_t at = path.find('/');
+    while (model != nullptr && at != std::string::npos) {
+      const std::size_t next = path.find('/', at + 1);
+      if (next == std::string::npos) return;  // the action itself
+      const std::string name = path.substr(at + 1, next - at - 1);
+      const auto* net = std::get_if<ast::Net>(&model->file->model);
+      const ModelSymbol* child = nullptr;
+      if (net != nullptr) {
+        const auto& node_models = program.info(model).node_models;
+        for (std::size_t n = 0; n < net->nodes.size() && n < node_models.size(); ++n) {
+          if (net->nodes[n].name.name == name) child = node_models[n];
+        }
+      }
+      if (child == nullptr || !IsNet(*child)) return;
+      visit(*child, path.substr(next + 1));
+      model = child;
+      at = next;
+    }
+  };
+  std::set<const ModelSymbol*> used;  // nets that a measured net runs
+  for (const auto& [path, seconds] : measured) {
+    walk(path, [&](const ModelSymbol& net, const std::string&) { used.insert(&net); });
+  }
+  std::map<const ModelSymbol*, std::map<std::string, std::pair<double, std::size_t>>> in_context;
+  std::map<std::string, double> out;
+  for (const auto& [path, seconds] : measured) {
+    const ModelSymbol* root = root_of(path);
+    if (root != nullptr && used.contains(root)) continue;  // measured again in its users' runs
+    out.emplace(path, seconds);
+    walk(path, [&](const ModelSymbol& net, const std::string& rest) {
+      auto& sum = in_context[&net][rest];
+      sum.first += seconds;
+      ++sum.second;
+    });
+  }
+  for (const auto& [net, by_rest] : in_context) {
+    for (const auto& [rest, sum] : by_rest) {
+      out[net->name + "/" + rest] = sum.first / static_cast<double>(sum.second);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 struct ProbabilityAnalysis::Impl {
@@ -38,9 +109,14 @@ struct ProbabilityAnalysis::Impl {
   std::set<std::string> reported;
   AbsorbingChain* capture = nullptr;  // ChainOf: where the root's chain goes
   std::string capture_path;
+  // The simulated durations by instance path from each analysed root (DurationsByRoot).
+  std::map<std::string, double> durations;
 
   Impl(const Program& p, DiagnosticSink& s, ProbabilityOptions o)
       : program(p), sink(s), options(std::move(o)) {
+    if (options.simulated_durations) {
+      durations = DurationsByRoot(program, *options.simulated_durations);
+    }
     auto add_prefixes = [&](const std::string& path) {
       for (std::size_t slash = path.find('/'); slash != std::string::npos;
            slash = path.find('/', slash + 1)) {
@@ -51,9 +127,7 @@ struct ProbabilityAnalysis::Impl {
     if (options.stats) {
       for (const auto& [path, counts] : options.stats->by_path) add_prefixes(path);
     }
-    if (options.simulated_durations) {
-      for (const auto& [path, seconds] : *options.simulated_durations) add_prefixes(path);
-    }
+    for (const auto& [path, seconds] : durations) add_prefixes(path);
   }
 
   std::vector<std::pair<std::string, double>> Distribution(const ModelSymbol& action,
@@ -197,9 +271,8 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
       action_of[i] = child;
       const auto& action = std::get<ast::Action>(child->file->model);
       std::optional<double> seconds;
-      if (by_instance && options.simulated_durations) {
-        if (auto it = options.simulated_durations->find(child_path);
-            it != options.simulated_durations->end()) {
+      if (by_instance) {
+        if (auto it = durations.find(child_path); it != durations.end()) {
           seconds = it->second;
           ++result.durations_simulated;
         }
@@ -269,7 +342,10 @@ const NetProbabilities& ProbabilityAnalysis::Impl::Solve(const ModelSymbol& mode
     for (const std::string& s : *success) {
       if (outcome_of.contains(s)) result.success.push_back(s);
     }
-  } else if (!info.outcomes.empty()) {
+  }
+  // A net none of whose outcomes is listed (a sub-net under a global `success_outcomes` that
+  // names the process's outcomes) succeeds with its first declared outcome, as without a list.
+  if (result.success.empty() && !info.outcomes.empty()) {
     result.success.push_back(info.outcomes.front());
   }
   if (start_outcome) {

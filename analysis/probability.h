@@ -21,11 +21,14 @@ namespace lr {
 
 struct ProbabilityOptions {
   const OutcomeStats* stats = nullptr;
-  /// Mean duration in s of action instances, by instance path from the analysed root
-  /// (`ScrewAssembly/first/pick/open`), as the simulation measured it in a workcell.
+  /// Mean duration in s of action instances, by instance path from the simulated root
+  /// (`ScrewAssembly/first/pick/open`), as the simulation measured it in a workcell. A net that
+  /// a simulated net uses, analysed on its own, takes the durations of its instances in that
+  /// net's runs (the mean over its instances), not those of its own run as a root.
   const std::map<std::string, double>* simulated_durations = nullptr;
-  /// Which outcomes count as success: per model name, else `default_success`, else the net's
-  /// first declared outcome.
+  /// Which outcomes count as success: per model name, else `default_success`; a net that
+  /// declares none of the listed outcomes (or with no list) succeeds with its first declared
+  /// outcome.
   std::map<std::string, std::vector<std::string>> success_by_model;
   std::vector<std::string> default_success;
   std::size_t failure_paths = 3;  // how many of the most likely failure paths to list

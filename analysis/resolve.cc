@@ -89,6 +89,24 @@ std::vector<ParamInfo> ResolveContext::ResolveParameters(const ast::ParameterBlo
   return params;
 }
 
+Diagnostic& ResolveContext::ReportAbout(const ModelSymbol& about, Code code, Span span,
+                                        std::string message) {
+  if (about.file->file == span.file) return sink.Report(code, span, std::move(message));
+  deferred.emplace_back(&about, Diagnostic{code, Info(code).default_severity, std::move(message),
+                                           span, {}, {}, {}, {}, {}});
+  return deferred.back().second;
+}
+
+void ResolveContext::ReportDeferred() {
+  // Decided on the errors reported directly, before any held-back one is added.
+  std::vector<Diagnostic> kept;
+  for (auto& [about, diagnostic] : deferred) {
+    if (sink.ErrorCount(about->file->file) == 0) kept.push_back(std::move(diagnostic));
+  }
+  deferred.clear();
+  sink.Adopt(std::move(kept));
+}
+
 }  // namespace internal
 
 std::map<std::string, Span> TaughtPoses(const ast::Workcell& workcell) {
@@ -105,7 +123,7 @@ auto Resolve(const ModelSet& models, const SymbolTable& symbols, const ResolveOp
              DiagnosticSink& sink) -> Program {
   Program program(models, symbols);
   program.poses = options.poses;
-  internal::ResolveContext context{program, sink, internal::ExprChecker(program, sink), {}};
+  internal::ResolveContext context{program, sink, internal::ExprChecker(program, sink), {}, {}};
   context.scopes.resize(models.files.size());
   for (std::size_t i = 0; i < models.files.size(); ++i) {
     const ModelSymbol* self = symbols.ModelOfFile(i);
@@ -127,6 +145,7 @@ auto Resolve(const ModelSet& models, const SymbolTable& symbols, const ResolveOp
   each(internal::CheckActionBody, {MK::kAction});
   each(internal::CheckNetBody, {MK::kSkill, MK::kTask, MK::kProcess});
   each(internal::CheckWorkcell, {MK::kWorkcell});
+  context.ReportDeferred();
   for (auto& scope : context.scopes) {
     if (scope) scope->ReportUnusedImports();
   }

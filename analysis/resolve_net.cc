@@ -3,6 +3,7 @@
 // unused parameters (LR308).
 #include <set>
 
+#include "analysis/internal/closest_name.h"
 #include "analysis/internal/resolve_context.h"
 
 namespace lr::internal {
@@ -133,6 +134,9 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
     return info.node_models[static_cast<std::size_t>(node - net.nodes.data())];
   };
 
+  std::vector<std::string> node_names;
+  for (const ast::NetNode& node : net.nodes) node_names.push_back(node.name.name);
+
   ExprEnv env;
   env.params = info.params;
   env.where = Where(model);
@@ -148,6 +152,9 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
         Diagnostic& d = context.sink.Report(Code::LR104, source.node.span,
                                             "transition from unknown node `" + source.node.name +
                                                 "` in " + Where(model));
+        if (std::string help = DidYouMean(source.node.name, node_names); !help.empty()) {
+          d.help = help;
+        }
         if (info.HasOutcome(source.node.name)) {
           d.notes.push_back({"`" + source.node.name +
                                  "` is an outcome of the net; transitions lead to outcomes but "
@@ -161,16 +168,22 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
       const ModelInfo& node_info = context.program.info(node_model);
       if (source.outcome) {
         if (!node_info.HasOutcome(source.outcome->name)) {
-          Diagnostic& d = context.sink.Report(
-              Code::LR104, source.outcome->span,
+          Diagnostic& d = context.ReportAbout(
+              *node_model, Code::LR104, source.outcome->span,
               "`" + source.node.name + "` (" + std::string(Spelling(node_model->kind)) + " `" +
                   node_model->name + "`) has no outcome `" + source.outcome->name + "`");
-          d.notes.push_back({"its outcomes are " + JoinQuoted(node_info.outcomes),
-                             node_model->file->model_name()->span});
+          if (!node_info.outcomes.empty()) {
+            d.notes.push_back({"its outcomes are " + JoinQuoted(node_info.outcomes),
+                               node_model->file->model_name()->span});
+          }
+          if (std::string help = DidYouMean(source.outcome->name, node_info.outcomes);
+              !help.empty()) {
+            d.help = help;
+          }
         }
       } else if (node_info.outcomes.size() > 1) {
-        Diagnostic& d = context.sink.Report(
-            Code::LR408, source.span,
+        Diagnostic& d = context.ReportAbout(
+            *node_model, Code::LR408, source.span,
             "transition from `" + source.node.name + "` names no outcome, but " +
                 std::string(Spelling(node_model->kind)) + " `" + node_model->name + "` has " +
                 std::to_string(node_info.outcomes.size()) + ": " +
@@ -189,6 +202,11 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
                                               Where(model));
       if (!info.outcomes.empty()) {
         d.notes.push_back({"the outcomes are " + JoinQuoted(info.outcomes), net.outcomes_span});
+      }
+      std::vector<std::string> targets = node_names;
+      targets.insert(targets.end(), info.outcomes.begin(), info.outcomes.end());
+      if (std::string help = DidYouMean(transition.target.name, targets); !help.empty()) {
+        d.help = help;
       }
     } else if (transition.from_start && target_is_outcome) {
       context.sink.Report(Code::LR104, transition.target.span,
@@ -229,8 +247,8 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
       if (target_info == nullptr) continue;
       const ParamInfo* param = target_info->FindParam(assignment.parameter.name);
       if (param == nullptr) {
-        Diagnostic& d = context.sink.Report(
-            Code::LR304, assignment.parameter.span,
+        Diagnostic& d = context.ReportAbout(
+            *target_model, Code::LR304, assignment.parameter.span,
             "`" + transition.target.name + "` (" + std::string(Spelling(target_model->kind)) +
                 " `" + target_model->name + "`) has no parameter `" + assignment.parameter.name +
                 "`");
@@ -239,6 +257,9 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
         if (!names.empty()) {
           d.notes.push_back({"its parameters are " + JoinQuoted(names),
                              target_model->file->model_name()->span});
+        }
+        if (std::string help = DidYouMean(assignment.parameter.name, names); !help.empty()) {
+          d.help = help;
         }
         continue;
       }
@@ -253,8 +274,8 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
                                       "parameter `" + param->decl->name.name + "`");
     }
 
-    // Propagation (LANGUAGE.md §7): assignment, else the net's parameter of the same name, else
-    // the default, else LR303.
+    // Propagation (docs/language.md, Parameters on transitions): assignment, else the net's
+    // parameter of the same name, else the default, else LR303.
     if (target_info == nullptr) continue;
     for (const ParamInfo& param : target_info->params) {
       const std::string& name = param.decl->name.name;
@@ -270,8 +291,8 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
                                  context.program.Extends(outer->type.interface,
                                                          param.type.interface));
         if (!compatible) {
-          Diagnostic& d = context.sink.Report(
-              Code::LR309, transition.span,
+          Diagnostic& d = context.ReportAbout(
+              *target_model, Code::LR309, transition.span,
               "parameter `" + name + "` of " + Where(model) + " is " +
                   DescribeType(outer->type) + ", but `" + transition.target.name +
                   "` expects " + DescribeType(param.type) + " for its `" + name + "`");
@@ -281,9 +302,10 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
         }
         continue;
       }
-      if (param.decl->default_value) continue;
-      Diagnostic& d = context.sink.Report(
-          Code::LR303, transition.span,
+      // A parameter whose type did not resolve (LR101 where it is declared) cannot be given.
+      if (param.decl->default_value || param.type.is_error()) continue;
+      Diagnostic& d = context.ReportAbout(
+          *target_model, Code::LR303, transition.span,
           "parameter `" + name + "` of `" + transition.target.name + "` (" +
               std::string(Spelling(target_model->kind)) + " `" + target_model->name +
               "`) is not assigned on this transition");

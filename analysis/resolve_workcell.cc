@@ -1,7 +1,8 @@
-// Workcells (LANGUAGE.md §8): names of bodies and poses (LR102), units of every value (LR301,
-// LR302), contacts (LR105) and bindings (LR101, LR609).
+// Workcells (docs/language.md, Workcells): names of bodies and poses (LR102), units of every
+// value (LR301, LR302), contacts (LR105) and bindings (LR101, LR609).
 #include <map>
 
+#include "analysis/internal/closest_name.h"
 #include "analysis/internal/resolve_context.h"
 
 namespace lr::internal {
@@ -110,9 +111,13 @@ void CheckWorkcell(ResolveContext& context, const ModelSymbol& model) {
     if (const auto* contact = std::get_if<ast::ContactItem>(&item.item)) {
       for (const ast::Identifier* name : {&contact->first, &contact->second}) {
         if (!bodies.contains(name->name)) {
-          context.sink.Report(Code::LR105, name->span,
-                              "`" + name->name + "` is not a body of workcell `" + model.name +
-                                  "` (robot, tool, obstacle or object)");
+          Diagnostic& d = context.sink.Report(
+              Code::LR105, name->span,
+              "`" + name->name + "` is not a body of workcell `" + model.name +
+                  "` (robot, tool, obstacle or object)");
+          std::vector<std::string> names;
+          for (const auto& [body, identifier] : bodies) names.push_back(body);
+          if (std::string help = DidYouMean(name->name, names); !help.empty()) d.help = help;
         }
       }
     } else if (const auto* bind = std::get_if<ast::BindItem>(&item.item)) {
@@ -128,8 +133,12 @@ void CheckWorkcell(ResolveContext& context, const ModelSymbol& model) {
             Code::LR609, bind->device.span,
             "`" + bind->interface_name.ToString() + "` is bound to `" + bind->device.name +
                 "`, which is neither the robot nor the tool of workcell `" + model.name + "`");
-        std::vector<std::string> names;
-        for (const auto& [name, identifier] : devices) names.push_back("`" + name + "`");
+        std::vector<std::string> names, plain;
+        for (const auto& [name, identifier] : devices) {
+          names.push_back("`" + name + "`");
+          plain.push_back(name);
+        }
+        if (std::string help = DidYouMean(bind->device.name, plain); !help.empty()) d.help = help;
         if (!names.empty()) {
           std::string list;
           for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;

@@ -10,7 +10,9 @@ namespace lr {
 FileScope::FileScope(const SymbolTable& symbols, const ast::ModelFile& file,
                      const ModelSymbol* self, DiagnosticSink& sink)
     : symbols_(symbols), sink_(sink), self_(self) {
-  package_ = file.package ? file.package->ToString() : std::string();
+  // The package the model is known by (its folder's, when the declaration contradicts it).
+  package_ = self != nullptr ? self->package
+                             : (file.package ? file.package->ToString() : std::string());
   imports_.reserve(file.imports.size());
   std::vector<const ast::Import*> singles_by_name;
   for (const ast::Import& import : file.imports) {
@@ -123,6 +125,7 @@ const ModelSymbol* FileScope::ResolveModel(const ast::QualifiedName& name, std::
   const std::string text = name.ToString();
   if (name.parts.size() > 1) {
     if (const ModelSymbol* model = symbols_.FindModel(text)) return model;
+    if (!FirstUnresolved(text)) return nullptr;
     // `screwing.Spin` is not relative to anything: qualified names are full.
     Diagnostic& d = sink_.Report(Code::LR101, name.span,
                                  "no " + std::string(what) + " `" + text +
@@ -150,6 +153,7 @@ const ModelSymbol* FileScope::ResolveModel(const ast::QualifiedName& name, std::
     d.help = "write the qualified name, e.g. `" + candidates[0].model->qualified_name + "`";
     return nullptr;
   }
+  if (!FirstUnresolved(text)) return nullptr;
   Diagnostic& d = sink_.Report(Code::LR101, name.span,
                                "cannot find " + std::string(what) + " `" + text +
                                    "` in package `" + (package_.empty() ? "(root)" : package_) +
@@ -251,6 +255,7 @@ const InterfaceSymbol* FileScope::ResolveInterface(const ast::QualifiedName& nam
   } else if (const InterfaceSymbol* found = FindInterface(name)) {
     return found;
   }
+  if (!FirstUnresolved(name.ToString())) return nullptr;
   Diagnostic& d = sink_.Report(Code::LR101, name.span,
                                "cannot find type `" + name.ToString() + "`");
   // Suggest an interface of that name elsewhere, with the import to add.
@@ -270,7 +275,33 @@ const InterfaceSymbol* FileScope::ResolveInterface(const ast::QualifiedName& nam
       }
     }
   }
+  if (!d.help) {
+    if (std::string suggestion = SuggestInterface(name.ToString()); !suggestion.empty()) {
+      d.help = "did you mean `" + suggestion + "`?";
+    }
+  }
   return nullptr;
+}
+
+std::string FileScope::SuggestInterface(std::string_view name) const {
+  // Interfaces visible here by their simple name first (`Manipulator`), then every interface by
+  // its qualified name (with the import it needs).
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 4) + 1;
+  const bool qualified = name.find('.') != std::string_view::npos;
+  for (const ModelSymbol& model : symbols_.models()) {
+    if (model.kind != ast::ModelKind::kClassDiagram) continue;
+    for (const InterfaceSymbol* interface : symbols_.InterfacesOf(model)) {
+      const std::string& simple = interface->decl->name.name;
+      const std::size_t distance =
+          EditDistance(name, qualified ? std::string_view(interface->qualified_name) : simple);
+      if (distance < best_distance) {
+        best_distance = distance;
+        best = qualified ? interface->qualified_name : simple;
+      }
+    }
+  }
+  return best;
 }
 
 void FileScope::ReportUnusedImports() {

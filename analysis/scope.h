@@ -1,10 +1,11 @@
 #pragma once
 /// Name lookup from inside one file: the models of its own package, its single imports and its
-/// wildcard imports (LANGUAGE.md §2), and the interfaces of the class diagrams visible through
-/// them. Like Java: a single import shadows the own package, which shadows wildcard imports;
-/// two wildcard imports providing one name make it ambiguous (LR103). Tracks which imports are
-/// used, for LR108.
+/// wildcard imports (docs/language.md, Files, packages and imports), and the interfaces of the
+/// class diagrams visible through them. Like Java: a single import shadows the own package,
+/// which shadows wildcard imports; two wildcard imports providing one name make it ambiguous
+/// (LR103). Tracks which imports are used, for LR108.
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -50,12 +51,17 @@ class FileScope {
   std::vector<const InterfaceSymbol*> InterfaceCandidates(std::string_view simple_name,
                                                           std::vector<ImportState*>& via);
   std::string Suggest(std::string_view name) const;
+  /// The closest interface name to `name` (simple or qualified), or "".
+  std::string SuggestInterface(std::string_view name) const;
+  /// False when `name` was already reported unresolved in this file: one finding per name.
+  bool FirstUnresolved(const std::string& name) { return unresolved_.insert(name).second; }
 
   const SymbolTable& symbols_;
   DiagnosticSink& sink_;
   std::string package_;
   const ModelSymbol* self_ = nullptr;
   std::vector<ImportState> imports_;
+  std::set<std::string> unresolved_;  // names already reported LR101 in this file
 };
 
 }  // namespace lr

@@ -1,8 +1,9 @@
 #pragma once
-/// The statechart IR (LANGUAGE.md §1, the paper's toolchain): a process, task or skill becomes a
-/// hierarchical statechart. Each net is a composite state holding one state per node — composite
-/// for nets, simple for actions — and one final state per outcome of the net; transitions are
-/// labelled with the outcome of their source and carry the parameter bindings of their target.
+/// The statechart IR (docs/language.md, Running a net; the paper's toolchain): a process, task
+/// or skill becomes a hierarchical statechart. Each net is a composite state holding one state
+/// per node — composite for nets, simple for actions — and one final state per outcome of the
+/// net; transitions are labelled with the outcome of their source and carry the parameter
+/// bindings of their target.
 /// Built once per model; simulation and code generation share it.
 
 #include <string>
@@ -12,7 +13,8 @@
 
 namespace lr {
 
-/// How a parameter of a node gets its value on one transition (LANGUAGE.md §7).
+/// How a parameter of a node gets its value on one transition (docs/language.md, Parameters on
+/// transitions).
 struct StatechartBinding {
   enum class Source { kAssigned, kPropagated, kDefault, kRuntime };
   std::string parameter;

@@ -1,6 +1,6 @@
 #pragma once
-/// Semantic types of LightRocks values (LANGUAGE.md §3): primitives, `Pose`, quantities by
-/// dimension and interfaces of class diagrams.
+/// Semantic types of LightRocks values (docs/language.md, Types and units): primitives, `Pose`,
+/// quantities by dimension and interfaces of class diagrams.
 
 #include <string>
 

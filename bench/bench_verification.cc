@@ -2,9 +2,11 @@
 //   1. IK on 10,000 seeded random reachable iiwa14 poses: ours and KDL's ChainIkSolverPos_NR_JL
 //      on the same poses, judged by the same tolerance (0.1 mm, 0.01°).
 //   2. Full state collision checks (FK + robot and tool against 20 obstacles) per second.
-//   3. Motion check of a PTP across the cell, and an OMPL detour: median over 100 queries.
+//   3. Motion check of a PTP across the cell, and an OMPL detour: median over 100 queries (the
+//      detour seeded 100 ways).
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -207,7 +209,7 @@ int main(int argc, char** argv) {
   const Eigen::VectorXd home = (Eigen::VectorXd(7) << 0, 0.5, 0, -1.0, 0, 1.5, 0).finished();
   const Eigen::VectorXd qa = std::get<Reachable>(kin.Solve(left, home, free)).q;
   const Eigen::VectorXd qb = std::get<Reachable>(kin.Solve(right, qa, free)).q;
-  std::vector<double> ptp_us, plan_us;
+  std::vector<double> ptp_us, plan_us, plan_iterations;
   std::size_t samples = 0;
   int found = 0;
   MotionCheck last;
@@ -217,19 +219,29 @@ int main(int argc, char** argv) {
     t1 = Clock::now();
     ptp_us.push_back(Micros(t0, t1));
     samples = last.samples;
+    // The same query seeded 100 ways (a detour is seeded from its content, so the context
+    // stands in for 100 different layouts).
     PlanOptions plan;
-    plan.seed = 1;
+    plan.context = static_cast<std::uint64_t>(i);
     t0 = Clock::now();
-    if (PlanDetour(motion_world, kin, qa, qb, plan)) ++found;
+    if (const auto detour = PlanDetour(motion_world, kin, qa, qb, plan)) {
+      ++found;
+      plan_iterations.push_back(static_cast<double>(detour->iterations));
+    }
     t1 = Clock::now();
     plan_us.push_back(Micros(t0, t1));
   }
   std::printf("## Motions across the cell (post between two poses), median of 100 queries\n\n");
-  std::printf("| query | result | states checked | median ms |\n|---|---|---:|---:|\n");
-  std::printf("| PTP direct check (2 mm resolution) | %s at %.0f %% | %zu | %.2f |\n",
+  std::printf("| query | result | states checked | RRTConnect iterations (median, max) | median ms |\n"
+              "|---|---|---:|---:|---:|\n");
+  std::printf("| PTP direct check (2 mm resolution) | %s at %.0f %% | %zu | - | %.2f |\n",
               last.verdict == MotionCheck::Verdict::kCollides ? "collides" : "free",
               100 * last.fraction, samples, Median(ptp_us) / 1000);
-  std::printf("| OMPL RRTConnect detour (1 s budget) + simplify | %d/100 found | - | %.2f |\n",
-              found, Median(plan_us) / 1000);
+  std::printf("| OMPL RRTConnect detour (at most %zu iterations) + shortcuts | %d/100 seeds found "
+              "| - | %.0f, %.0f | %.2f |\n",
+              lr::kDefaultPlanIterations, found, Median(plan_iterations),
+              plan_iterations.empty() ? 0.0
+                                      : *std::max_element(plan_iterations.begin(), plan_iterations.end()),
+              Median(plan_us) / 1000);
   return 0;
 }

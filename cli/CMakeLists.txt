@@ -7,21 +7,26 @@ add_custom_command(
   DEPENDS ${LR_EXPLANATION_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_explanations.cmake
   COMMENT "Embedding diagnostic explanations")
 
+# pugixml: the names of an SRDF's group states, taught poses for LR109 (srdf_poses.h).
+find_package(pugixml REQUIRED)
 add_library(lr_driver
   driver.cc
   explain_command.cc
   fmt_command.cc
+  unified_diff.cc
   check_command.cc
   cli_common.cc
   config.cc
   statechart_command.cc
   analyze_command.cc
   generate_command.cc
+  srdf_poses.cc
   "${LR_EXPLANATIONS_CC}"
 )
 target_include_directories(lr_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lr_driver PUBLIC lr_analysis lr_codegen lr_reports lr_frontend CLI11::CLI11
-                      PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+                      PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
+                              pugixml::pugixml)
 target_compile_definitions(lr_driver PUBLIC LR_VERSION="${PROJECT_VERSION}")
 
 # `verify` links the verification libraries; it is its own library and executable so that
@@ -37,3 +42,10 @@ target_link_libraries(lightrocks-verify PRIVATE lr_verify_driver CLI11::CLI11)
 add_executable(lightrocks main.cc)
 target_link_libraries(lightrocks PRIVATE lr_driver CLI11::CLI11)
 add_dependencies(lightrocks lightrocks-verify)
+
+# `cmake --install BUILD --prefix PREFIX`: both executables into PREFIX/bin, because `lightrocks`
+# runs `lightrocks-verify` from its own folder (main.cc), and the run-time header that generated
+# C++ includes as <lightrocks/runtime.h> into PREFIX/include.
+include(GNUInstallDirs)
+install(TARGETS lightrocks lightrocks-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/lightrocks DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

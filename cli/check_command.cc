@@ -61,6 +61,11 @@ int EmitRun(CheckRun& run_ref, const CheckCommandOptions& options, const std::st
       err << "lightrocks: error: cannot write baseline `" << options.write_baseline << "`\n";
       return 2;
     }
+    // Recording the findings is the run's job: they are accepted, not failures (exit 0).
+    const std::size_t count = run->diagnostics.size();
+    out << "wrote baseline " << options.write_baseline << " with " << count << " finding"
+        << (count == 1 ? "" : "s") << "\n";
+    return 0;
   }
   if (!options.baseline.empty()) {
     std::set<std::string> known;

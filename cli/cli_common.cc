@@ -1,8 +1,13 @@
 #include "cli/cli_common.h"
 
+#include <unistd.h>
+
 #include <iostream>
+#include <string_view>
+#include <vector>
 
 #include "cli/config.h"
+#include "frontend/lexer.h"
 
 namespace lr {
 
@@ -36,6 +41,7 @@ void AddAnalyzeOptions(CLI::App& app, AnalyzeCommandOptions& analyze, std::strin
   app.add_option("-o,--output", analyze.check.output, "write the report to FILE");
   app.add_flag("--werror", analyze.check.werror, "warnings make the run fail (exit 1)");
   app.add_option("--config", config, "configuration file");
+  AddColorOption(app, analyze.color);
 }
 
 bool FinishAnalyzeOptions(AnalyzeCommandOptions& analyze, const std::string& format,
@@ -46,6 +52,8 @@ bool FinishAnalyzeOptions(AnalyzeCommandOptions& analyze, const std::string& for
   analyze.process_thresholds = full.process_thresholds;
   if (analyze.check.check.paths.empty()) analyze.check.check.paths.push_back(".");
   analyze.check.format = FormatNamed(format);
+  analyze.check.color = analyze.check.format == OutputFormat::kText &&
+                        UseColor(analyze.color, analyze.check.output.empty() ? STDOUT_FILENO : -1);
   return true;
 }
 
@@ -54,6 +62,101 @@ OutputFormat FormatNamed(const std::string& name) {
   if (name == "sarif") return OutputFormat::kSarif;
   if (name == "junit") return OutputFormat::kJunit;
   return OutputFormat::kText;
+}
+
+void AddColorOption(CLI::App& app, std::string& when) {
+  app.add_option("--color", when, "colour the findings: auto (on a terminal), always or never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
+}
+
+bool UseColor(const std::string& when, int fd) {
+  return when == "always" || (when == "auto" && isatty(fd) != 0);
+}
+
+namespace {
+
+// The closest of `candidates` to `word`, as the resolver's suggestions: within a quarter of the
+// word's length, at least 2 edits; empty when none is that close.
+std::string Closest(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 4) + 1;
+  for (const std::string& candidate : candidates) {
+    const std::size_t distance = EditDistance(word, candidate);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+const CLI::App* SubcommandNamed(const CLI::App& app, std::string_view name) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->check_name(std::string(name))) return sub;
+  }
+  return nullptr;
+}
+
+std::string CommandPath(const CLI::App& app) {
+  return app.get_parent() == nullptr ? app.get_name()
+                                     : CommandPath(*app.get_parent()) + " " + app.get_name();
+}
+
+}  // namespace
+
+int ReportUsageError(const CLI::App& app, int argc, const char* const* argv,
+                     const CLI::ParseError& error, std::ostream& err) {
+  // Walk the words as CLI11 does: sub-commands descend, `--name` must be an option of the
+  // command reached so far. The first word that fits nothing is the one to explain.
+  const CLI::App* command = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() > 2 && arg.starts_with("--")) {
+      const std::string name(arg.substr(0, arg.find('=')));
+      if (command->get_option_no_throw(name) != nullptr) continue;
+      std::vector<std::string> names;
+      for (const CLI::Option* option : command->get_options()) {
+        for (const std::string& long_name : option->get_lnames()) names.push_back("--" + long_name);
+      }
+      const std::string path = CommandPath(*command);
+      // One line, as every usage error: the closest option, then where the list is.
+      const std::string close = Closest(name, names);
+      err << "lightrocks: error: `" << path << "` has no option `" << name << "`"
+          << (close.empty() ? "" : "; did you mean `" + close + "`?") << " (`" << path
+          << " --help` lists its options)\n";
+      return 2;
+    }
+    if (arg.starts_with("-")) continue;
+    if (const CLI::App* sub = SubcommandNamed(*command, arg)) {
+      command = sub;
+      continue;
+    }
+    // A word where a command has only sub-commands: a command that does not exist.
+    const bool takes_words =
+        !command->get_options([](const CLI::Option* o) { return o->get_positional(); }).empty();
+    if (!takes_words && !command->get_subcommands([](const CLI::App*) { return true; }).empty()) {
+      std::vector<std::string> names;
+      for (const CLI::App* sub : command->get_subcommands([](const CLI::App*) { return true; })) {
+        names.push_back(sub->get_name());
+      }
+      const std::string path = CommandPath(*command);
+      const std::string close = Closest(arg, names);
+      err << "lightrocks: error: `" << path << "` has no command `" << arg << "`"
+          << (close.empty() ? "" : "; did you mean `" + close + "`?") << " (`" << path
+          << " --help` lists the commands)\n";
+      return 2;
+    }
+  }
+  // A command that needs a sub-command, given without one: its usage and the list.
+  if (command->get_require_subcommand_min() > 0) {
+    err << (command->get_parent() == nullptr ? command->help()
+                                             : command->help(CommandPath(*command->get_parent())));
+    return 2;
+  }
+  err << "lightrocks: error: " << error.what() << " (see `" << CommandPath(*command)
+      << " --help`)\n";
+  return 2;
 }
 
 }  // namespace lr

@@ -43,7 +43,7 @@ struct VerifyCommandOptions {
   double min_clearance_mm = 10;
   double joint_limit_margin_deg = 5;
   double resolution_mm = 2;
-  double plan_budget = 1.0;  // s
+  std::size_t plan_iterations = kDefaultPlanIterations;  // RRTConnect iterations per detour
   std::vector<std::string> packages;  // NAME=DIR
   std::string explore = "exhaustive";  // exhaustive | first | scenario (with `scenario`)
   int max_cycles = 2;                  // K
@@ -72,6 +72,7 @@ struct AnalyzeCommandOptions {
   Thresholds thresholds;      // lightrocks.toml [thresholds]
   std::map<std::string, Thresholds> process_thresholds;
   std::size_t failure_paths = 3;
+  std::string color = "auto";  // `--color`: auto | always | never, resolved into check.color
 };
 
 /// Mean action durations by instance path (`Root/task/skill/action`), measured by simulating
@@ -100,7 +101,7 @@ struct ReportCommandOptions {
   VerifyCommandOptions verify;    // models, roots, severities; the workcell is optional here
   AnalyzeCommandOptions analyze;  // thresholds and failure paths (its `check` is not used)
   std::string output = "report.html";
-  std::string title;              // default: "LightRocks report: " and the models
+  std::string title;              // default: the top-level processes and the folders given
   bool timestamp = false;         // write the time into the page (otherwise byte-deterministic)
   std::string config_path;        // the configuration file used, for the summary
 };
@@ -118,8 +119,9 @@ int RunGenerateCommand(const GenerateCommandOptions& options, std::ostream& out,
 
 struct FmtCommandOptions {
   std::vector<std::string> paths;
-  bool check = false;  // report files whose layout differs; change nothing
+  bool check = false;  // print the unified diff `write` would apply (exit 1); change nothing
   bool write = false;  // rewrite files in place
+  bool color = false;  // colour the syntax findings (on stderr)
 };
 
 int RunFmtCommand(const FmtCommandOptions& options, std::ostream& out, std::ostream& err);
@@ -128,6 +130,7 @@ struct StatechartCommandOptions {
   std::string model;  // a model file, or a qualified name looked up in `roots`
   std::vector<std::string> roots;
   std::string format = "json";  // json | dot
+  bool color = false;           // colour the findings (on stderr)
 };
 
 int RunStatechartCommand(const StatechartCommandOptions& options, std::ostream& out,
@@ -143,6 +146,7 @@ struct RobotAcmCommandOptions {
   std::size_t samples = 10'000;       // random configurations, at least 1
   std::uint64_t seed = 1;
   std::string output;                 // the SRDF file; empty: stdout (the summary goes to stderr)
+  bool color = false;                 // colour the findings (on stderr)
 };
 
 int RunRobotAcmCommand(const RobotAcmCommandOptions& options, std::ostream& out,

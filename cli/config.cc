@@ -1,6 +1,10 @@
 #include "cli/config.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <toml++/toml.h>
 
@@ -23,7 +27,7 @@ std::optional<Severity> ParseSeverity(std::string_view text, bool& ok) {
 bool ReadThresholds(const toml::table& table, Thresholds& out, std::string& error) {
   if (auto value = table["min_success_probability"]) {
     auto number = value.value<double>();
-    if (!number || *number < 0 || *number > 1) {
+    if (!number || !(*number >= 0 && *number <= 1)) {  // NaN too: TOML has `nan`
       error = "`min_success_probability` must be a number in [0, 1]";
       return false;
     }
@@ -46,7 +50,9 @@ bool ReadThresholds(const toml::table& table, Thresholds& out, std::string& erro
     std::string unit = text->substr(used);
     unit.erase(0, unit.find_first_not_of(' '));
     const Unit* found = used > 0 ? FindUnit(unit) : nullptr;
-    if (found == nullptr || found->dimension != Dimension::Of(0, 0, 1, 0) || number < 0) {
+    // strtod reads "nan" and "inf" too: a gate needs a finite time.
+    if (found == nullptr || found->dimension != Dimension::Of(0, 0, 1, 0) ||
+        !std::isfinite(number) || number < 0) {
       error = "`max_expected_cycle_time` must be a duration such as \"10 s\" or \"500 ms\", not \"" +
               *text + "\"";
       return false;
@@ -88,11 +94,25 @@ std::optional<Config> LoadConfig(const std::string& explicit_path, std::string& 
     }
     if (file.empty()) return Config{};
   }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    error = "cannot read `" + file.string() + "`";
+    return std::nullopt;
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ParseConfig(file.string(), text, error);
+}
+
+namespace {
+
+// The configuration in `text`; `error` may quote the text, line breaks and all.
+std::optional<Config> Parse(const std::string& path, std::string_view text, std::string& error) {
+  const fs::path file = path;
   Config config;
   config.path = file.string();
   toml::table table;
   try {
-    table = toml::parse_file(file.string());
+    table = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     error = "cannot read `" + file.string() + "`: " + std::string(e.description()) + " (line " +
             std::to_string(e.source().begin.line) + ")";
@@ -157,6 +177,37 @@ std::optional<Config> LoadConfig(const std::string& explicit_path, std::string& 
       }
     }
   }
+  return config;
+}
+
+// Control characters as escapes, so that a message quoting a key, a value or toml++'s view of
+// the text stays on one line.
+std::string OneLine(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\x%02x", static_cast<unsigned char>(c));
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Config> ParseConfig(const std::string& path, std::string_view text,
+                                  std::string& error) {
+  std::optional<Config> config = Parse(path, text, error);
+  if (!config) error = OneLine(error);
   return config;
 }
 

@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "frontend/diagnostic.h"
@@ -40,5 +41,11 @@ struct Config {
 /// Reads `explicit_path`, or the nearest `lightrocks.toml` from the working directory upwards.
 /// Returns nullopt and sets `error` (one line) when the file is unreadable or invalid.
 std::optional<Config> LoadConfig(const std::string& explicit_path, std::string& error);
+
+/// Reads the configuration `text` as the file at `path` (an editor's buffer, a fuzzer's input):
+/// its paths resolve against that file's folder and `error` names it. Returns nullopt and sets
+/// `error` (one line) when the text is invalid.
+std::optional<Config> ParseConfig(const std::string& path, std::string_view text,
+                                  std::string& error);
 
 }  // namespace lr

@@ -5,6 +5,7 @@
 
 #include "analysis/net_analysis.h"
 #include "analysis/resolve.h"
+#include "cli/srdf_poses.h"
 #include "frontend/symbol_table.h"
 
 namespace lr {
@@ -36,6 +37,7 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   load.paths = options.paths;
   load.roots = options.roots;
   load.exclude = options.exclude;
+  load.overlays = options.overlays;
   if (!options.workcell.empty()) load.extra_files.push_back(options.workcell);
   run->models = LoadModels(load, sink);
   run->io_problems = run->models.io_problems;
@@ -44,17 +46,14 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   const SymbolTable& symbols = *run->symbols;
   std::map<std::string, Span> poses;
   ResolveOptions resolve;
-  if (!options.workcell.empty()) {
-    for (const LoadedFile& file : run->models.files) {
-      const auto* cell = std::get_if<ast::Workcell>(&file.ast.model);
-      if (cell == nullptr) continue;
-      // The workcell given on the command line, wherever it was found.
-      if (file.display_path == options.workcell ||
-          std::filesystem::path(file.display_path).lexically_normal() ==
-              std::filesystem::path(options.workcell).lexically_normal()) {
-        poses = TaughtPoses(*cell);
-        resolve.poses = &poses;
-      }
+  // The workcell given on the command line, however it was spelled and wherever it was found.
+  if (const auto index = options.workcell.empty() ? std::nullopt
+                                                  : FindLoadedFile(run->models, options.workcell)) {
+    if (const auto* cell = std::get_if<ast::Workcell>(&run->models.files[*index].ast.model)) {
+      poses = TaughtPoses(*cell);
+      // `verify` makes the SRDF's group states taught poses: they are no LR109 either.
+      AddSrdfGroupStates(*cell, run->models.files[*index].display_path, options.overlays, poses);
+      resolve.poses = &poses;
     }
   }
   run->program = std::make_unique<Program>(Resolve(run->models, symbols, resolve, sink));
@@ -72,6 +71,35 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   std::erase_if(findings, [&](const Diagnostic& d) { return d.span.valid() && !requested[d.span.file]; });
   AdoptFindings(*run, std::move(findings), options);
   return run;
+}
+
+std::filesystem::path CanonicalPath(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) {
+    // A path the file system cannot resolve (a component is no folder, no permission): still
+    // one form for one spelling.
+    ec.clear();
+    canonical = fs::absolute(path, ec);
+    if (ec) canonical = path;
+  }
+  return canonical.lexically_normal();
+}
+
+std::optional<std::size_t> FindLoadedFile(const ModelSet& models, const std::string& path) {
+  const std::filesystem::path wanted = CanonicalPath(path);
+  for (std::size_t i = 0; i < models.files.size(); ++i) {
+    if (CanonicalPath(models.files[i].display_path) == wanted) return i;
+  }
+  return std::nullopt;
+}
+
+const ModelSymbol* FindWorkcell(const CheckRun& run, const std::string& path) {
+  const std::optional<std::size_t> index = FindLoadedFile(run.models, path);
+  if (!index || run.symbols == nullptr) return nullptr;
+  const ModelSymbol* model = run.symbols->ModelOfFile(*index);
+  return model != nullptr && model->kind == ast::ModelKind::kWorkcell ? model : nullptr;
 }
 
 void AdoptFindings(CheckRun& run, std::vector<Diagnostic> findings, const CheckOptions& options) {

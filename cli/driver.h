@@ -2,6 +2,8 @@
 /// The `check` pipeline as a function, so the CLI and the tests run the same code:
 /// load → symbol table → resolve → findings of the requested files, sorted.
 
+#include <cstddef>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,6 +23,8 @@ struct CheckOptions {
   std::string workcell;  // `--workcell FILE`: taught poses checked (LR109)
   std::uint32_t error_limit = 100;
   std::vector<std::string> exclude;  // glob patterns, see LoadOptions::exclude
+  /// In-memory sources over the files (not owned; null: none), see LoadOptions::overlays.
+  const SourceOverlays* overlays = nullptr;
   /// Severity per code (lightrocks.toml `[severity]`); nullopt turns a code off.
   std::map<Code, std::optional<Severity>> severity;
 };
@@ -47,5 +51,18 @@ void AdoptFindings(CheckRun& run, std::vector<Diagnostic> findings, const CheckO
 
 /// Runs the check. Never throws on bad input; I/O problems are in `io_problems`.
 std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options);
+
+/// The one form in which a path given on the command line (`--workcell`, `simulate MODEL`) is
+/// compared with the loaded files: absolute, symbolic links resolved as far as the path exists,
+/// lexically normal (`./`, `..` and doubled separators gone).
+std::filesystem::path CanonicalPath(const std::filesystem::path& path);
+
+/// The index in `models.files` of the file at `path`, compared by CanonicalPath; nullopt when no
+/// loaded file is there.
+std::optional<std::size_t> FindLoadedFile(const ModelSet& models, const std::string& path);
+
+/// The workcell model in the loaded file at `path` (`--workcell`), or null when that file is not
+/// loaded, holds no workcell or did not parse.
+const ModelSymbol* FindWorkcell(const CheckRun& run, const std::string& path);
 
 }  // namespace lr

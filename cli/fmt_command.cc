@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "cli/commands.h"
+#include "cli/unified_diff.h"
 #include "frontend/printer.h"
 #include "reports/text_report.h"
 
@@ -31,10 +32,10 @@ int RunFmtCommand(const FmtCommandOptions& options, std::ostream& out, std::ostr
     }
   }
   SortDiagnostics(syntax, models.sources);
-  if (!syntax.empty()) err << RenderText(syntax, models.sources);
+  if (!syntax.empty()) err << RenderText(syntax, models.sources, {options.color});
 
   int status = syntax.empty() ? 0 : 1;
-  std::size_t requested = 0;
+  std::size_t requested = 0, differing = 0;
   for (const LoadedFile& file : models.files) requested += file.requested ? 1 : 0;
   for (const LoadedFile& file : models.files) {
     if (!file.requested || broken[file.id]) continue;
@@ -42,8 +43,10 @@ int RunFmtCommand(const FmtCommandOptions& options, std::ostream& out, std::ostr
     const std::string formatted = PrintModelFile(file.ast, source);
     const bool differs = formatted != source.text();
     if (options.check) {
+      // The change `--write` would make, as a patch: `patch -p0` applies it.
       if (differs) {
-        out << file.display_path << ": not in canonical layout\n";
+        out << UnifiedDiff(source.text(), formatted, file.display_path, file.display_path);
+        ++differing;
         status = 1;
       }
     } else if (options.write) {
@@ -60,6 +63,11 @@ int RunFmtCommand(const FmtCommandOptions& options, std::ostream& out, std::ostr
       if (requested > 1) out << "==> " << file.display_path << " <==\n";
       out << formatted;
     }
+  }
+  if (differing > 0) {
+    err << "lightrocks: " << differing << (differing == 1 ? " file is" : " files are")
+        << " not in canonical layout; `lightrocks fmt --write` rewrites "
+        << (differing == 1 ? "it" : "them") << "\n";
   }
   return status;
 }

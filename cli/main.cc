@@ -19,14 +19,24 @@ constexpr const char* kDescription =
     "Exit codes: 0 no errors, 1 errors found, 2 usage or I/O error.";
 
 // Replaces this process by `lightrocks-verify` beside this executable (for `verify`,
-// `simulate`, `report` and `robot`); returns only on failure.
+// `simulate`, `report`, `robot` and `analyze --workcell`); returns only on failure. A
+// `lightrocks` copied without its sibling says which file it looked for, and where.
 int ExecVerify(int argc, char** argv) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::string verify =
-      ((ec ? std::filesystem::path(argv[0]).parent_path() : self.parent_path()) /
-       "lightrocks-verify")
-          .string();
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path folder = ec ? fs::path(argv[0]).parent_path() : self.parent_path();
+  const std::string verify = (folder / "lightrocks-verify").string();
+  if (access(verify.c_str(), X_OK) != 0) {
+    const int error = errno;
+    std::cerr << "lightrocks: error: `" << argv[1] << "` is run by `lightrocks-verify`, which "
+              << (error == ENOENT ? "is not" : "cannot be run") << " beside this executable: "
+              << verify << (error == ENOENT ? "" : std::string(" (") + std::strerror(error) + ")")
+              << "\n"
+              << "help: install both executables into one folder, as `cmake --install BUILD "
+                 "--prefix PREFIX` does (PREFIX/bin)\n";
+    return 2;
+  }
   std::vector<char*> args{const_cast<char*>(verify.c_str())};
   for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
@@ -76,14 +86,16 @@ int main(int argc, char** argv) {
                         "workcell whose taught poses `@name` must exist (LR109)");
   check_cmd->add_option("--error-limit", check.check.error_limit,
                         "errors shown per file before the rest are summarised");
-  check_cmd->add_option("--color", color, "colour the text output")
-      ->check(CLI::IsMember({"auto", "always", "never"}));
+  lr::AddColorOption(*check_cmd, color);
 
   lr::FmtCommandOptions fmt;
   CLI::App* fmt_cmd = app.add_subcommand("fmt", "print models in the canonical layout");
   fmt_cmd->add_option("paths", fmt.paths, "model files or folders")->required();
-  fmt_cmd->add_flag("--check", fmt.check, "list files not in canonical layout (exit 1); write nothing");
+  fmt_cmd->add_flag("--check", fmt.check,
+                    "print the unified diff `--write` would apply (exit 1 when any); write nothing");
   fmt_cmd->add_flag("--write", fmt.write, "rewrite files in place");
+  std::string fmt_color = "auto";
+  lr::AddColorOption(*fmt_cmd, fmt_color);
 
   // `verify` and `simulate` live in their own executable, so that `check` does not load the
   // motion-planning, collision and URDF libraries (their dynamic loading alone costs more than
@@ -111,6 +123,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   statechart_cmd->add_option("--format", statechart.format, "output format")
       ->check(CLI::IsMember({"json", "dot"}));
+  std::string statechart_color = "auto";
+  lr::AddColorOption(*statechart_cmd, statechart_color);
 
   lr::AnalyzeCommandOptions analyze;
   std::string analyze_format = "text", analyze_config;
@@ -130,6 +144,8 @@ int main(int argc, char** argv) {
   generate_cmd->add_option("-o,--output", generate.output, "the folder to write to");
   generate_cmd->add_flag("--list", generate.list, "list the targets");
   generate_cmd->add_option("--config", generate_config, "configuration file");
+  std::string generate_color = "auto";
+  lr::AddColorOption(*generate_cmd, generate_color);
 
   std::string code;
   bool all = false;
@@ -146,16 +162,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "lightrocks: error: " << e.what() << " (see `lightrocks --help`)\n";
-    return 2;
+    // `lightrocks` alone prints the usage and the commands too, as a usage error (exit 2).
+    return lr::ReportUsageError(app, argc, argv, e, std::cerr);
   }
 
   if (check_cmd->parsed()) {
     if (!lr::ApplyConfig(config_path, check.check)) return 2;
     if (check.check.paths.empty()) check.check.paths.push_back(".");
     check.format = lr::FormatNamed(check_format);
-    check.color = color == "always" || (color == "auto" && isatty(STDOUT_FILENO) != 0 &&
-                                        check.format == lr::OutputFormat::kText);
+    check.color = check.format == lr::OutputFormat::kText &&
+                  lr::UseColor(color, check.output.empty() ? STDOUT_FILENO : -1);
     return lr::RunCheckCommand(check, std::cout, std::cerr);
   }
   if (fmt_cmd->parsed()) {
@@ -163,12 +179,14 @@ int main(int argc, char** argv) {
       std::cerr << "lightrocks: error: `--check` and `--write` exclude each other\n";
       return 2;
     }
+    fmt.color = lr::UseColor(fmt_color, STDERR_FILENO);
     return lr::RunFmtCommand(fmt, std::cout, std::cerr);
   }
   if (statechart_cmd->parsed()) {
     lr::CheckOptions from_config;
     if (!lr::ApplyConfig("", from_config)) return 2;
     for (const std::string& root : from_config.roots) statechart.roots.push_back(root);
+    statechart.color = lr::UseColor(statechart_color, STDERR_FILENO);
     return lr::RunStatechartCommand(statechart, std::cout, std::cerr);
   }
   if (generate_cmd->parsed()) {
@@ -176,6 +194,7 @@ int main(int argc, char** argv) {
       if (!lr::ApplyConfig(generate_config, generate.check.check)) return 2;
       if (generate.check.check.paths.empty()) generate.check.check.paths.push_back(".");
     }
+    generate.check.color = lr::UseColor(generate_color, STDOUT_FILENO);
     return lr::RunGenerateCommand(generate, std::cout, std::cerr);
   }
   if (analyze_cmd->parsed()) {

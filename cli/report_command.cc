@@ -27,16 +27,6 @@ namespace fs = std::filesystem;
 using html::ReportData;
 using report::ReplayedMotion;
 
-const ModelSymbol* FindWorkcell(const CheckRun& run, const std::string& path) {
-  const fs::path wanted = fs::absolute(path).lexically_normal();
-  for (std::size_t i = 0; i < run.models.files.size(); ++i) {
-    if (fs::absolute(run.models.files[i].display_path).lexically_normal() != wanted) continue;
-    const ModelSymbol* model = run.symbols->ModelOfFile(i);
-    if (model != nullptr && model->kind == ast::ModelKind::kWorkcell) return model;
-  }
-  return nullptr;
-}
-
 std::string Join(const std::vector<std::string>& items, std::string_view separator = ", ") {
   std::string out;
   for (const std::string& item : items) out += (out.empty() ? "" : std::string(separator)) + item;
@@ -71,7 +61,8 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
   ReportData data;
   data.version = LR_VERSION;
   data.inputs = check.paths;
-  data.title = options.title.empty() ? "LightRocks report: " + Join(check.paths) : options.title;
+  data.title = options.title.empty() ? report::DefaultTitle(*run, check.paths, check.workcell)
+                                      : options.title;
   data.files_checked = run->requested_files;
   data.min_clearance = options.verify.min_clearance_mm / 1000;
   data.gate_rule = options.verify.check.werror ? "errors and warnings fail" : "errors fail";
@@ -110,7 +101,7 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
     }
     data.actions.push_back(std::move(info));
   }
-  std::vector<std::vector<Span>> edge_spans(nets.size());
+  std::vector<std::vector<report::EdgeSpan>> edge_spans(nets.size());
   for (std::size_t k = 0; k < nets.size(); ++k) {
     data.nets.push_back(report::NetGraphOf(*run, *nets[k], net_index, action_index, edge_spans[k]));
   }
@@ -125,6 +116,7 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
       return 2;
     }
     data.workcell = check.workcell;
+    if (workcell != nullptr) data.compliant_contacts = report::CompliantContacts(*workcell);
     if (workcell != nullptr) {
       std::optional<VerifyOptions> converted = ToVerifyOptions(options.verify, err);
       if (!converted) return 2;
@@ -254,7 +246,8 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
         {"joint-limit margin", FormatG(options.verify.joint_limit_margin_deg) + " deg"});
     data.config.push_back(
         {"collision-check resolution", FormatG(options.verify.resolution_mm) + " mm"});
-    data.config.push_back({"planning budget", FormatG(options.verify.plan_budget) + " s"});
+    data.config.push_back(
+        {"planning budget", std::to_string(options.verify.plan_iterations) + " iterations"});
     data.config.push_back({"cycle bound K", std::to_string(options.verify.max_cycles)});
     data.config.push_back(
         {"scenario", options.verify.scenario.empty() ? "(none)" : options.verify.scenario});

@@ -1,8 +1,10 @@
 // Gathering for `lightrocks report` (cli/report_gather.h): the nets to draw, their graphs, and
 // the findings with their source excerpts, attached to the nodes and edges they are about.
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "cli/report_gather.h"
 #include "reports/location.h"
@@ -64,6 +66,18 @@ bool Inside(Span inner, Span outer) {
          inner.end <= outer.end;
 }
 
+// Processes first, then tasks, then skills.
+int KindRank(const ModelSymbol& model) {
+  switch (model.kind) {
+    case ast::ModelKind::kProcess:
+      return 0;
+    case ast::ModelKind::kTask:
+      return 1;
+    default:
+      return 2;
+  }
+}
+
 int Rank(const std::string& severity) {
   return severity == "error" ? 3 : severity == "warning" ? 2 : severity == "note" ? 1 : 0;
 }
@@ -88,21 +102,91 @@ std::vector<const ModelSymbol*> NetsToDraw(const CheckRun& run) {
       if (node != nullptr && IsNet(*node) && wanted.insert(node).second) pending.push_back(node);
     }
   }
+  std::set<const ModelSymbol*> used;  // by another drawn net
+  for (const ModelSymbol* model : wanted) {
+    for (const ModelSymbol* node : run.program->info(model).node_models) {
+      if (node != nullptr && node != model) used.insert(node);
+    }
+  }
   std::vector<const ModelSymbol*> nets(wanted.begin(), wanted.end());
-  std::sort(nets.begin(), nets.end(), [&](const ModelSymbol* a, const ModelSymbol* b) {
-    const bool ra = run.models.files[a->file_index].requested;
-    const bool rb = run.models.files[b->file_index].requested;
-    return ra != rb ? ra : a->qualified_name < b->qualified_name;
-  });
+  auto key = [&](const ModelSymbol* m) {
+    return std::make_tuple(!run.models.files[m->file_index].requested, used.contains(m),
+                           KindRank(*m), std::string_view(m->qualified_name));
+  };
+  std::sort(nets.begin(), nets.end(),
+            [&](const ModelSymbol* a, const ModelSymbol* b) { return key(a) < key(b); });
   return nets;
 }
 
+std::string DefaultTitle(const CheckRun& run, const std::vector<std::string>& paths,
+                         const std::string& workcell) {
+  namespace fs = std::filesystem;
+  // The requested nets no requested net uses, of the highest layer among them (the processes
+  // of a library; its tasks when it has no process).
+  std::set<const ModelSymbol*> used;
+  for (const ModelSymbol& model : run.symbols->models()) {
+    if (!run.models.files[model.file_index].requested) continue;
+    for (const ModelSymbol* node : run.program->info(&model).node_models) {
+      if (node != nullptr && node != &model) used.insert(node);
+    }
+  }
+  std::vector<const ModelSymbol*> top_nets;
+  for (const ModelSymbol& model : run.symbols->models()) {
+    if (IsNet(model) && run.models.files[model.file_index].requested && !used.contains(&model)) {
+      top_nets.push_back(&model);
+    }
+  }
+  int highest = 3;
+  for (const ModelSymbol* net : top_nets) highest = std::min(highest, KindRank(*net));
+  std::set<std::string> tops;
+  for (const ModelSymbol* net : top_nets) {
+    if (KindRank(*net) == highest) tops.insert(net->name);
+  }
+  const fs::path cell = workcell.empty() ? fs::path() : fs::absolute(workcell).lexically_normal();
+  std::vector<std::string> given;
+  for (const std::string& path : paths) {
+    const fs::path absolute = fs::absolute(path).lexically_normal();
+    if (!cell.empty() && absolute == cell) continue;
+    // `.` and `models/` name the folder they are.
+    std::string name = absolute.filename().string();
+    if (name.empty()) name = absolute.parent_path().filename().string();
+    if (name.empty()) name = absolute.string();
+    if (std::find(given.begin(), given.end(), name) == given.end()) given.push_back(name);
+  }
+  auto join = [](const std::vector<std::string>& items) {
+    std::string out;
+    for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+    return out;
+  };
+  constexpr std::size_t kMaxNamed = 3;
+  std::string title = "LightRocks report";
+  if (!tops.empty() && tops.size() <= kMaxNamed) {
+    title += ": " + join(std::vector<std::string>(tops.begin(), tops.end()));
+    if (!given.empty()) title += " (" + join(given) + ")";
+  } else if (!given.empty()) {
+    title += ": " + join(given);
+  }
+  return title;
+}
+
+std::vector<std::string> CompliantContacts(const ModelSymbol& workcell) {
+  std::vector<std::string> contacts;
+  if (const auto* cell = std::get_if<ast::Workcell>(&workcell.file->model)) {
+    for (const ast::WorkcellItem& item : cell->items) {
+      if (const auto* contact = std::get_if<ast::ContactItem>(&item.item)) {
+        contacts.push_back(contact->first.name + " with " + contact->second.name);
+      }
+    }
+  }
+  return contacts;
+}
+
 // Nodes: 0 is `start`, then the net's nodes in source order, then its outcomes.
-// `edge_spans` gets the source span of each edge (invalid for `start` edges), for LR402.
+// `edge_spans` gets where each edge comes from, for AttachFinding.
 html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
                           const std::map<const ModelSymbol*, int>& index,
                           const std::map<const ModelSymbol*, int>& action_index,
-                          std::vector<Span>& edge_spans) {
+                          std::vector<EdgeSpan>& edge_spans) {
   html::NetGraph graph;
   graph.name = model.name;
   graph.qualified_name = model.qualified_name;
@@ -138,24 +222,25 @@ html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
     auto target = by_name.find(t.target.name);
     if (target == by_name.end()) continue;
     if (t.from_start) {
-      graph.edges.push_back({0, target->second, "", false});
-      edge_spans.push_back(Span{});
+      graph.edges.push_back({0, target->second, "", false, ""});
+      edge_spans.push_back({Span{}, t.span});
     }
     for (const ast::TransitionSource& source : t.sources) {
       auto from = by_name.find(source.node.name);
       if (from == by_name.end()) continue;
       graph.edges.push_back({from->second, target->second,
-                             source.outcome ? source.outcome->name : std::string(), false});
-      edge_spans.push_back(source.span);
+                             source.outcome ? source.outcome->name : std::string(), false, ""});
+      edge_spans.push_back({source.span, t.span});
     }
   }
   return graph;
 }
 
-// Marks the nodes and edges a finding is about: its primary span inside a node declaration or a
-// transition source, or, for findings of the simulation, the last step of its witness.
+// Marks the nodes and edges a finding is about: its primary span inside a node declaration, a
+// transition source or a transition's assignments, or, for findings of the simulation, the last
+// step of its witness.
 void AttachFinding(const std::vector<const ModelSymbol*>& nets,
-                   const std::vector<std::vector<Span>>& edge_spans,
+                   const std::vector<std::vector<EdgeSpan>>& edge_spans,
                    std::vector<html::NetGraph>& graphs, const Diagnostic& d, int finding,
                    html::Finding& out) {
   const std::string severity(SeverityName(d.severity));
@@ -180,10 +265,25 @@ void AttachFinding(const std::vector<const ModelSymbol*>& nets,
         if (Inside(span, net->nodes[i].span)) mark(static_cast<int>(k), static_cast<int>(i) + 1);
       }
       for (std::size_t e = 0; e < edge_spans[k].size(); ++e) {
-        // A finding at a transition (LR402, LR405, LR409) is about its source node.
-        if (!Inside(span, edge_spans[k][e])) continue;
-        if (d.code == Code::LR402) graphs[k].edges[e].dead = true;
-        mark(static_cast<int>(k), graphs[k].edges[e].from);
+        html::NetEdge& edge = graphs[k].edges[e];
+        if (Inside(span, edge_spans[k][e].source)) {
+          // A finding at a transition's `node:outcome` (LR402, LR405, LR409) is about its
+          // source node.
+          if (d.code == Code::LR402) edge.dead = true;
+          mark(static_cast<int>(k), edge.from);
+        } else if (Inside(span, edge_spans[k][e].transition)) {
+          // Elsewhere in a transition, in its assignments (LR109, LR301, LR303, LR304, and the
+          // findings at a taught pose a process hands down): about the edge and the node whose
+          // parameters it assigns. A transition with several sources is one edge each.
+          bool in_source = false;
+          for (const EdgeSpan& other : edge_spans[k]) {
+            in_source |= other.transition == edge_spans[k][e].transition &&
+                         Inside(span, other.source);
+          }
+          if (in_source) continue;
+          if (Rank(severity) > Rank(edge.worst)) edge.worst = severity;
+          mark(static_cast<int>(k), edge.to);
+        }
       }
     }
   }

@@ -15,19 +15,37 @@
 namespace lr::report {
 
 /// The nets the page draws: every requested skill, task and process, and every net they use
-/// (so that drill-down always finds a diagram), requested ones first, each by qualified name.
+/// (so that drill-down always finds a diagram). Requested ones first, then the top-level ones
+/// (no drawn net uses them), then processes before tasks before skills, then by qualified name:
+/// the page opens on the first, the top-level process.
 std::vector<const ModelSymbol*> NetsToDraw(const CheckRun& run);
 
+/// The page's default title: the top-level nets of the requested models and the folders and
+/// files given (by name, `.` as the folder it is), without the workcell.
+std::string DefaultTitle(const CheckRun& run, const std::vector<std::string>& paths,
+                         const std::string& workcell);
+
+/// The `contact A with B;` pairs of a workcell, as "A with B".
+std::vector<std::string> CompliantContacts(const ModelSymbol& workcell);
+
+/// Where an edge of a net diagram comes from in the source.
+struct EdgeSpan {
+  Span source;      // `node:outcome`, invalid for a `start` edge
+  Span transition;  // the whole transition, with its assignments
+};
+
 /// The graph of one net: node 0 is `start`, then the net's nodes in source order, then its
-/// outcomes. `edge_spans` gets the source span of each edge (invalid for `start` edges).
+/// outcomes. `edge_spans` gets where each edge comes from.
 html::NetGraph NetGraphOf(const CheckRun& run, const ModelSymbol& model,
                           const std::map<const ModelSymbol*, int>& index,
                           const std::map<const ModelSymbol*, int>& action_index,
-                          std::vector<Span>& edge_spans);
+                          std::vector<EdgeSpan>& edge_spans);
 
-/// Marks the nodes and edges finding number `finding` is about.
+/// Marks the nodes and edges finding number `finding` is about: a node for a finding in its
+/// declaration or at a transition's `node:outcome`, the target node and the edge for one in a
+/// transition's assignments.
 void AttachFinding(const std::vector<const ModelSymbol*>& nets,
-                   const std::vector<std::vector<Span>>& edge_spans,
+                   const std::vector<std::vector<EdgeSpan>>& edge_spans,
                    std::vector<html::NetGraph>& graphs, const Diagnostic& d, int finding,
                    html::Finding& out);
 

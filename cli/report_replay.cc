@@ -172,7 +172,11 @@ void Profile(html::MotionRow& row, KinematicCell& cell,
   double least = 1e300;
   for (const ClearanceSample& s : cell.ClearanceAlong(path, layout, kClearanceSamples)) {
     row.profile.push_back({s.fraction, s.clearance.distance, s.clearance.in_collision});
-    least = std::min(least, s.clearance.distance);
+    if (s.clearance.distance < least) {
+      least = s.clearance.distance;
+      row.closest = s.clearance.body_a.empty() ? std::string()
+                                               : s.clearance.body_a + " – " + s.clearance.body_b;
+    }
   }
   if (!row.profile.empty()) row.min_clearance = least;
 }

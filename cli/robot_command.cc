@@ -135,7 +135,7 @@ int RunRobotAcmCommand(const RobotAcmCommandOptions& options, std::ostream& out,
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!sink.diagnostics().empty()) {
-    err << RenderText(sink.diagnostics(), sources) << SummaryLine(sink.diagnostics()) << "\n";
+    err << RenderText(sink.diagnostics(), sources, {options.color}) << SummaryLine(sink.diagnostics()) << "\n";
   }
   const bool errors =
       std::any_of(sink.diagnostics().begin(), sink.diagnostics().end(),

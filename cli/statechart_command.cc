@@ -23,11 +23,8 @@ int RunStatechartCommand(const StatechartCommandOptions& options, std::ostream& 
   if (run->has_fatal_io_problem()) return 2;
   const ModelSymbol* model = nullptr;
   if (is_file) {
-    const fs::path wanted = fs::absolute(options.model).lexically_normal();
-    for (std::size_t i = 0; i < run->models.files.size(); ++i) {
-      if (fs::absolute(run->models.files[i].display_path).lexically_normal() == wanted) {
-        model = run->symbols->ModelOfFile(i);
-      }
+    if (const auto index = FindLoadedFile(run->models, options.model)) {
+      model = run->symbols->ModelOfFile(*index);
     }
   } else {
     model = run->symbols->FindModel(options.model);
@@ -49,7 +46,7 @@ int RunStatechartCommand(const StatechartCommandOptions& options, std::ostream& 
     if (d.severity == Severity::kError) errors.push_back(d);
   }
   if (!errors.empty()) {
-    err << RenderText(errors, run->models.sources);
+    err << RenderText(errors, run->models.sources, {options.color});
     return 1;
   }
   const Statechart chart = BuildStatechart(*run->program, *model);

@@ -37,13 +37,7 @@ int Prepare(const VerifyCommandOptions& options, KinematicRun& k, DiagnosticSink
     err << "lightrocks: " << (problem.fatal ? "error: " : "warning: ") << problem.message << "\n";
   }
   if (k.run->has_fatal_io_problem()) return 2;
-  const fs::path wanted = fs::absolute(options.check.check.workcell).lexically_normal();
-  for (std::size_t i = 0; i < k.run->models.files.size(); ++i) {
-    if (fs::absolute(k.run->models.files[i].display_path).lexically_normal() == wanted) {
-      const ModelSymbol* model = k.run->symbols->ModelOfFile(i);
-      if (model && model->kind == ast::ModelKind::kWorkcell) k.workcell = model;
-    }
-  }
+  k.workcell = FindWorkcell(*k.run, options.check.check.workcell);
   if (k.workcell == nullptr) {
     err << "lightrocks: error: `" << options.check.check.workcell << "` holds no workcell\n";
     // A workcell that does not parse: its findings say why.
@@ -133,14 +127,7 @@ std::string ResultsJson(const VerifyReport& verify, const std::vector<Simulation
 DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::ostream& err) {
   return [options, &err](CheckRun& run, DiagnosticSink& sink, bool& ok) {
     std::map<std::string, double> durations;
-    const fs::path wanted = fs::absolute(options.check.check.workcell).lexically_normal();
-    const ModelSymbol* workcell = nullptr;
-    for (std::size_t i = 0; i < run.models.files.size(); ++i) {
-      if (fs::absolute(run.models.files[i].display_path).lexically_normal() == wanted) {
-        const ModelSymbol* model = run.symbols->ModelOfFile(i);
-        if (model && model->kind == ast::ModelKind::kWorkcell) workcell = model;
-      }
-    }
+    const ModelSymbol* workcell = FindWorkcell(run, options.check.check.workcell);
     if (workcell == nullptr) {
       err << "lightrocks: error: `" << options.check.check.workcell
           << "` holds no workcell (give it among the paths too)\n";
@@ -176,18 +163,22 @@ std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options
   for (const auto& [name, value] :
        {std::pair{"--min-clearance-mm", options.min_clearance_mm},
         {"--joint-margin-deg", options.joint_limit_margin_deg},
-        {"--resolution-mm", options.resolution_mm}, {"--plan-budget", options.plan_budget}}) {
+        {"--resolution-mm", options.resolution_mm}}) {
     if (!std::isfinite(value) || (std::string_view(name) == "--resolution-mm" && value <= 0) ||
         value < 0) {
       err << "lightrocks: error: " << name << ": expected a finite, positive number\n";
       return std::nullopt;
     }
   }
+  if (options.plan_iterations < 1) {
+    err << "lightrocks: error: --plan-iterations: expected at least 1\n";
+    return std::nullopt;
+  }
   VerifyOptions verify;
   verify.min_clearance = options.min_clearance_mm / 1000;
   verify.joint_limit_margin = options.joint_limit_margin_deg * std::numbers::pi / 180;
   verify.resolution = options.resolution_mm / 1000;
-  verify.plan_budget = options.plan_budget;
+  verify.plan_iterations = options.plan_iterations;
   for (const std::string& package : options.packages) {
     const auto eq = package.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -235,11 +226,8 @@ int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
   }
   // The model: a loaded file, or a qualified or simple model name.
   const ModelSymbol* root = nullptr;
-  const fs::path wanted = fs::absolute(options.model).lexically_normal();
-  for (std::size_t i = 0; i < k.run->models.files.size() && root == nullptr; ++i) {
-    if (fs::absolute(k.run->models.files[i].display_path).lexically_normal() == wanted) {
-      root = k.run->symbols->ModelOfFile(i);
-    }
+  if (const auto index = FindLoadedFile(k.run->models, options.model)) {
+    root = k.run->symbols->ModelOfFile(*index);
   }
   for (const ModelSymbol& model : k.run->symbols->models()) {
     if (root == nullptr && (model.qualified_name == options.model || model.name == options.model)) {

@@ -1,6 +1,8 @@
 // `lightrocks verify`, `simulate`, `report` and `robot` (run as `lightrocks-verify verify|…` by
 // `lightrocks`): the kinematic commands. A separate executable, so that the other sub-commands
 // do not load the robot libraries.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -22,14 +24,15 @@ void AddToleranceOptions(CLI::App& app, lr::VerifyCommandOptions& verify) {
   app.add_option("--resolution-mm", verify.resolution_mm,
                  "largest robot motion between collision checks in mm (0.1 to 100; default 2)")
       ->check(CLI::Range(0.1, 100.0));
-  app.add_option("--plan-budget", verify.plan_budget,
-                 "seconds of motion planning per colliding motion (default 1)")
-      ->check(CLI::Range(0.001, 600.0));
+  app.add_option("--plan-iterations", verify.plan_iterations,
+                 "RRTConnect iterations of the detour search per colliding motion (1 to "
+                 "1000000; default " + std::to_string(lr::kDefaultPlanIterations) + ")")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}));
 }
 
 // The options both commands take.
 void AddKinematicOptions(CLI::App& app, lr::VerifyCommandOptions& verify, std::string& format,
-                         std::string& config) {
+                         std::string& config, std::string& color) {
   app.add_option("--workcell", verify.check.check.workcell, "the workcell")->required();
   app.add_option("-I,--include", verify.check.check.roots, "model-path root (repeatable)")
       ->allow_extra_args(false);
@@ -47,12 +50,16 @@ void AddKinematicOptions(CLI::App& app, lr::VerifyCommandOptions& verify, std::s
   app.add_option("--scenario", verify.scenario,
                  "follow the outcomes this file names (docs/simulation.md)");
   app.add_option("--config", config, "configuration file");
+  lr::AddColorOption(app, color);
 }
 
-int Finish(lr::VerifyCommandOptions& verify, const std::string& format, const std::string& config) {
+int Finish(lr::VerifyCommandOptions& verify, const std::string& format, const std::string& config,
+           const std::string& color) {
   if (!lr::ApplyConfig(config, verify.check.check)) return 2;
   if (verify.check.check.paths.empty()) verify.check.check.paths.push_back(".");
   verify.check.format = lr::FormatNamed(format);
+  verify.check.color = verify.check.format == lr::OutputFormat::kText &&
+                       lr::UseColor(color, verify.check.output.empty() ? STDOUT_FILENO : -1);
   return 0;
 }
 
@@ -64,21 +71,21 @@ int main(int argc, char** argv) {
                "lightrocks"};
   app.require_subcommand(1);
   lr::VerifyCommandOptions verify;
-  std::string verify_format = "text", verify_config;
+  std::string verify_format = "text", verify_config, verify_color = "auto";
   CLI::App* verify_cmd = app.add_subcommand(
       "verify",
       "checks that every taught pose the models use is reachable, collision-free and clear in "
       "the workcell, and simulates every process, task and skill given (those no other given "
       "model uses) so that every motion on every path is checked");
   verify_cmd->add_option("paths", verify.check.check.paths, "model files or folders");
-  AddKinematicOptions(*verify_cmd, verify, verify_format, verify_config);
+  AddKinematicOptions(*verify_cmd, verify, verify_format, verify_config, verify_color);
   verify_cmd->add_option("--explore", verify.explore,
                          "`exhaustive` (default: every branch) or `first` (first outcome only)")
       ->check(CLI::IsMember({"exhaustive", "first"}));
 
   lr::SimulateCommandOptions simulate;
   simulate.verify.explore = "first";
-  std::string simulate_format = "text", simulate_config;
+  std::string simulate_format = "text", simulate_config, simulate_color = "auto";
   CLI::App* simulate_cmd = app.add_subcommand(
       "simulate",
       "runs one process, task or skill in the workcell and prints the executed steps; at each "
@@ -87,7 +94,8 @@ int main(int argc, char** argv) {
       ->required();
   simulate_cmd->add_option("paths", simulate.verify.check.check.paths,
                            "model files or folders (default: .)");
-  AddKinematicOptions(*simulate_cmd, simulate.verify, simulate_format, simulate_config);
+  AddKinematicOptions(*simulate_cmd, simulate.verify, simulate_format, simulate_config,
+                      simulate_color);
   simulate_cmd->add_option("--explore", simulate.verify.explore,
                            "`first` (default) or `exhaustive` (summary of all paths)")
       ->check(CLI::IsMember({"exhaustive", "first"}));
@@ -148,14 +156,15 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   acm_cmd->add_option("-o,--output", acm.output,
                       "write the SRDF to FILE (the summary then goes to stdout)");
+  std::string acm_color = "auto";
+  lr::AddColorOption(*acm_cmd, acm_color);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "lightrocks: error: " << e.what() << " (see `lightrocks --help`)\n";
-    return 2;
+    return lr::ReportUsageError(app, argc, argv, e, std::cerr);
   }
   if (acm_cmd->parsed()) {
     std::uint64_t samples = 0;
@@ -164,6 +173,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     acm.samples = static_cast<std::size_t>(samples);
+    acm.color = lr::UseColor(acm_color, STDERR_FILENO);
     return lr::RunRobotAcmCommand(acm, std::cout, std::cerr);
   }
   if (analyze_cmd->parsed()) {
@@ -182,10 +192,13 @@ int main(int argc, char** argv) {
     return lr::RunReportCommand(report, std::cout, std::cerr);
   }
   if (verify_cmd->parsed()) {
-    if (const int code = Finish(verify, verify_format, verify_config); code != 0) return code;
+    if (const int code = Finish(verify, verify_format, verify_config, verify_color); code != 0) {
+      return code;
+    }
     return lr::RunVerifyCommand(verify, std::cout, std::cerr);
   }
-  if (const int code = Finish(simulate.verify, simulate_format, simulate_config); code != 0) {
+  if (const int code = Finish(simulate.verify, simulate_format, simulate_config, simulate_color);
+      code != 0) {
     return code;
   }
   return lr::RunSimulateCommand(simulate, std::cout, std::cerr);

@@ -1,4 +1,4 @@
-# Generators from the statechart IR (ARCHITECTURE.md): one target per file, listed in
+# Generators from the statechart IR (docs/codegen.md): one target per file, listed in
 # generators.cc.
 add_library(lr_codegen
   cpp_target.cc

@@ -4,6 +4,7 @@ add_library(lr_frontend
   diagnostic.cc
   lexer.cc
   loader.cc
+  overlays.cc
   parse_action.cc
   parse_class_diagram.cc
   parse_expression.cc

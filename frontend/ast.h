@@ -28,7 +28,7 @@ struct QualifiedName {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Expressions (LANGUAGE.md §4)
+// Expressions (docs/language.md, Expressions)
 
 enum class UnaryOp : std::uint8_t { kNot, kNegate };
 enum class BinaryOp : std::uint8_t {
@@ -112,7 +112,7 @@ struct ParameterBlock {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Class diagrams (LANGUAGE.md §5)
+// Class diagrams (docs/language.md, Class diagrams)
 
 struct MethodParam {
   TypeRef type;
@@ -145,7 +145,7 @@ struct ClassDiagram {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Actions (LANGUAGE.md §6)
+// Actions (docs/language.md, Actions)
 
 struct Statement {
   ExprPtr expr;
@@ -179,7 +179,7 @@ struct Action {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Skills, tasks, processes (LANGUAGE.md §7)
+// Skills, tasks, processes (docs/language.md, Skills, tasks and processes)
 
 enum class NetKind : std::uint8_t { kSkill, kTask, kProcess };
 std::string_view Spelling(NetKind kind);
@@ -223,7 +223,7 @@ struct Net {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Workcells (LANGUAGE.md §8)
+// Workcells (docs/language.md, Workcells)
 
 struct Vec3 {
   ExprPtr x, y, z;

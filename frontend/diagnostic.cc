@@ -83,6 +83,10 @@ bool DiagnosticSink::Saturated(FileId file) const {
   return file < errors_per_file_.size() && errors_per_file_[file] > error_limit_;
 }
 
+std::uint32_t DiagnosticSink::ErrorCount(FileId file) const {
+  return file < errors_per_file_.size() ? errors_per_file_[file] : 0;
+}
+
 std::size_t DiagnosticSink::ErrorCount() const {
   return static_cast<std::size_t>(std::count_if(
       diagnostics_.begin(), diagnostics_.end(),

@@ -83,6 +83,8 @@ class DiagnosticSink {
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
   std::vector<Diagnostic> Take() { return std::move(diagnostics_); }
   std::size_t ErrorCount() const;
+  /// Errors reported so far in `file` (later phases stay silent about a model with errors).
+  std::uint32_t ErrorCount(FileId file) const;
 
  private:
   std::uint32_t error_limit_;

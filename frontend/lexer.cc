@@ -240,7 +240,11 @@ void Lexer::ReadUnit(Token& token) {
   std::uint32_t unit_end = word_end;
   if (word_end + 1 < text_.size() && text_[word_end] == '/' && IsIdentStart(text_[word_end + 1])) {
     const std::uint32_t compound_end = read_word(word_end + 1);
-    if (FindUnit(text_.substr(cursor, compound_end - cursor)) != nullptr || !FindUnit(word)) {
+    // `mm/s`, or a compound in a common spelling (`mm/sec`: one unknown unit with a
+    // suggestion) rather than a unit divided by a name (`5 mm/t` stays a division).
+    const std::string_view compound = text_.substr(cursor, compound_end - cursor);
+    if (FindUnit(compound) != nullptr || !FindUnit(word) ||
+        SuggestUnit(compound, false) != nullptr) {
       unit_end = compound_end;
     }
   }
@@ -254,16 +258,7 @@ void Lexer::ReadUnit(Token& token) {
   if (token.unit == nullptr) {
     Diagnostic& d = sink_.Report(Code::LR004, Span{id_, cursor, unit_end},
                                  "unknown unit `" + std::string(spelling) + "`");
-    const Unit* best = nullptr;
-    std::size_t best_distance = 3;
-    for (const Unit& unit : AllUnits()) {
-      const std::size_t distance = EditDistance(spelling, unit.spelling);
-      if (distance < best_distance) {
-        best_distance = distance;
-        best = &unit;
-      }
-    }
-    if (best != nullptr) {
+    if (const Unit* best = SuggestUnit(spelling)) {
       d.help = "did you mean `" + std::string(best->spelling) + "`?";
       d.fix = Fix{Span{id_, cursor, unit_end}, std::string(best->spelling)};
     } else {

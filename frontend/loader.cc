@@ -9,6 +9,7 @@
 #include <thread>
 #include <atomic>
 
+#include "frontend/overlays.h"
 #include "frontend/parser.h"
 
 namespace lr {
@@ -66,71 +67,6 @@ bool Excluded(const std::vector<std::string>& patterns, const fs::path& start,
   return false;
 }
 
-// Walks `folder` without recursion, following symbolic links to folders but never into a folder
-// it has already entered (by its canonical path), so a symlink loop ends.
-void Discover(const fs::path& display_root, const std::vector<std::string>& exclude,
-              std::vector<FoundFile>& found, std::vector<IoProblem>& problems) {
-  const fs::path start = AbsoluteNormal(display_root);
-  std::set<fs::path> entered;
-  std::vector<fs::path> stack{display_root};
-  while (!stack.empty()) {
-    const fs::path folder = stack.back();
-    stack.pop_back();
-    std::error_code ec;
-    const fs::path canonical = fs::canonical(folder, ec);
-    if (ec) {
-      problems.push_back({"cannot read folder `" + DisplayString(folder) + "`: " + ec.message(),
-                          true});
-      continue;
-    }
-    if (!entered.insert(canonical).second) {
-      problems.push_back({"folder `" + DisplayString(folder) +
-                              "` leads back to a folder already searched (symbolic link loop); "
-                              "not followed",
-                          false});
-      continue;
-    }
-    fs::directory_iterator it(folder, ec);
-    if (ec) {
-      problems.push_back({"cannot read folder `" + DisplayString(folder) + "`: " + ec.message(),
-                          true});
-      continue;
-    }
-    std::vector<fs::path> files;
-    std::vector<fs::path> folders;
-    for (; it != fs::directory_iterator(); it.increment(ec)) {
-      if (ec) break;
-      const fs::path& path = it->path();
-      std::error_code status_ec;
-      const auto status = fs::status(path, status_ec);  // follows symlinks
-      if (status_ec) {
-        if (IsModelFileName(path.filename().string())) {
-          problems.push_back({"cannot read `" + DisplayString(path) + "`: " +
-                                  status_ec.message(),
-                              false});
-        }
-        continue;
-      }
-      if (fs::is_directory(status)) {
-        folders.push_back(path);
-      } else if (fs::is_regular_file(status) && IsModelFileName(path.filename().string())) {
-        files.push_back(path);
-      }
-    }
-    if (ec) {
-      problems.push_back({"cannot read folder `" + DisplayString(folder) + "`: " + ec.message(),
-                          true});
-    }
-    std::sort(files.begin(), files.end());
-    std::sort(folders.begin(), folders.end(), std::greater<>());  // stack: pop in name order
-    for (const fs::path& file : files) {
-      const fs::path absolute = AbsoluteNormal(file);
-      if (!Excluded(exclude, start, absolute)) found.push_back({file, absolute});
-    }
-    for (const fs::path& sub : folders) stack.push_back(sub);
-  }
-}
-
 bool ReadFile(const fs::path& path, std::size_t max_bytes, std::string& text,
               std::string& error) {
   std::error_code ec;
@@ -165,6 +101,169 @@ bool ReadFile(const fs::path& path, std::size_t max_bytes, std::string& text,
     return false;
   }
   return true;
+}
+
+// The files the loader sees: the overlays, over the disk unless LoadOptions::use_disk is false.
+class FileView {
+ public:
+  FileView(const SourceOverlays* overlays, bool disk)
+      : overlays_(overlays != nullptr && !overlays->empty() ? overlays : nullptr), disk_(disk) {}
+
+  // As fs::status(path, ec).type(): symbolic links on disk are followed.
+  fs::file_type Type(const fs::path& path, std::error_code& ec) const {
+    ec.clear();
+    if (overlays_ != nullptr) {
+      const std::string key = SourceOverlays::Key(path.native());
+      if (overlays_->Find(key) != nullptr) return fs::file_type::regular;
+      if (overlays_->HoldsFolder(key)) return fs::file_type::directory;
+    }
+    if (!disk_) {
+      ec = std::make_error_code(std::errc::no_such_file_or_directory);
+      return fs::file_type::not_found;
+    }
+    return fs::status(path, ec).type();
+  }
+  bool IsFolder(const fs::path& path) const {
+    std::error_code ec;
+    return Type(path, ec) == fs::file_type::directory;
+  }
+  bool IsFile(const fs::path& path) const {
+    std::error_code ec;
+    return Type(path, ec) == fs::file_type::regular;
+  }
+
+  // The identity of a folder for loop detection: its canonical path on disk, else (a folder only
+  // overlays make) its absolute normal path.
+  fs::path Canonical(const fs::path& folder, std::error_code& ec) const {
+    ec.clear();
+    if (disk_) {
+      fs::path canonical = fs::canonical(folder, ec);
+      if (!ec) return canonical;
+    }
+    if (overlays_ != nullptr && overlays_->HoldsFolder(folder.native())) {
+      ec.clear();
+      return fs::path(SourceOverlays::Key(folder.native()));
+    }
+    if (!ec) ec = std::make_error_code(std::errc::no_such_file_or_directory);
+    return {};
+  }
+
+  // The model files and the folders in `folder`, unsorted: those on disk, then those overlays
+  // add. An overlay file stands in for a disk entry of the same name, even a folder. False, with
+  // `error`, when the folder cannot be listed and no overlay lies in it.
+  bool List(const fs::path& folder, std::vector<fs::path>& files, std::vector<fs::path>& folders,
+            std::vector<IoProblem>& problems, std::error_code& error) const {
+    error.clear();
+    const bool overlaid = overlays_ != nullptr && overlays_->HoldsFolder(folder.native());
+    if (disk_) {
+      std::error_code ec;
+      fs::directory_iterator it(folder, ec);
+      if (ec && !overlaid) {
+        error = ec;
+        return false;
+      }
+      for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        const fs::path& path = it->path();
+        std::error_code status_ec;
+        const auto status = fs::status(path, status_ec);  // follows symlinks
+        if (status_ec) {
+          if (IsModelFileName(path.filename().string())) {
+            problems.push_back({"cannot read `" + DisplayString(path) + "`: " +
+                                    status_ec.message(),
+                                false});
+          }
+          continue;
+        }
+        if (fs::is_directory(status)) {
+          folders.push_back(path);
+        } else if (fs::is_regular_file(status) && IsModelFileName(path.filename().string())) {
+          files.push_back(path);
+        }
+      }
+      if (ec && !overlaid) error = ec;
+    }
+    if (overlaid) {
+      for (const SourceOverlays::Entry& entry : overlays_->List(folder.native())) {
+        const fs::path path = folder / entry.name;
+        if (entry.is_folder) {
+          if (std::find(folders.begin(), folders.end(), path) == folders.end()) {
+            folders.push_back(path);
+          }
+        } else if (IsModelFileName(entry.name)) {
+          std::erase(folders, path);
+          if (std::find(files.begin(), files.end(), path) == files.end()) files.push_back(path);
+        }
+      }
+    }
+    return !error;
+  }
+
+  // The text of `path`, at most `max_bytes`; false with `error` (a phrase) when there is none.
+  bool Read(const fs::path& path, std::size_t max_bytes, std::string& text,
+            std::string& error) const {
+    if (overlays_ != nullptr) {
+      if (const std::string* overlay = overlays_->Find(path.native())) {
+        if (overlay->size() > max_bytes) {
+          error = "is " + std::to_string(overlay->size() >> 20) +
+                  " MiB; model files are limited to " + std::to_string(max_bytes >> 20) + " MiB";
+          return false;
+        }
+        text = *overlay;
+        return true;
+      }
+    }
+    if (!disk_) {
+      error = "cannot be opened";
+      return false;
+    }
+    return ReadFile(path, max_bytes, text, error);
+  }
+
+ private:
+  const SourceOverlays* overlays_;  // null when there are none
+  bool disk_;
+};
+
+// Walks `folder` without recursion, following symbolic links to folders but never into a folder
+// it has already entered (by its canonical path), so a symlink loop ends.
+void Discover(const FileView& view, const fs::path& display_root,
+              const std::vector<std::string>& exclude, std::vector<FoundFile>& found,
+              std::vector<IoProblem>& problems) {
+  const fs::path start = AbsoluteNormal(display_root);
+  std::set<fs::path> entered;
+  std::vector<fs::path> stack{display_root};
+  while (!stack.empty()) {
+    const fs::path folder = stack.back();
+    stack.pop_back();
+    std::error_code ec;
+    const fs::path canonical = view.Canonical(folder, ec);
+    if (ec) {
+      problems.push_back({"cannot read folder `" + DisplayString(folder) + "`: " + ec.message(),
+                          true});
+      continue;
+    }
+    if (!entered.insert(canonical).second) {
+      problems.push_back({"folder `" + DisplayString(folder) +
+                              "` leads back to a folder already searched (symbolic link loop); "
+                              "not followed",
+                          false});
+      continue;
+    }
+    std::vector<fs::path> files;
+    std::vector<fs::path> folders;
+    if (!view.List(folder, files, folders, problems, ec)) {
+      problems.push_back({"cannot read folder `" + DisplayString(folder) + "`: " + ec.message(),
+                          true});
+      if (files.empty() && folders.empty()) continue;
+    }
+    std::sort(files.begin(), files.end());
+    std::sort(folders.begin(), folders.end(), std::greater<>());  // stack: pop in name order
+    for (const fs::path& file : files) {
+      const fs::path absolute = AbsoluteNormal(file);
+      if (!Excluded(exclude, start, absolute)) found.push_back({file, absolute});
+    }
+    for (const fs::path& sub : folders) stack.push_back(sub);
+  }
 }
 
 // The root a lone file implies: the ancestor folder that makes its folder match its package.
@@ -306,6 +405,7 @@ const LoadedFile* ModelSet::FindByPath(std::string_view display_path) const {
 
 auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
   ModelSet set;
+  const FileView view(options.overlays, options.use_disk);
   struct Request {
     fs::path display;
     fs::path absolute;
@@ -314,13 +414,14 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
   std::vector<Request> requests;
   for (const std::string& path : options.paths) {
     std::error_code ec;
-    const auto status = fs::status(path, ec);
-    if (ec || !fs::exists(status)) {
+    const fs::file_type type = view.Type(path, ec);
+    if (ec || type == fs::file_type::not_found || type == fs::file_type::none) {
       set.io_problems.push_back({"`" + path + "` does not exist", true});
       continue;
     }
-    requests.push_back({fs::path(path), AbsoluteNormal(path), fs::is_directory(status)});
-    if (!fs::is_directory(status) && !IsModelFileName(fs::path(path).filename().string())) {
+    const bool is_folder = type == fs::file_type::directory;
+    requests.push_back({fs::path(path), AbsoluteNormal(path), is_folder});
+    if (!is_folder && !IsModelFileName(fs::path(path).filename().string())) {
       set.io_problems.push_back({"`" + path +
                                      "` is not a model file (expected one of .cd, .action, "
                                      ".skill, .task, .process, .workcell)",
@@ -336,8 +437,7 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
   };
   std::vector<Root> roots;
   for (const std::string& root : options.roots) {
-    std::error_code ec;
-    if (!fs::is_directory(root, ec)) {
+    if (!view.IsFolder(root)) {
       set.io_problems.push_back({"model root `" + root + "` is not a folder", true});
       continue;
     }
@@ -367,20 +467,19 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
   std::vector<FoundFile> found;
   std::set<fs::path> searched;
   for (const Root& root : roots) {
-    if (searched.insert(root.absolute).second) Discover(root.display, exclude, found, set.io_problems);
+    if (searched.insert(root.absolute).second) Discover(view, root.display, exclude, found, set.io_problems);
   }
   for (const Request& request : requests) {
     if (request.is_folder) {
       if (searched.insert(request.absolute).second) {
-        Discover(request.display, exclude, found, set.io_problems);
+        Discover(view, request.display, exclude, found, set.io_problems);
       }
     } else {
       found.push_back({request.display, request.absolute});
     }
   }
   for (const std::string& extra : options.extra_files) {
-    std::error_code ec;
-    if (!fs::is_regular_file(extra, ec)) {
+    if (!view.IsFile(extra)) {
       set.io_problems.push_back({"`" + extra + "` does not exist", true});
       continue;
     }
@@ -408,7 +507,7 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
       for (std::size_t i = next++; i < unique.size(); i = next++) {
         std::string text;
         Parsed& result = parsed[i];
-        result.ok = ReadFile(unique[i].display, options.max_file_bytes, text, result.error);
+        result.ok = view.Read(unique[i].display, options.max_file_bytes, text, result.error);
         const auto id = static_cast<FileId>(first_id + i);
         set.sources.Fill(id, DisplayString(unique[i].display),
                          result.ok ? std::move(text) : std::string());
@@ -418,8 +517,12 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
         result.diagnostics = file_sink.Take();
       }
     };
-    const unsigned workers =
-        std::clamp<unsigned>(std::thread::hardware_concurrency(), 1, 8);
+    // Starting a thread costs about as much as parsing a small file: a few files (an editor's
+    // check, a fuzzer's input) are parsed on this thread alone.
+    constexpr std::size_t kFilesPerWorker = 16;
+    const unsigned workers = static_cast<unsigned>(std::min<std::size_t>(
+        std::clamp<unsigned>(std::thread::hardware_concurrency(), 1, 8),
+        (unique.size() + kFilesPerWorker - 1) / kFilesPerWorker));
     std::vector<std::thread> threads;
     for (unsigned w = 1; w < workers && w < unique.size(); ++w) threads.emplace_back(work);
     work();

@@ -2,12 +2,17 @@
 /// Loader: finds the model files under the given paths and model-path roots, reads and parses
 /// each once, and checks that packages match folders (LR006) and model names match file names
 /// (LR005). A file that fails to parse never stops the others from loading.
+///
+/// Sources may be in memory (LoadOptions::overlays): an editor's unsaved buffer stands in for its
+/// file, and a library held in memory alone (`use_disk = false`) loads without touching the disk,
+/// as the fuzz targets of tests/fuzz/ do.
 
 #include <string>
 #include <vector>
 
 #include "frontend/ast.h"
 #include "frontend/diagnostic.h"
+#include "frontend/overlays.h"
 #include "frontend/source.h"
 
 namespace lr {
@@ -25,6 +30,16 @@ struct LoadOptions {
   std::vector<std::string> exclude;
   /// Extra model files to load as context, not as requested (e.g. the `--workcell` file).
   std::vector<std::string> extra_files;
+  /// In-memory sources (not owned; must outlive the call; null: none). An overlay is read
+  /// instead of the file at its path, and an overlay whose file does not exist is found by the
+  /// folder search as if it were there, in folders that need not exist either: a path, a root or
+  /// an extra file may name them. Exclusion and `max_file_bytes` apply to overlays as to files.
+  /// Paths are matched absolute and lexically normal, without resolving symbolic links
+  /// (overlays.h).
+  const SourceOverlays* overlays = nullptr;
+  /// False: the disk is not looked at, only `overlays` exist. A library that is all in memory
+  /// then loads without reading the disk (fuzzing, tests).
+  bool use_disk = true;
 };
 
 struct LoadedFile {

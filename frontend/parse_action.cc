@@ -1,4 +1,4 @@
-// Actions, LANGUAGE.md §6. Sections are accepted in any order so that one misplaced section
+// Actions (docs/language.md, Actions). Sections are accepted in any order so that one misplaced section
 // gives one precise LR003 instead of a cascade; the order of the grammar is then enforced.
 #include "frontend/internal/parser_impl.h"
 
@@ -25,13 +25,6 @@ ast::Action Parser::ParseAction() {
   const std::uint32_t begin = current_.span.begin;
   Advance();  // `action`
   if (auto name = ParseIdentifier("as the action name")) action.name = std::move(*name);
-  if (!Expect(TokenKind::kLeftBrace, "to open the action")) {
-    Recover();
-    if (!Accept(TokenKind::kLeftBrace)) {
-      action.span = SpanFrom(begin);
-      return action;
-    }
-  }
   const std::size_t findings_before = sink_.diagnostics().size();
   int last_section = -1;
   bool has_execution = false;
@@ -49,7 +42,7 @@ ast::Action Parser::ParseAction() {
     }
     last_section = std::max(last_section, index);
   };
-  ParseBlockItems([&]() {
+  ParseBlock("action `" + action.name.name + "`", BlockKind::kModel, [&]() {
     const Span span = current_.span;
     switch (current_.kind) {
       case TokenKind::kParameters:
@@ -61,8 +54,7 @@ ast::Action Parser::ParseAction() {
         has_execution = true;
         const std::uint32_t block_begin = current_.span.begin;
         Advance();
-        if (!Expect(TokenKind::kLeftBrace, "after `execution`")) return false;
-        ParseBlockItems([&]() {
+        ParseBlock("`execution`", BlockKind::kSection, [&]() {
           const std::uint32_t statement_begin = current_.span.begin;
           ast::ExprPtr expr = ParseExpression();
           if (panic_ || !Expect(TokenKind::kSemicolon, "after the call")) {
@@ -74,7 +66,6 @@ ast::Action Parser::ParseAction() {
           action.execution.push_back(ast::Statement{std::move(expr), SpanFrom(statement_begin)});
           return true;
         });
-        if (!Expect(TokenKind::kRightBrace, "to close `execution`")) return false;
         action.execution_span = SpanFrom(block_begin);
         return true;
       }
@@ -132,8 +123,7 @@ ast::Action Parser::ParseAction() {
         return false;
     }
   });
-  const Span close = current_.span;
-  Expect(TokenKind::kRightBrace, "to close the action");
+  const Span close = Span{id_, previous_end(), previous_end()};
   action.span = SpanFrom(begin);
   // A missing section is only news when the body had no syntax error that could explain it.
   const bool body_clean = sink_.diagnostics().size() == findings_before;

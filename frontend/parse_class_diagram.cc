@@ -1,4 +1,4 @@
-// Class diagrams, LANGUAGE.md §5.
+// Class diagrams (docs/language.md, Class diagrams).
 #include "frontend/internal/parser_impl.h"
 
 namespace lr::internal {
@@ -8,20 +8,12 @@ ast::ClassDiagram Parser::ParseClassDiagram(ast::Stereotypes stereotypes, std::u
   diagram.stereotypes = std::move(stereotypes);
   Advance();  // `classdiagram`
   if (auto name = ParseIdentifier("as the class diagram name")) diagram.name = std::move(*name);
-  if (!Expect(TokenKind::kLeftBrace, "to open the class diagram")) {
-    Recover();
-    if (!Accept(TokenKind::kLeftBrace)) {
-      diagram.span = SpanFrom(begin);
-      return diagram;
-    }
-  }
-  ParseBlockItems([&]() {
+  ParseBlock("class diagram `" + diagram.name.name + "`", BlockKind::kModel, [&]() {
     auto interface = ParseInterface();
     if (!interface) return false;
     diagram.interfaces.push_back(std::move(*interface));
     return true;
   });
-  Expect(TokenKind::kRightBrace, "to close the class diagram");
   diagram.span = SpanFrom(begin);
   return diagram;
 }
@@ -46,19 +38,17 @@ std::optional<ast::Interface> Parser::ParseInterface() {
     interface.span = SpanFrom(begin);
     return interface;
   }
-  if (!At(TokenKind::kLeftBrace)) {
+  if (!At(TokenKind::kLeftBrace) && !FirstOnLine(current_.span.begin)) {
     ErrorExpected("`{` or `;`", "after the interface");
     return std::nullopt;
   }
-  Advance();
   interface.has_body = true;
-  ParseBlockItems([&]() {
+  ParseBlock("interface `" + interface.name.name + "`", BlockKind::kSection, [&]() {
     auto method = ParseMethod();
     if (!method) return false;
     interface.methods.push_back(std::move(*method));
     return true;
   });
-  Expect(TokenKind::kRightBrace, "to close the interface");
   interface.span = SpanFrom(begin);
   return interface;
 }

@@ -1,4 +1,4 @@
-// Expressions, LANGUAGE.md §4. Every level counts towards one nesting budget, so that neither
+// Expressions (docs/language.md, Expressions). Every level counts towards one nesting budget, so that neither
 // 100,000 parentheses nor a 100,000-term sum can overflow the stack here or in later passes
 // (which recurse over the tree).
 #include "frontend/internal/parser_impl.h"

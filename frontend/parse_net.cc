@@ -1,4 +1,4 @@
-// Skills, tasks and processes, LANGUAGE.md §7.
+// Skills, tasks and processes (docs/language.md).
 #include "frontend/internal/parser_impl.h"
 
 namespace lr::internal {
@@ -11,17 +11,11 @@ ast::Net Parser::ParseNet() {
                                     : ast::NetKind::kProcess;
   Advance();
   if (auto name = ParseIdentifier("as the model name")) net.name = std::move(*name);
-  if (!Expect(TokenKind::kLeftBrace, "to open the net")) {
-    Recover();
-    if (!Accept(TokenKind::kLeftBrace)) {
-      net.span = SpanFrom(begin);
-      return net;
-    }
-  }
+  const std::string what = std::string(Spelling(net.kind)) + " `" + net.name.name + "`";
   bool seen_outcomes = false;
   bool seen_node_or_transition = false;
   bool seen_transition = false;
-  ParseBlockItems([&]() {
+  ParseBlock(what, BlockKind::kModel, [&]() {
     if (At(TokenKind::kParameters)) {
       if (net.parameters.present || seen_outcomes || seen_node_or_transition) {
         sink_.Report(Code::LR003, current_.span,
@@ -70,7 +64,6 @@ ast::Net Parser::ParseNet() {
     seen_transition = true;
     return ParseTransition(net);
   });
-  Expect(TokenKind::kRightBrace, "to close the net");
   net.span = SpanFrom(begin);
   return net;
 }

@@ -1,4 +1,4 @@
-// Workcells, LANGUAGE.md §8. The workcell words (`robot`, `box`, `at`, …) are reserved only
+// Workcells (docs/language.md, Workcells). The workcell words (`robot`, `box`, `at`, …) are reserved only
 // here, so they are lexed as identifiers and recognised by their text.
 #include "frontend/internal/parser_impl.h"
 
@@ -119,15 +119,8 @@ ast::Workcell Parser::ParseWorkcell() {
   const std::uint32_t begin = current_.span.begin;
   Advance();  // `workcell`
   if (auto name = ParseIdentifier("as the workcell name")) cell.name = std::move(*name);
-  if (!Expect(TokenKind::kLeftBrace, "to open the workcell")) {
-    Recover();
-    if (!Accept(TokenKind::kLeftBrace)) {
-      cell.span = SpanFrom(begin);
-      return cell;
-    }
-  }
-  ParseBlockItems([&]() { return ParseWorkcellItem(cell); });
-  Expect(TokenKind::kRightBrace, "to close the workcell");
+  ParseBlock("workcell `" + cell.name.name + "`", BlockKind::kModel,
+             [&]() { return ParseWorkcellItem(cell); });
   cell.span = SpanFrom(begin);
   return cell;
 }

@@ -3,6 +3,8 @@
 
 #include "frontend/internal/parser_impl.h"
 
+#include <algorithm>
+
 namespace lr {
 
 auto Parse(const SourceFile& file, FileId id, DiagnosticSink& sink) -> ast::ModelFile {
@@ -110,9 +112,46 @@ bool Parser::ExpectWord(std::string_view word, std::string_view context) {
   return false;
 }
 
-void Parser::Recover() {
+namespace {
+
+// Words that start a section of a model or a model: never an item of a block inside a section,
+// so meeting one there means that block's `}` is missing.
+bool StartsSection(TokenKind kind) {
+  switch (kind) {
+    case TokenKind::kParameters:
+    case TokenKind::kOutcomes:
+    case TokenKind::kExecution:
+    case TokenKind::kEntry:
+    case TokenKind::kExit:
+    case TokenKind::kDuration:
+    case TokenKind::kInterface:
+    case TokenKind::kPackage:
+    case TokenKind::kImport:
+    case TokenKind::kClassdiagram:
+    case TokenKind::kAction:
+    case TokenKind::kSkill:
+    case TokenKind::kTask:
+    case TokenKind::kProcess:
+    case TokenKind::kWorkcell: return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+void Parser::Recover(std::uint32_t stop_indent, bool stop_at_sections) {
   int depth = 0;
+  bool moved = false;
   while (!At(TokenKind::kEndOfFile)) {
+    if (depth == 0 && moved) {
+      // Inside a section block, its end shows where its `}` is missing: stop there and let the
+      // block report it.
+      if (stop_at_sections && StartsSection(current_.kind)) break;
+      if (stop_indent != kNoIndent && FirstOnLine(current_.span.begin) &&
+          IndentOfLine(current_.span.begin) <= stop_indent && !At(TokenKind::kRightBrace)) {
+        break;
+      }
+    }
     if (At(TokenKind::kLeftBrace)) {
       ++depth;
     } else if (At(TokenKind::kRightBrace)) {
@@ -129,8 +168,83 @@ void Parser::Recover() {
       break;
     }
     Advance();
+    moved = true;
   }
   panic_ = false;
+}
+
+std::uint32_t Parser::IndentOfLine(std::uint32_t offset) const {
+  const std::string_view text = file_.text();
+  std::uint32_t start = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text.size()));
+  while (start > 0 && text[start - 1] != '\n') --start;
+  std::uint32_t indent = 0;
+  while (start + indent < text.size() && (text[start + indent] == ' ' || text[start + indent] == '\t')) {
+    ++indent;
+  }
+  return indent;
+}
+
+bool Parser::FirstOnLine(std::uint32_t offset) const {
+  const std::string_view text = file_.text();
+  for (std::uint32_t i = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text.size()));
+       i > 0; --i) {
+    const char c = text[i - 1];
+    if (c == '\n') return true;
+    if (c != ' ' && c != '\t' && c != '\r') return false;
+  }
+  return true;
+}
+
+Parser::OpenBlockState Parser::OpenBlock(std::string_view what, BlockKind kind) {
+  OpenBlockState block{what, kind, current_.span};
+  if (panic_) {
+    // After a malformed header (`skill 3 {`), skip the rest of its line to the `{`.
+    while (!At(TokenKind::kLeftBrace) && !At(TokenKind::kEndOfFile) &&
+           !FirstOnLine(current_.span.begin)) {
+      Advance();
+    }
+  }
+  if (At(TokenKind::kLeftBrace)) {
+    block.open = Advance().span;
+  } else {
+    // Assumed, so that the block's items and its `}` parse as written.
+    ErrorExpected("`{`", "to open " + std::string(what), true);
+    block.open = Span{id_, previous_end_, previous_end_};
+  }
+  panic_ = false;
+  block.indent = IndentOfLine(block.open.begin);
+  return block;
+}
+
+bool Parser::BlockEndsWithoutBrace(OpenBlockState& block) {
+  if (block.kind != BlockKind::kSection) return false;
+  const bool first_on_line = FirstOnLine(current_.span.begin);
+  const std::uint32_t indent = first_on_line ? IndentOfLine(current_.span.begin) : 0;
+  if (block.first_item) {
+    block.first_item = false;
+    block.items_deeper = first_on_line && indent > block.indent;
+  }
+  const bool ends = StartsSection(current_.kind) ||
+                    (block.items_deeper && first_on_line && indent <= block.indent);
+  if (!ends) return false;
+  if (!sink_.Saturated(id_)) {
+    Diagnostic& d = sink_.Report(Code::LR003, Span{id_, previous_end_, previous_end_},
+                                 "expected `}` to close " + std::string(block.what) + " before " +
+                                     DescribeFound(current_));
+    d.notes.push_back({"this `{` is never closed", block.open});
+  }
+  return true;
+}
+
+void Parser::CloseBlock(const OpenBlockState& block) {
+  if (Accept(TokenKind::kRightBrace)) return;
+  // Only the end of the file gets here; every block still open there shares one finding.
+  if (unclosed_at_end_reported_ || sink_.Saturated(id_)) return;
+  unclosed_at_end_reported_ = true;
+  Diagnostic& d = sink_.Report(Code::LR003, Span{id_, previous_end_, previous_end_},
+                               "expected `}` to close " + std::string(block.what) +
+                                   ", found end of file");
+  d.notes.push_back({"this `{` is never closed", block.open});
 }
 
 std::optional<ast::Identifier> Parser::ParseIdentifier(std::string_view context) {
@@ -222,11 +336,7 @@ ast::ParameterBlock Parser::ParseParameterBlock() {
   block.present = true;
   const std::uint32_t begin = current_.span.begin;
   Advance();  // `parameters`
-  if (!Expect(TokenKind::kLeftBrace, "after `parameters`")) {
-    block.span = SpanFrom(begin);
-    return block;
-  }
-  ParseBlockItems([&]() {
+  ParseBlock("`parameters`", BlockKind::kSection, [&]() {
     const std::uint32_t item_begin = current_.span.begin;
     ast::ParameterDecl decl;
     auto type = ParseType("for a parameter");
@@ -244,7 +354,6 @@ ast::ParameterBlock Parser::ParseParameterBlock() {
     block.parameters.push_back(std::move(decl));
     return true;
   });
-  Expect(TokenKind::kRightBrace, "to close `parameters`");
   block.span = SpanFrom(begin);
   return block;
 }

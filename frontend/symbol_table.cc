@@ -1,10 +1,34 @@
 #include "frontend/symbol_table.h"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 
 #include "frontend/units.h"
 
 namespace lr {
+
+namespace {
+
+// `a.b.c` (or "" for the root package): parts that are identifiers.
+bool IsQualifiedIdentifier(std::string_view text) {
+  if (text.empty()) return true;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t dot = std::min(text.find('.', begin), text.size());
+    const std::string_view part = text.substr(begin, dot - begin);
+    if (part.empty() || !(std::isalpha(static_cast<unsigned char>(part[0])) || part[0] == '_')) {
+      return false;
+    }
+    for (char c : part) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    }
+    if (dot == text.size()) return true;
+    begin = dot + 1;
+  }
+}
+
+}  // namespace
 
 bool IsBuiltinTypeName(std::string_view name) {
   return name == "Pose" || FindQuantityType(name) != nullptr;
@@ -22,8 +46,18 @@ SymbolTable SymbolTable::Build(const ModelSet& models, DiagnosticSink& sink) {
     const ast::Identifier& name = *file.model_name();
     if (name.name.empty()) continue;
     ModelSymbol symbol;
+    // A package or model name that contradicts the file's place (LR006, LR005) is one finding;
+    // the model is known by its place, as the users who refer to it expect, so that the
+    // mistake does not become an unknown model in every one of them.
     symbol.package = file.package ? file.package->ToString() : std::string();
+    if (symbol.package != loaded.folder_package && IsQualifiedIdentifier(loaded.folder_package)) {
+      symbol.package = loaded.folder_package;
+    }
     symbol.name = name.name;
+    if (const std::string stem = std::filesystem::path(loaded.display_path).stem().string();
+        stem != name.name && IsQualifiedIdentifier(stem) && stem.find('.') == std::string::npos) {
+      symbol.name = stem;
+    }
     symbol.qualified_name = symbol.package.empty() ? name.name : symbol.package + "." + name.name;
     symbol.kind = *file.kind();
     symbol.file_index = i;

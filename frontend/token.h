@@ -1,5 +1,5 @@
 #pragma once
-/// Tokens of the LightRocks languages (LANGUAGE.md §2–§4).
+/// Tokens of the LightRocks languages (docs/language.md, Lexical structure).
 
 #include <cstdint>
 #include <string_view>
@@ -43,7 +43,7 @@ enum class TokenKind : std::uint8_t {
 std::string_view Describe(TokenKind kind);
 /// The keyword with this spelling, or kIdentifier.
 TokenKind KeywordKind(std::string_view text);
-/// True for the words reserved inside a workcell (LANGUAGE.md §8).
+/// True for the words reserved inside a workcell (docs/language.md, Workcells).
 bool IsWorkcellKeyword(std::string_view text);
 
 struct Token {

@@ -1,6 +1,10 @@
 #include "frontend/units.h"
 
+#include <algorithm>
 #include <numbers>
+#include <string>
+
+#include "frontend/lexer.h"
 
 namespace lr {
 namespace {
@@ -51,7 +55,48 @@ constexpr std::array kUnits = {
     Unit{"Nm/rad", kRotationalStiffness, 1.0},
 };
 
+// How people write the units in prose and other tools.
+constexpr std::array<std::pair<std::string_view, std::string_view>, 31> kUnitSpellings = {{
+    {"sec", "s"},          {"secs", "s"},        {"second", "s"},       {"seconds", "s"},
+    {"msec", "ms"},        {"msecs", "ms"},      {"millisecond", "ms"}, {"milliseconds", "ms"},
+    {"meter", "m"},        {"meters", "m"},      {"metre", "m"},        {"metres", "m"},
+    {"millimeter", "mm"},  {"millimeters", "mm"}, {"millimetre", "mm"}, {"millimetres", "mm"},
+    {"centimeter", "cm"},  {"centimeters", "cm"}, {"degree", "deg"},    {"degrees", "deg"},
+    {"degs", "deg"},       {"radian", "rad"},    {"radians", "rad"},    {"rads", "rad"},
+    {"newton", "N"},       {"newtons", "N"},     {"n", "N"},            {"kilogram", "kg"},
+    {"kilograms", "kg"},   {"gram", "g"},        {"N.m", "Nm"},
+}};
+
 }  // namespace
+
+const Unit* SuggestUnit(std::string_view spelling, bool nearest) {
+  // Part by part through the common spellings: `mm/sec` → `mm/s`.
+  std::string rewritten;
+  std::size_t begin = 0;
+  while (begin <= spelling.size()) {
+    const std::size_t slash = std::min(spelling.find('/', begin), spelling.size());
+    std::string_view part = spelling.substr(begin, slash - begin);
+    for (const auto& [written, unit] : kUnitSpellings) {
+      if (part == written) part = unit;
+    }
+    rewritten += std::string(part) + (slash < spelling.size() ? "/" : "");
+    begin = slash + 1;
+  }
+  if (rewritten != spelling) {
+    if (const Unit* unit = FindUnit(rewritten)) return unit;
+  }
+  if (!nearest) return nullptr;
+  const Unit* best = nullptr;
+  std::size_t best_distance = 3;
+  for (const Unit& unit : kUnits) {
+    const std::size_t distance = EditDistance(spelling, unit.spelling);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = &unit;
+    }
+  }
+  return best;
+}
 
 Dimension Dimension::operator*(Dimension other) const {
   Dimension result;

@@ -1,5 +1,5 @@
 #pragma once
-/// Physical dimensions and the unit table of LANGUAGE.md §3. Values are stored in SI units.
+/// Physical dimensions and the unit table (docs/language.md, Types and units). Values are stored in SI units.
 
 #include <array>
 #include <cstdint>
@@ -50,6 +50,10 @@ struct Unit {
 
 /// The unit written `spelling` (exact, case-sensitive), or nullptr.
 const Unit* FindUnit(std::string_view spelling);
+/// The unit a misspelt unit most likely means: common spellings of each part (`sec`, `secs`,
+/// `seconds` → `s`; `mm/sec` → `mm/s`; `degrees` → `deg`), else the nearest spelling within two
+/// edits (unless `nearest` is false). nullptr when none is close.
+const Unit* SuggestUnit(std::string_view spelling, bool nearest = true);
 std::span<const Unit> AllUnits();
 
 }  // namespace lr

@@ -1,5 +1,5 @@
 #pragma once
-/// Human-readable findings, modelled on rustc and Clang (STYLE.md):
+/// Human-readable findings, modelled on rustc and Clang:
 ///   path:line:col: error[LR404]: message
 ///      17 |   CloseGripper regrasp;
 ///         |   ^~~~~~~~~~~~~~~~~~~~

@@ -155,6 +155,9 @@ std::optional<State> Machine::Start(PathEnd& end) {
   }
   state.robot.objects = cell_.InitialLayout();
   start_q_ = home ? *home : Joints(cell_.dof(), 0.0);
+  // A `home` that cannot be used is its finding at the workcell (LR601, LR610); the motions it
+  // leaves unchecked are LR618's, which names it.
+  if (cell_.PoseFailed("home")) report_.blocking_poses.insert("home");
   if (home) {
     const ClearanceResult clash = cell_.Clearance(*home, state.robot.objects);
     if (clash.in_collision) {
@@ -474,6 +477,16 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
   }
 
   // ptp and lin: to a taught pose.
+  if (pose != nullptr && pose->kind == Value::Kind::kPose && cell_.PoseFailed(pose->text)) {
+    // Taught, but not usable: its finding is at the workcell (LR601, LR610).
+    execution.note = "not checked: the target pose cannot be used";
+    Unchecked(state, kind, pose->text, held, execution.note);
+    ++report_.motions_blocked;
+    report_.blocking_poses.insert(pose->text);
+    robot.known = false;
+    robot.at.clear();
+    return;
+  }
   if (pose == nullptr || pose->kind != Value::Kind::kPose || !cell_.HasPose(pose->text)) {
     execution.note = "not checked: the target is not known on this path";
     Unchecked(state, kind, "?", held, execution.note);
@@ -490,11 +503,11 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     execution.note = "not checked: the configuration before it is not known";
     Unchecked(state, kind, target, held, execution.note);
     // Not the first motion of a cell without `home` (LR611): an earlier motion was not checked.
-    if (cell_.home()) ++report_.motions_blocked;
+    if (cell_.home() || cell_.PoseFailed("home")) ++report_.motions_blocked;
     robot.known = solution.reachable && solution.collision_free;
     robot.q = solution.q;
     robot.at = robot.known ? target : std::string();
-    if (!cell_.home() && solution.reachable) {
+    if (!cell_.home() && !cell_.PoseFailed("home") && solution.reachable) {
       Diagnostic* d = Report(Code::LR611, cell_.workcell().name.span,
                              "workcell `" + cell_.workcell().name.name +
                                  "` has no `home` pose, so the first motion (of `" +
@@ -675,9 +688,9 @@ void Machine::ReportMotion(const State& state, const std::string& kind, const st
       }
     } else {
       row.verdict = "no path";
-      char budget[64];
-      std::snprintf(budget, sizeof budget, "RRTConnect searched for %.1f s",
-                    cell_.options().plan_budget);
+      const std::string budget = "RRTConnect found none in " +
+                                 std::to_string(cell_.options().plan_iterations) +
+                                 " iterations (`--plan-iterations`)";
       if (Diagnostic* d = Report(Code::LR604, at,
                                  motion + " collides at " + percent + " of its path (`" +
                                      result.body_a + "` with `" + result.body_b +

@@ -1,5 +1,5 @@
 #pragma once
-/// The kinematic simulation (VERIFICATION.md "Simulation"): runs the statechart of a process,
+/// The kinematic simulation (docs/simulation.md): runs the statechart of a process,
 /// task or skill in a workcell. Parameters are evaluated on every transition, actions act by the
 /// stereotype of their robot API method, exits the robot state decides are decided, and the rest
 /// are branches: explored all (exhaustive), or taken as a scenario file says. Every motion on an

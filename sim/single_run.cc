@@ -35,7 +35,10 @@ std::optional<std::string> OutcomeChooser::Choose(const std::vector<std::string>
     const ScenarioLine& wanted = lines[line_];
     if (std::find(possible.begin(), possible.end(), wanted.outcome) == possible.end()) {
       std::string listed;
-      for (const std::string& o : possible) listed += (listed.empty() ? "`" : ", `") + o + "`";
+      for (std::size_t i = 0; i < possible.size(); ++i) {
+        listed += std::string(i == 0 ? "" : i + 1 == possible.size() ? " or " : ", ") + "`" +
+                  possible[i] + "`";
+      }
       return problem(wanted.outcome_span, "the scenario takes `" + wanted.outcome + "` at `" + path +
                                               "`, but on this path it can only finish with " + listed);
     }

@@ -7,6 +7,7 @@ add_executable(lr_frontend_tests
   frontend/loader_test.cc
   frontend/printer_test.cc
   frontend/hostile_input_test.cc
+  frontend/fuzz_dictionary_test.cc
 )
 target_link_libraries(lr_frontend_tests PRIVATE lr_driver lr_frontend GTest::gtest_main)
 target_compile_definitions(lr_frontend_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -20,9 +21,16 @@ add_executable(lr_analysis_tests
   analysis/statechart_test.cc
   analysis/probability_test.cc
 )
-target_link_libraries(lr_analysis_tests PRIVATE lr_driver lr_analysis lr_verification lr_sim GTest::gtest_main)
+target_link_libraries(lr_analysis_tests PRIVATE lr_driver lr_analysis lr_verification lr_sim GTest::gtest_main
+                      tomlplusplus::tomlplusplus)  # golden.toml of the golden cases
 target_compile_definitions(lr_analysis_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_analysis_tests PROPERTIES LABELS sanitize DISCOVERY_TIMEOUT 60)
+
+# Seeded single mutations of the shipped models: one mistake, one finding, where it is.
+add_executable(lr_mutation_tests analysis/mutation_test.cc)
+target_link_libraries(lr_mutation_tests PRIVATE lr_driver GTest::gtest_main)
+target_compile_definitions(lr_mutation_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_mutation_tests PROPERTIES LABELS mutation DISCOVERY_TIMEOUT 60)
 
 add_executable(lr_cli_tests cli/cli_test.cc)
 target_link_libraries(lr_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -31,19 +39,63 @@ target_compile_definitions(lr_cli_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_
 add_dependencies(lr_cli_tests lightrocks lightrocks-verify)
 gtest_discover_tests(lr_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
+# The installed toolkit: `cmake --install` into a scratch prefix and the installed executables;
+# and a `lightrocks` copied without its sibling `lightrocks-verify` (cli/install_test.cmake).
+foreach(variant installed alone)
+  set(alone OFF)
+  if(variant STREQUAL "alone")
+    set(alone ON)
+  endif()
+  add_test(NAME Install.${variant}
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test-${variant}
+                   -DCXX=${CMAKE_CXX_COMPILER} -DALONE=${alone}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.cmake)
+  set_tests_properties(Install.${variant} PROPERTIES LABELS cli)
+endforeach()
+
 # `lightrocks robot acm` through the binary, on the published robots in ../shared/robots.
 add_executable(lr_robot_cli_tests cli/robot_acm_test.cc)
 target_link_libraries(lr_robot_cli_tests PRIVATE GTest::gtest_main)
+target_include_directories(lr_robot_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/missing_tool.h
 target_compile_definitions(lr_robot_cli_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            LR_BINARY="$<TARGET_FILE:lightrocks>")
 add_dependencies(lr_robot_cli_tests lightrocks lightrocks-verify)
 gtest_discover_tests(lr_robot_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
+# The libFuzzer targets (docs/fuzzing.md), built with clang and -fsanitize=fuzzer-no-link; the
+# target `lr_fuzz` builds them all. Each needs only its own libraries: frontend and analysis,
+# the robot description loader, single files of sim/ and cli/; nothing links FCL or OMPL.
+# tools/fuzz.sh runs them, reading their names from fuzz-targets.txt in the build folder.
 if(LR_FUZZ)
-  add_executable(lr_fuzz_frontend fuzz/fuzz_frontend.cc)
-  target_link_libraries(lr_fuzz_frontend PRIVATE lr_analysis)
-  target_compile_options(lr_fuzz_frontend PRIVATE -fsanitize=fuzzer)
-  target_link_options(lr_fuzz_frontend PRIVATE -fsanitize=fuzzer)
+  set(LR_FUZZ_MODEL_TARGETS cd action skill task process workcell)
+  set(LR_FUZZ_TARGETS ${LR_FUZZ_MODEL_TARGETS} urdf srdf scenario outcome_stats config)
+  add_library(lr_fuzz_models STATIC fuzz/fuzz_models.cc)
+  target_link_libraries(lr_fuzz_models PUBLIC lr_analysis)
+  target_compile_definitions(lr_fuzz_models PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  foreach(target ${LR_FUZZ_MODEL_TARGETS} outcome_stats)
+    add_executable(lr_fuzz_${target} fuzz/fuzz_${target}.cc)
+    target_link_libraries(lr_fuzz_${target} PRIVATE lr_fuzz_models)
+  endforeach()
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  foreach(target urdf srdf)
+    add_executable(lr_fuzz_${target} fuzz/fuzz_${target}.cc)
+    target_link_libraries(lr_fuzz_${target} PRIVATE lr_robot_description Eigen3::Eigen)
+    target_compile_definitions(lr_fuzz_${target} PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+  add_executable(lr_fuzz_scenario fuzz/fuzz_scenario.cc ${PROJECT_SOURCE_DIR}/sim/scenario.cc)
+  target_link_libraries(lr_fuzz_scenario PRIVATE lr_frontend)
+  add_executable(lr_fuzz_config fuzz/fuzz_config.cc ${PROJECT_SOURCE_DIR}/cli/config.cc)
+  target_link_libraries(lr_fuzz_config PRIVATE lr_frontend tomlplusplus::tomlplusplus)
+  set(LR_FUZZ_EXECUTABLES)
+  foreach(target ${LR_FUZZ_TARGETS})
+    target_compile_options(lr_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(lr_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    list(APPEND LR_FUZZ_EXECUTABLES lr_fuzz_${target})
+  endforeach()
+  add_custom_target(lr_fuzz DEPENDS ${LR_FUZZ_EXECUTABLES})
+  list(JOIN LR_FUZZ_TARGETS "\n" LR_FUZZ_TARGET_LINES)
+  file(WRITE ${CMAKE_BINARY_DIR}/fuzz-targets.txt "${LR_FUZZ_TARGET_LINES}\n")
 endif()
 
 # Scale tests: big inputs, run in the normal build only.
@@ -56,6 +108,7 @@ add_executable(lr_verification_tests
   verification/kinematics_test.cc
   verification/collision_test.cc
   verification/verify_test.cc
+  verification/determinism_test.cc
   verification/robot_loading_test.cc
   verification/self_collision_test.cc
   verification/real_robots_test.cc

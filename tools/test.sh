@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it: a sanitizer build of the frontend and analysis tests,
-# 60 seconds of fuzzing, then the full build and every test. CTest's summary of the full suite
-# is the last thing printed.
+# 60 seconds of fuzzing shared by the fuzz targets, then the full build and every test. CTest's
+# summary of the full suite is the last thing printed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache hits across checkouts in other folders (CI clones afresh): paths relative to here.
@@ -18,15 +18,9 @@ cmake --build build-asan --target lr_frontend_tests lr_analysis_tests lr_sim_tes
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --test-dir build-asan -L '^(sanitize|sim)$' --no-tests=error --output-on-failure -j 2
 
-echo "== fuzzing lexer, parser and loader for 60 s"
-CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DLR_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all"
-cmake --build build-fuzz --target lr_fuzz_frontend
-rm -rf build-fuzz/corpus && mkdir -p build-fuzz/corpus
-find models -type f \( -name '*.cd' -o -name '*.action' -o -name '*.skill' -o -name '*.task' \
-  -o -name '*.process' -o -name '*.workcell' \) -exec cp {} build-fuzz/corpus/ \;
-build-fuzz/tests/lr_fuzz_frontend -max_total_time=60 -rss_limit_mb=2048 -timeout=10 \
-  -print_final_stats=1 build-fuzz/corpus
+echo "== fuzzing: one 60 s budget shared by every target (docs/fuzzing.md)"
+# Builds all targets in build-fuzz, prints each one's inputs and exec/s, fails on a crash.
+tools/fuzz.sh 60s
 
 echo "== full build and test suite"
 cmake -S . -B build -G Ninja -DLR_WERROR=ON

@@ -9,17 +9,27 @@ find_package(pugixml REQUIRED)
 
 add_library(lr_verification
   collision_world.cc
+  detour.cc
   kinematic_cell.cc
   kinematics.cc
   link_graph.cc
   motion.cc
-  robot_model.cc
   self_collision_sampler.cc
   verify.cc
   workcell_world.cc
-  # The robot description loader (internal/urdf_loader.h says what each file reads).
+)
+target_include_directories(lr_verification PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(lr_verification
+  PUBLIC lr_analysis lr_robot_description
+  PRIVATE Eigen3::Eigen fcl ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES} assimp::assimp pugixml::pugixml)
+
+# The robot description loader (internal/urdf_loader.h says what each file reads): a library of
+# its own, without FCL and OMPL, so that the fuzz targets of tests/fuzz/ build it alone.
+add_library(lr_robot_description
   drake_filters.cc
   mesh.cc
+  robot_model.cc
   srdf.cc
   urdf_build.cc
   urdf_chain.cc
@@ -32,8 +42,8 @@ add_library(lr_verification
   xacro.cc
   xml_file.cc
 )
-target_include_directories(lr_verification PUBLIC ${PROJECT_SOURCE_DIR}
-                           PRIVATE ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(lr_verification
-  PUBLIC lr_analysis
-  PRIVATE Eigen3::Eigen fcl ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES} assimp::assimp pugixml::pugixml)
+target_include_directories(lr_robot_description PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(lr_robot_description
+  PUBLIC lr_frontend
+  PRIVATE Eigen3::Eigen ${urdfdom_LIBRARIES} assimp::assimp pugixml::pugixml)

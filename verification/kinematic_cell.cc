@@ -144,6 +144,9 @@ const std::string& KinematicCell::robot_name() const { return cell_->robot_name;
 const std::string& KinematicCell::tool_name() const { return cell_->tool_name; }
 
 bool KinematicCell::HasPose(const std::string& name) const { return cell_->poses.contains(name); }
+bool KinematicCell::PoseFailed(const std::string& name) const {
+  return cell_->failed_poses.contains(name);
+}
 
 Span KinematicCell::PoseSpan(const std::string& name) const {
   auto it = cell_->poses.find(name);
@@ -282,6 +285,23 @@ ObjectLayout KinematicCell::Release(const Joints& q, const ObjectLayout& layout)
   return next;
 }
 
+std::uint64_t KinematicCell::LayoutHash(const ObjectLayout& layout) const {
+  verification::ContentHash hash;
+  hash.Add(cell_->robot_name).Add(cell_->tool_name);
+  auto add = [&](const Placement& p) {
+    for (double v : p.position) hash.Add(v);
+    for (double v : p.rotation) hash.Add(v);
+  };
+  for (std::size_t i = 0; i < object_names_.size() && i < layout.poses.size(); ++i) {
+    hash.Add(object_names_[i]);
+    if (static_cast<int>(i) != layout.held) add(layout.poses[i]);  // a held object moves along
+  }
+  hash.Add(layout.held >= 0 ? std::string_view(object_names_[layout.held]) : std::string_view());
+  if (layout.held >= 0) add(layout.held_in_mount);
+  for (const std::string& body : layout.lifting_off) hash.Add(body);
+  return hash.value();
+}
+
 void KinematicCell::Apply(const ObjectLayout& layout) {
   if (layout == applied_) return;
   auto& world = *cell_->world;
@@ -364,11 +384,16 @@ MotionResult KinematicCell::Compliant(const Joints& q0, double translation, doub
 std::optional<std::vector<Joints>> KinematicCell::Detour(const Joints& q0, const Joints& q1,
                                                          const ObjectLayout& layout) {
   Apply(layout);
-  const auto path = verification::PlanDetour(*cell_->world, *cell_->kinematics, ToEigen(q0),
-                                             ToEigen(q1), {options_.plan_budget, 1});
-  if (!path) return std::nullopt;
+  verification::PlanOptions plan;
+  plan.max_iterations = options_.plan_iterations;
+  plan.context = LayoutHash(layout);
+  const auto detour = verification::PlanDetour(*cell_->world, *cell_->kinematics, ToEigen(q0),
+                                               ToEigen(q1), plan);
+  if (!detour) return std::nullopt;
   std::vector<Joints> via;
-  for (std::size_t w = 1; w + 1 < path->size(); ++w) via.push_back(FromEigen((*path)[w]));
+  for (std::size_t w = 1; w + 1 < detour->waypoints.size(); ++w) {
+    via.push_back(FromEigen(detour->waypoints[w]));
+  }
   return via;
 }
 
@@ -449,7 +474,7 @@ std::vector<BodyOutline> KinematicCell::Outlines(const Joints& q, const ObjectLa
   }
   for (const ast::WorkcellItem& item : cell_->ast->items) {
     const auto* shape_item = std::get_if<ast::ShapeItem>(&item.item);
-    if (shape_item == nullptr) continue;
+    if (shape_item == nullptr || cell_->left_out.contains(shape_item->name.name)) continue;
     const std::optional<verification::CollisionShape> shape = ShapeOf(*shape_item);
     if (!shape) continue;
     BodyOutline body{shape_item->name.name, BodyOutline::Kind::kObstacle, {}};

@@ -1,10 +1,11 @@
 #pragma once
 /// A workcell built into a robot, a tool and a collision world, seen through plain types: joint
 /// vectors and placements instead of Eigen, names instead of FCL objects. The simulation
-/// (sim/) drives it; `Verify` (verify.h) checks taught poses in it. VERIFICATION.md gives the
-/// semantics of every query. No Eigen, FCL or OMPL in this header.
+/// (sim/) drives it; `Verify` (verify.h) checks taught poses in it. docs/verification.md gives
+/// the semantics of every query. No Eigen, FCL or OMPL in this header.
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,7 +98,8 @@ class KinematicCell {
   const VerifyOptions& options() const { return options_; }
   std::size_t dof() const;
   std::vector<std::string> joint_names() const;
-  /// The `home` joint pose, or nullopt when the workcell has none.
+  /// The `home` joint pose (a Cartesian `home` solved by IK), or nullopt when the workcell has
+  /// none or it cannot be used (`PoseFailed("home")`).
   std::optional<Joints> home() const;
 
   /// The device an interface is bound to (`bind Arm -> lbr;`), empty when unbound.
@@ -106,6 +108,10 @@ class KinematicCell {
   const std::string& tool_name() const;
 
   bool HasPose(const std::string& name) const;
+  /// True for a pose the workcell teaches that cannot be used; its finding is at the workcell
+  /// (LR610: joint count, a value that is no finite number; LR601: a Cartesian `home` without IK
+  /// solution). Motions to it are not checked.
+  bool PoseFailed(const std::string& name) const;
   /// The `pose` item in the workcell, for notes.
   Span PoseSpan(const std::string& name) const;
   struct PoseSolution {
@@ -143,13 +149,15 @@ class KinematicCell {
   /// `layout` after the tool at `q` opens: the held object stays where it is.
   ObjectLayout Release(const Joints& q, const ObjectLayout& layout);
 
-  /// Motions as VERIFICATION.md "Checks along a motion" defines them, in `layout`.
+  /// Motions as docs/verification.md "What is checked" defines them, in `layout`.
   MotionResult Ptp(const Joints& q0, const Joints& q1, const ObjectLayout& layout);
   MotionResult Lin(const Joints& q0, const std::string& pose, const ObjectLayout& layout);
   /// `axis` 0, 1, 2: the TCP's x, y or z axis.
   MotionResult Compliant(const Joints& q0, double translation, double rotation, int axis,
                          const ObjectLayout& layout);
-  /// A collision-free joint path from `q0` to `q1` (OMPL), as via points without the ends.
+  /// A collision-free joint path from `q0` to `q1` (OMPL), as via points without the ends;
+  /// nullopt when none is found in `options().plan_iterations` iterations. Seeded from `q0`,
+  /// `q1` and `layout`: the same query gives the same path whatever was asked before it.
   std::optional<std::vector<Joints>> Detour(const Joints& q0, const Joints& q1,
                                             const ObjectLayout& layout);
   ClearanceResult Clearance(const Joints& q, const ObjectLayout& layout);
@@ -177,6 +185,8 @@ class KinematicCell {
  private:
   KinematicCell() = default;
   void Apply(const ObjectLayout& layout);
+  /// What the collision world holds in `layout`, hashed: the context of a detour's seed.
+  std::uint64_t LayoutHash(const ObjectLayout& layout) const;
   MotionResult Finish(const Joints& q0, MotionResult result) const;
 
   std::unique_ptr<verification::Cell> cell_;

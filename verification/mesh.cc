@@ -1,5 +1,5 @@
 // Mesh files for collision geometry: size checks before assimp sees a file, then one import per
-// file and scale for the whole process.
+// file for the whole process, scaled per use.
 #include "verification/internal/mesh.h"
 
 #include <assimp/postprocess.h>
@@ -59,7 +59,7 @@ std::string CheckStlHeader(const fs::path& path, std::uintmax_t size) {
 }
 
 void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_parent,
-             const Eigen::Vector3d& scale, TriangleMesh& out, std::size_t& triangles) {
+             TriangleMesh& out, std::size_t& triangles) {
   // The root node's transform is left out: for COLLADA it rotates Z-up files to Y-up, which
   // URDF tools (ROS geometric_shapes, RViz) undo the same way.
   const aiMatrix4x4 X = &node == scene.mRootNode ? X_parent : X_parent * node.mTransformation;
@@ -72,7 +72,7 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_pare
     if (triangles > kMaxMeshTriangles) return;
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D p = X * mesh.mVertices[v];
-      out.vertices.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
+      out.vertices.emplace_back(p.x, p.y, p.z);
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -83,12 +83,12 @@ void Collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_pare
     }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) {
-    Collect(scene, *node.mChildren[c], X, scale, out, triangles);
+    Collect(scene, *node.mChildren[c], X, out, triangles);
     if (triangles > kMaxMeshTriangles) return;
   }
 }
 
-MeshLoad Import(const fs::path& path, std::uintmax_t size, const Eigen::Vector3d& scale) {
+MeshLoad Import(const fs::path& path, std::uintmax_t size) {
   if (size > kMaxMeshFileBytes) {
     return {nullptr, "the file has " + Grouped(size) + " bytes; mesh files of more than " +
                          Grouped(kMaxMeshFileBytes) + " bytes are refused"};
@@ -106,7 +106,7 @@ MeshLoad Import(const fs::path& path, std::uintmax_t size, const Eigen::Vector3d
   }
   auto mesh = std::make_shared<TriangleMesh>();
   std::size_t triangles = 0;
-  Collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, *mesh, triangles);
+  Collect(*scene, *scene->mRootNode, aiMatrix4x4(), *mesh, triangles);
   if (triangles > kMaxMeshTriangles) {
     return {nullptr, "it has more than " + Grouped(kMaxMeshTriangles) +
                          " triangles, the most a collision mesh may have"};
@@ -119,8 +119,28 @@ MeshLoad Import(const fs::path& path, std::uintmax_t size, const Eigen::Vector3d
   return {mesh, {}};
 }
 
-using CacheKey =
-    std::tuple<std::string, std::uintmax_t, fs::file_time_type::rep, double, double, double>;
+// The imported file, unscaled: by canonical path, size and modification time.
+using ImportKey = std::tuple<std::string, std::uintmax_t, fs::file_time_type::rep>;
+// A scaled mesh: the import and the factors.
+using ScaledKey = std::tuple<const TriangleMesh*, double, double, double>;
+
+// Scaled meshes kept: the same file at the same scale gives the same mesh (so links and runs
+// share it and its collision geometry), while a stream of ever new scales, as a fuzzer sends,
+// cannot grow the cache without bound.
+constexpr std::size_t kMaxScaledMeshes = 256;
+
+MeshLoad Scaled(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
+  auto scaled = std::make_shared<TriangleMesh>();
+  scaled->triangles = mesh.triangles;
+  scaled->vertices.reserve(mesh.vertices.size());
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    const Eigen::Vector3d p = v.cwiseProduct(scale);
+    if (!p.allFinite()) return {nullptr, "it has a vertex that is not a finite number once scaled"};
+    scaled->vertices.push_back(p);
+    scaled->bounds.extend(p);
+  }
+  return {scaled, {}};
+}
 
 }  // namespace
 
@@ -131,19 +151,38 @@ MeshLoad LoadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   const std::uintmax_t size = fs::file_size(canonical, ec);
   if (ec) return {nullptr, "the file cannot be read"};
   const auto modified = fs::last_write_time(canonical, ec).time_since_epoch().count();
-  const CacheKey key{canonical.string(), size, modified, scale.x(), scale.y(), scale.z()};
+  const ImportKey key{canonical.string(), size, modified};
 
   static std::mutex mutex;
-  static std::map<CacheKey, MeshLoad> cache;
+  static std::map<ImportKey, MeshLoad> imports;
+  static std::map<ScaledKey, std::shared_ptr<const TriangleMesh>> scaled;
+  MeshLoad imported;
+  bool found = false;
   {
     const std::lock_guard lock(mutex);
-    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    if (auto it = imports.find(key); it != imports.end()) {
+      imported = it->second;
+      found = true;
+    }
   }
-  // Imported outside the lock so that threads reading different meshes do not wait for each
-  // other; two threads reading the same mesh at once both import it and the first one is kept.
-  MeshLoad loaded = Import(canonical, size, scale);
+  if (!found) {
+    // Imported outside the lock so that threads reading different meshes do not wait for each
+    // other; two threads reading the same mesh at once both import it and the first one is kept.
+    MeshLoad loaded = Import(canonical, size);
+    const std::lock_guard lock(mutex);
+    imported = imports.emplace(key, std::move(loaded)).first->second;
+  }
+  if (!imported.mesh || scale == Eigen::Vector3d::Ones()) return imported;
+  const ScaledKey scaled_key{imported.mesh.get(), scale.x(), scale.y(), scale.z()};
+  {
+    const std::lock_guard lock(mutex);
+    if (auto it = scaled.find(scaled_key); it != scaled.end()) return {it->second, {}};
+  }
+  MeshLoad result = Scaled(*imported.mesh, scale);
+  if (!result.mesh) return result;
   const std::lock_guard lock(mutex);
-  return cache.emplace(key, std::move(loaded)).first->second;
+  if (scaled.size() >= kMaxScaledMeshes) scaled.clear();
+  return {scaled.emplace(scaled_key, result.mesh).first->second, {}};
 }
 
 }  // namespace lr::verification

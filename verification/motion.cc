@@ -1,11 +1,8 @@
 #include "verification/internal/motion.h"
 
+#include <algorithm>
 #include <cmath>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
+#include <cstdio>
 
 namespace lr::verification {
 namespace {
@@ -184,60 +181,6 @@ MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinema
   }
   result.q_end = q;
   return result;
-}
-
-std::optional<std::vector<Eigen::VectorXd>> PlanDetour(const CollisionWorld& world,
-                                                       const Kinematics& kinematics,
-                                                       const Eigen::VectorXd& q0,
-                                                       const Eigen::VectorXd& q1,
-                                                       const PlanOptions& options) {
-  namespace ob = ompl::base;
-  namespace og = ompl::geometric;
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // library code does not write to the console
-  static const bool seeded = [&] {
-    ompl::RNG::setSeed(options.seed);
-    return true;
-  }();
-  (void)seeded;
-  const auto n = static_cast<unsigned>(kinematics.dof());
-  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
-  ob::RealVectorBounds bounds(n);
-  for (unsigned j = 0; j < n; ++j) {
-    bounds.setLow(j, kinematics.lower()[j]);
-    bounds.setHigh(j, kinematics.upper()[j]);
-  }
-  space->setBounds(bounds);
-  og::SimpleSetup setup(space);
-  auto to_q = [n](const ob::State* state) {
-    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    Eigen::VectorXd q(n);
-    for (unsigned j = 0; j < n; ++j) q[j] = values[j];
-    return q;
-  };
-  setup.setStateValidityChecker([&](const ob::State* state) {
-    const Eigen::VectorXd q = to_q(state);
-    return world.Free(q);
-  });
-  // The same no-gap resolution as the direct check: the longest joint-space segment between
-  // checks is the resolution over the largest sweep radius, as a fraction of the space extent.
-  const std::vector<double> radii = world.SweepRadii();
-  const double max_radius = radii.empty() ? 1.0 : *std::max_element(radii.begin(), radii.end());
-  setup.getSpaceInformation()->setStateValidityCheckingResolution(
-      std::max(1e-4, 0.002 / std::max(max_radius, 1e-3) / space->getMaximumExtent()));
-  ob::ScopedState<> start(space), goal(space);
-  // Ends that lie a rounding error outside the limits are moved onto them.
-  for (unsigned j = 0; j < n; ++j) {
-    start[j] = std::clamp(q0[j], kinematics.lower()[j], kinematics.upper()[j]);
-    goal[j] = std::clamp(q1[j], kinematics.lower()[j], kinematics.upper()[j]);
-  }
-  setup.setStartAndGoalStates(start, goal);
-  setup.setPlanner(std::make_shared<og::RRTConnect>(setup.getSpaceInformation()));
-  const ob::PlannerStatus status = setup.solve(options.time_budget);
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
-  setup.simplifySolution(0.25 * options.time_budget);
-  std::vector<Eigen::VectorXd> waypoints;
-  for (const ob::State* state : setup.getSolutionPath().getStates()) waypoints.push_back(to_q(state));
-  return waypoints;
 }
 
 }  // namespace lr::verification

@@ -129,4 +129,9 @@ std::optional<RobotModel> LoadUrdf(const std::string& path, const UrdfOptions& o
   return model;
 }
 
+void LoadSrdf(const UrdfOptions& options, SourceManager& sources, DiagnosticSink& sink,
+              RobotModel& model) {
+  detail::ReadSrdf(options, sources, sink, model);
+}
+
 }  // namespace lr::verification

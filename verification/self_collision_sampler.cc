@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "verification/internal/mesh.h"
+#include "verification/internal/urdf_loader.h"
 
 namespace lr::verification {
 namespace {
@@ -419,7 +420,12 @@ std::optional<CollisionMatrix> ComputeCollisionMatrix(const CollisionMatrixOptio
       Diagnostic& d = sink.Report(Code::LR610, Span{robot->file_id, 0, 0},
                                   "robot `" + robot->name + "` has no link `" + options.mount_link +
                                       "` to mount the tool on");
-      d.help = "give `--mount` one of the robot's links";
+      std::vector<std::string> links;
+      for (const Link& link : robot->links) links.push_back(link.name);
+      d.notes.push_back({"its links are " + detail::ListNames(links), Span{}});
+      const std::string close = detail::ClosestName(options.mount_link, links);
+      d.help = close.empty() ? "give `--mount` one of the robot's links"
+                             : "did you mean `--mount " + close + "`?";
       return std::nullopt;
     }
     for (const Link& link : tool->links) {

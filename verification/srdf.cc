@@ -80,24 +80,32 @@ void ReadSrdf(const UrdfOptions& options, SourceManager& sources, DiagnosticSink
   if (options.srdf_path.empty()) return;
   const Span at = options.srdf_referenced_at;
   const std::string normal = fs::path(options.srdf_path).lexically_normal().generic_string();
-  std::error_code ec;
-  const bool regular = fs::is_regular_file(normal, ec);
-  const std::uintmax_t size = regular ? fs::file_size(normal, ec) : 0;
-  std::ifstream in(normal, std::ios::binary);
-  if (!regular || !in) {
-    sink.Report(Code::LR610, at, "cannot read SRDF `" + normal + "`");
-    return;
-  }
-  if (size > kMaxDescriptionBytes) {
+  auto too_big = [&](std::uintmax_t size) {
     sink.Report(Code::LR610, at,
                 "SRDF `" + normal + "` has " + std::to_string(size) +
                     " bytes; descriptions of more than " +
                     std::to_string(kMaxDescriptionBytes >> 20) + " MiB are refused");
-    return;
+  };
+  std::string text;
+  if (const std::string* overlay =
+          options.overlays != nullptr ? options.overlays->Find(normal) : nullptr) {
+    if (overlay->size() > kMaxDescriptionBytes) return too_big(overlay->size());
+    text = *overlay;
+  } else {
+    std::error_code ec;
+    const bool regular = fs::is_regular_file(normal, ec);
+    const std::uintmax_t size = regular ? fs::file_size(normal, ec) : 0;
+    std::ifstream in(normal, std::ios::binary);
+    if (!regular || !in) {
+      sink.Report(Code::LR610, at, "cannot read SRDF `" + normal + "`");
+      return;
+    }
+    if (size > kMaxDescriptionBytes) return too_big(size);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  XmlFile file(sources, sources.Add(normal, buffer.str()), sink, at,
+  XmlFile file(sources, sources.Add(normal, std::move(text)), sink, at,
                "the workcell names this SRDF here");
   pugi::xml_document xml;
   const pugi::xml_parse_result parsed = xml.load_buffer(file.text().data(), file.text().size());

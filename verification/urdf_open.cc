@@ -64,9 +64,9 @@ class Opening {
       for (const CollisionShape& shape : model_.links[l].shapes) {
         const Eigen::AlignedBox3d local = LocalBox(shape);
         Eigen::AlignedBox3d& box = boxes[group_of_[l]];
+        const Eigen::Isometry3d X_RG = X_RL[l] * shape.X_LG;
         for (int corner = 0; corner < 8; ++corner) {
-          box.extend(X_RL[l] * shape.X_LG *
-                     local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+          box.extend(X_RG * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
         }
       }
     }

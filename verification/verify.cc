@@ -183,11 +183,25 @@ const Verifier::PoseState& Verifier::Pose(const std::string& name, Span use) {
       }
     }
     row.solved_from = taught.from_srdf ? "SRDF group state" : "taught joints";
+  } else if (cell_.failed_poses.contains(name)) {
+    // A Cartesian `home` without IK solution: LR601 at the workcell's pose, where every run
+    // starts (BuildCell), and not once more here.
+    row.verdict = "unreachable";
+    report_.poses.push_back(row);
+    return state;
   } else {
-    // The same solve as the simulation's first motion from `home`: one answer per start.
-    const KinematicCell::PoseSolution solution = kinematic_cell_.Solve(
-        name, Joints(cell_.home.data(), cell_.home.data() + cell_.home.size()),
-        kinematic_cell_.InitialLayout());
+    // The same solve as the simulation's first motion from `home`: one answer per start. A
+    // Cartesian `home` was solved once from zero joints (or its `near`) when the cell was built:
+    // that is where every run starts.
+    KinematicCell::PoseSolution solution;
+    if (name == "home" && cell_.home_solved) {
+      solution.reachable = true;
+      solution.q = Joints(cell_.home.data(), cell_.home.data() + cell_.home.size());
+    } else {
+      solution = kinematic_cell_.Solve(
+          name, Joints(cell_.home.data(), cell_.home.data() + cell_.home.size()),
+          kinematic_cell_.InitialLayout());
+    }
     if (!solution.reachable) {
       Diagnostic& d = sink_.Report(Code::LR601, use,
                                    "taught pose `" + name + "` is unreachable: " + solution.why);
@@ -198,8 +212,9 @@ const Verifier::PoseState& Verifier::Pose(const std::string& name, Span use) {
     }
     state.q = Eigen::Map<const Eigen::VectorXd>(solution.q.data(),
                                                 static_cast<Eigen::Index>(solution.q.size()));
+    const bool from_home = cell_.has_home && !(name == "home" && cell_.home_solved);
     row.solved_from = taught.near ? "IK near " + Degrees(*taught.near)
-                                  : std::string(cell_.has_home ? "IK from `home`" : "IK from zero joints");
+                                  : std::string(from_home ? "IK from `home`" : "IK from zero joints");
   }
   state.reachable = true;
   row.verdict = "ok";

@@ -2,8 +2,8 @@
 /// `lightrocks verify`, the pose part: every taught pose the given models use is reachable,
 /// collision-free and clear (LR601, LR602, LR607, LR608), every robot API interface the actions
 /// use is bound (LR609), and the robot and tool descriptions are valid (LR610). The motions
-/// (LR603–LR606) are checked on every path by the simulation (sim/). VERIFICATION.md gives the
-/// semantics. No Eigen, FCL or OMPL in this header.
+/// (LR603–LR606) are checked on every path by the simulation (sim/). docs/verification.md gives
+/// the semantics. No Eigen, FCL or OMPL in this header.
 
 #include <string>
 #include <vector>

@@ -1,17 +1,26 @@
 #pragma once
-/// The tolerances of `lightrocks verify` and `lightrocks simulate` (VERIFICATION.md).
+/// The tolerances of `lightrocks verify` and `lightrocks simulate` (docs/verification.md).
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace lr {
 
+/// RRTConnect iterations of one detour search (`--plan-iterations`, docs/verification.md).
+/// Every detour of the shipped models and tests takes at most 142 (17 for the shipped cells),
+/// over 200 seeds each; a search that finds none costs about 1.5 ms per iteration with a
+/// 7-joint arm, so an LR604 takes about as long as the 1 s the search once had.
+inline constexpr std::size_t kDefaultPlanIterations = 1'000;
+
 struct VerifyOptions {
   double min_clearance = 0.010;                 // m (LR607)
   double joint_limit_margin = 5 * 3.14159265358979323846 / 180;  // rad (LR608)
   double resolution = 0.002;                    // m between collision checks along a motion
-  double plan_budget = 1.0;                     // s for OMPL per motion
+  /// RRTConnect iterations per detour search (LR603/LR604): a count, so that the findings
+  /// do not depend on the machine or its load.
+  std::size_t plan_iterations = kDefaultPlanIterations;
   std::vector<std::pair<std::string, std::string>> packages;  // `package://` folders
   /// Model roots: meshes a robot description reaches by a relative path may lie inside them.
   std::vector<std::string> model_roots;

@@ -1,41 +1,77 @@
 #include "verification/internal/workcell_world.h"
 
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "analysis/constant.h"
 #include "verification/internal/urdf_loader.h"
 
 namespace lr::verification {
-namespace {
-
-namespace fs = std::filesystem;
-
-Eigen::Vector3d Vec(const ast::Vec3& v) {
-  return Eigen::Vector3d(Evaluate(v.x.get()).value_or(0), Evaluate(v.y.get()).value_or(0),
-                         Evaluate(v.z.get()).value_or(0));
-}
-
-Eigen::Isometry3d Place(const ast::Vec3& at, const std::optional<ast::Vec3>& rpy) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Vec(at);
-  if (rpy) {
-    const Eigen::Vector3d angles = Vec(*rpy);
-    X.linear() = RotationFromRpy(angles.x(), angles.y(), angles.z());
-  }
-  return X;
-}
-
-}  // namespace
 
 std::optional<double> Evaluate(const ast::Expr* expr) { return ConstantValue(expr); }
 
 namespace {
 
-std::vector<double> Values(const std::vector<ast::ExprPtr>& exprs) {
-  std::vector<double> values;
-  for (const ast::ExprPtr& expr : exprs) values.push_back(Evaluate(expr.get()).value_or(0));
-  return values;
-}
+namespace fs = std::filesystem;
+
+// The numbers of one workcell item, in SI units. A value that is no finite number (`1e308 m *
+// 10`, `inf - inf`), and a size that is not positive, is LR610 at it and makes `ok` false: the
+// item is left out (FCL and the IK must never see such a number). A value without a constant
+// value is a finding of `check` and 0 here, as before.
+struct Numbers {
+  DiagnosticSink& sink;
+  bool ok = true;
+
+  double Value(const ast::ExprPtr& expr, const std::string& what) {
+    const double value = Evaluate(expr.get()).value_or(0);
+    if (std::isfinite(value)) return value;
+    sink.Report(Code::LR610, expr ? expr->span : Span{}, what + " is not a finite number");
+    ok = false;
+    return 0;
+  }
+  // Box sizes, radii, lengths (m) and mesh scales (no unit).
+  double Size(const ast::ExprPtr& expr, const std::string& what, bool metres = true) {
+    const double value = Value(expr, what);
+    if (value > 0 || !ok) return value;
+    char number[64];
+    std::snprintf(number, sizeof number, "%g%s", value, metres ? " m" : "");
+    sink.Report(Code::LR610, expr ? expr->span : Span{},
+                what + " is " + number + "; it must be positive");
+    ok = false;
+    return value;
+  }
+  Eigen::Vector3d Vec(const ast::Vec3& v, const std::string& what,
+                      const std::array<const char*, 3>& axes = {"x", "y", "z"}) {
+    const double x = Value(v.x, std::string(axes[0]) + " of " + what);
+    const double y = Value(v.y, std::string(axes[1]) + " of " + what);
+    const double z = Value(v.z, std::string(axes[2]) + " of " + what);
+    return Eigen::Vector3d(x, y, z);
+  }
+  // `at (…) rpy (…)`; no `at`: a rotation only.
+  Eigen::Isometry3d Place(const ast::Vec3* at, const std::optional<ast::Vec3>& rpy,
+                          const std::string& what) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    if (at != nullptr) X.translation() = Vec(*at, "the position of " + what);
+    if (rpy) {
+      const Eigen::Vector3d angles =
+          Vec(*rpy, "the orientation of " + what, {"the roll", "the pitch", "the yaw"});
+      X.linear() = RotationFromRpy(angles.x(), angles.y(), angles.z());
+    }
+    return X;
+  }
+  // "joint value 2 of pose `p`"
+  std::vector<double> Values(const std::vector<ast::ExprPtr>& exprs, const std::string& value,
+                             const std::string& what) {
+    std::vector<double> values;
+    for (std::size_t i = 0; i < exprs.size(); ++i) {
+      values.push_back(Value(exprs[i], value + " " + std::to_string(i + 1) + " of " + what));
+    }
+    return values;
+  }
+};
 
 Eigen::VectorXd VectorOf(const std::vector<double>& values) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
@@ -87,12 +123,12 @@ std::set<std::pair<std::string, std::string>> AllowedPairs(const ast::Workcell& 
   return pairs;
 }
 
-// SRDF group states become taught joint poses (a workcell pose of the same name wins); joints the
-// state does not name keep the `home` values.
-void AddNamedStates(Cell& cell) {
+// SRDF group states become taught joint poses (a workcell pose of the same name wins, also one
+// left out with LR610); joints the state does not name keep the `home` values.
+void AddNamedStates(Cell& cell, const std::set<std::string>& workcell_poses) {
   const RobotModel& robot = *cell.robot;
   for (const NamedState& state : robot.named_states) {
-    if (cell.poses.contains(state.name)) continue;
+    if (workcell_poses.contains(state.name) || cell.poses.contains(state.name)) continue;
     TaughtPose taught;
     taught.name = state.name;
     taught.span = state.span;
@@ -105,6 +141,29 @@ void AddNamedStates(Cell& cell) {
     }
     cell.poses[taught.name] = std::move(taught);
   }
+}
+
+// A Cartesian `home` is solved once, as the pose table solves a Cartesian pose in a cell without
+// a joint `home`: IK from zero joints (clamped into the limits), or from its `near`, preferring a
+// collision-free solution in the cell as the workcell lays it out. Deterministic (the IK is).
+// Without a solution it is LR601 at the pose, and runs start in no known configuration.
+void SolveCartesianHome(Cell& cell, const TaughtPose& home, DiagnosticSink& sink) {
+  const Eigen::VectorXd from =
+      home.near ? *home.near : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(cell.robot->dof()));
+  bool accepted = false;
+  const IkVerdict verdict = cell.kinematics->Solve(
+      home.X_WT, from, [&](const Eigen::VectorXd& q) { return cell.world->Free(q); }, &accepted);
+  if (const auto* unreachable = std::get_if<Unreachable>(&verdict)) {
+    Diagnostic& d = sink.Report(Code::LR601, home.span,
+                                "taught pose `home`, where every run starts, is unreachable: " +
+                                    unreachable->detail);
+    d.help = "teach `home` where the arm reaches it, or as joints: `pose home joints (…);`";
+    cell.failed_poses.insert("home");
+    return;
+  }
+  cell.home = std::get<Reachable>(verdict).q;
+  cell.has_home = true;
+  cell.home_solved = true;
 }
 
 }  // namespace
@@ -126,37 +185,48 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
       WorldBody body;
       body.name = shape->name.name;
       body.movable = shape->movable;
-      body.shape.X_LG = Place(shape->place.at, shape->place.rpy);
+      const std::string what = "`" + shape->name.name + "`";
+      Numbers numbers{sink};
+      body.shape.X_LG = numbers.Place(&shape->place.at, shape->place.rpy, what);
       switch (shape->kind) {
         case ast::ShapeKind::kBox:
           body.shape.kind = CollisionShape::Kind::kBox;
-          body.shape.size = Vec(*shape->size);
+          body.shape.size = Eigen::Vector3d(numbers.Size(shape->size->x, "the size x of " + what),
+                                            numbers.Size(shape->size->y, "the size y of " + what),
+                                            numbers.Size(shape->size->z, "the size z of " + what));
           break;
         case ast::ShapeKind::kCylinder:
           body.shape.kind = CollisionShape::Kind::kCylinder;
-          body.shape.radius = Evaluate(shape->radius.get()).value_or(0);
-          body.shape.length = Evaluate(shape->length.get()).value_or(0);
+          body.shape.radius = numbers.Size(shape->radius, "the radius of " + what);
+          body.shape.length = numbers.Size(shape->length, "the length of " + what);
           break;
         case ast::ShapeKind::kSphere:
           body.shape.kind = CollisionShape::Kind::kSphere;
-          body.shape.radius = Evaluate(shape->radius.get()).value_or(0);
+          body.shape.radius = numbers.Size(shape->radius, "the radius of " + what);
           break;
         case ast::ShapeKind::kMesh: {
           body.shape.kind = CollisionShape::Kind::kMesh;
           const fs::path mesh = folder / shape->file.value;
-          const double scale = shape->scale ? Evaluate(shape->scale.get()).value_or(1) : 1;
+          const double scale =
+              shape->scale ? numbers.Size(shape->scale, "the scale of " + what, false) : 1;
+          if (!numbers.ok) break;
           body.shape.scale = Eigen::Vector3d::Constant(scale);
           const MeshLoad load = LoadMesh(mesh.string(), body.shape.scale);
           if (!load.mesh) {
             sink.Report(Code::LR610, shape->file_span,
                         "mesh `" + shape->file.value + "` of `" + shape->name.name + "` (relative to "
                         "the workcell): " + load.problem);
+            cell->left_out.insert(body.name);
             continue;
           }
           body.shape.mesh_file = mesh.string();
           body.shape.mesh = load.mesh;
           break;
         }
+      }
+      if (!numbers.ok) {  // LR610 at the value
+        cell->left_out.insert(body.name);
+        continue;
       }
       if (body.movable) cell->objects.push_back({body.name, body.shape.X_LG});
       bodies.push_back(body);
@@ -194,8 +264,25 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
   cell->robot = LoadUrdf((folder / robot_item->urdf.value).string(), robot_options, sources, sink,
                          robot_item->urdf_span);
   if (!cell->robot) return cell;
-  Eigen::Isometry3d X_WB = Place(robot_item->base, robot_item->rpy);
+  if (cell->robot->dof() == 0) {
+    // Nothing moves: no pose can be reached and no motion made (and IK has nothing to vary).
+    sink.Report(Code::LR610, robot_item->urdf_span,
+                "robot `" + cell->robot->name + "` has no moving joints on its chain to `" +
+                    cell->robot->links[cell->robot->tip_link].name +
+                    "`; a robot that cannot move cannot be verified");
+    return cell;
+  }
+  Numbers placement{sink};
+  const Eigen::Isometry3d X_WB =
+      placement.Place(&robot_item->base, robot_item->rpy, "robot `" + robot_item->name.name + "`");
   Eigen::Isometry3d X_ET = Eigen::Isometry3d::Identity();
+  if (tool_item != nullptr) {
+    const std::string tool = "tool `" + tool_item->name.name + "`";
+    X_ET = placement.Place(&tool_item->tcp, tool_item->rpy, "the TCP of " + tool);
+    cell->X_MTool = placement.Place(tool_item->mount_at ? &*tool_item->mount_at : nullptr,
+                                    tool_item->mount_rpy, tool + " on its mount link");
+  }
+  if (!placement.ok) return cell;  // LR610 at the value: nothing can be placed
   cell->mount_link = cell->robot->tip_link;
   if (tool_item != nullptr) {
     cell->mount_link = cell->robot->FindLink(tool_item->mount.name);
@@ -205,16 +292,13 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
     tool_options.packages = options.packages;
     tool_options.allowed_dirs = options.model_roots;
     tool_options.chain = false;  // a tool is rigid during verification: fingers open
-    tool_options.open = Values(tool_item->open);
+    Numbers open{sink};
+    tool_options.open =
+        open.Values(tool_item->open, "`open` value", "tool `" + tool_item->name.name + "`");
+    if (!open.ok) return cell;  // LR610 at the value
     tool_options.open_span = tool_item->open_span;
     cell->tool = LoadUrdf((folder / tool_item->urdf.value).string(), tool_options, sources, sink,
                           tool_item->urdf_span);
-    X_ET = Place(tool_item->tcp, tool_item->rpy);
-    if (tool_item->mount_at) cell->X_MTool = Place(*tool_item->mount_at, tool_item->mount_rpy);
-    if (!tool_item->mount_at && tool_item->mount_rpy) {
-      const Eigen::Vector3d angles = Vec(*tool_item->mount_rpy);
-      cell->X_MTool.linear() = RotationFromRpy(angles.x(), angles.y(), angles.z());
-    }
     cell->suction = tool_item->suction;
   }
   cell->kinematics = std::make_unique<Kinematics>(*cell->robot, X_WB, X_ET, cell->mount_link);
@@ -236,25 +320,37 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
                     cell->robot->name + "` has " + std::to_string(dof) + " moving joints");
     return false;
   };
+  std::set<std::string> workcell_poses;
   for (const ast::WorkcellItem& item : workcell.items) {
     const auto* pose = std::get_if<ast::PoseItem>(&item.item);
     if (pose == nullptr) continue;
+    // A second pose of one name is LR102 (check); the first counts, as for LR109.
+    if (!workcell_poses.insert(pose->name.name).second) continue;
     TaughtPose taught;
     taught.name = pose->name.name;
     taught.span = item.span;
     taught.joints = pose->is_joint_pose;
+    const std::string what = "pose `" + pose->name.name + "`";
+    Numbers numbers{sink};
     if (pose->is_joint_pose) {
-      taught.q = VectorOf(Values(pose->joints));
-      if (!joint_count_matches(pose->joints.size(), pose->joints_span,
-                               "pose `" + pose->name.name + "`")) {
+      taught.q = VectorOf(numbers.Values(pose->joints, "joint value", what));
+      const bool fits = joint_count_matches(pose->joints.size(), pose->joints_span, what);
+      if (!numbers.ok || !fits) {
+        cell->failed_poses.insert(taught.name);  // LR610 at the pose
         continue;
       }
     } else {
-      taught.X_WT = Place(*pose->at, pose->rpy);
-      if (!pose->near.empty() &&
-          joint_count_matches(pose->near.size(), pose->near_span,
-                              "`near` of pose `" + pose->name.name + "`")) {
-        taught.near = VectorOf(Values(pose->near));
+      taught.X_WT = numbers.Place(&*pose->at, pose->rpy, what);
+      if (!numbers.ok) {
+        cell->failed_poses.insert(taught.name);
+        continue;
+      }
+      // A `near` that does not fit is LR610 and left out: IK starts where the robot comes from.
+      Numbers near{sink};
+      const std::vector<double> values = near.Values(pose->near, "`near` value", what);
+      if (!pose->near.empty() && near.ok &&
+          joint_count_matches(pose->near.size(), pose->near_span, "`near` of " + what)) {
+        taught.near = VectorOf(values);
       }
     }
     if (taught.name == "home" && taught.joints) {
@@ -264,9 +360,12 @@ std::unique_ptr<Cell> BuildCell(const ast::Workcell& workcell, const std::string
     cell->poses[taught.name] = std::move(taught);
   }
   if (!cell->has_home) cell->home = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dof));
-  AddNamedStates(*cell);
-  if (!cell->has_home && cell->poses.contains("home")) {
-    cell->home = cell->poses.at("home").q;
+  if (auto home = cell->poses.find("home"); home != cell->poses.end() && !home->second.joints) {
+    SolveCartesianHome(*cell, home->second, sink);
+  }
+  AddNamedStates(*cell, workcell_poses);
+  if (!cell->has_home && !cell->failed_poses.contains("home") && cell->poses.contains("home")) {
+    cell->home = cell->poses.at("home").q;  // an SRDF group state
     cell->has_home = true;
   }
   return cell;

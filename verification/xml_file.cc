@@ -24,8 +24,9 @@ Span XmlFile::SpanAt(std::size_t offset) const {
   std::size_t end = offset;
   while (end < text.size() && text[end] != '>' && text[end] != '\n') ++end;
   if (end < text.size() && text[end] == '>') ++end;
+  // At least one byte, where the file has one: an empty file gets an empty span.
   return Span{file_, static_cast<std::uint32_t>(offset),
-              static_cast<std::uint32_t>(std::max(end, offset + 1))};
+              static_cast<std::uint32_t>(std::max(end, std::min(offset + 1, text.size())))};
 }
 
 Span XmlFile::SpanOf(const pugi::xml_node& node) const {
@@ -77,23 +78,26 @@ Read ReadNumbers(XmlFile& file, const pugi::xml_node& node, const char* attribut
                  std::size_t count, std::string_view owner, double* out) {
   const pugi::xml_attribute attr = node.attribute(attribute);
   if (!attr) return Read::kAbsent;
-  const std::string value = attr.as_string();
-  const std::string what =
-      "`" + std::string(attribute) + "=\"" + value + "\"` of " + std::string(owner);
+  const std::string_view value = attr.value();
+  // Built only for a finding: most attributes are fine, and a URDF has many.
+  auto what = [&] {
+    return "`" + std::string(attribute) + "=\"" + std::string(value) + "\"` of " +
+           std::string(owner);
+  };
   const std::optional<std::vector<double>> numbers = ParseNumbers(value);
   if (!numbers) {
-    file.Report(node, what + " is not a list of numbers");
+    file.Report(node, what() + " is not a list of numbers");
     return Read::kBad;
   }
   if (numbers->size() != count) {
-    file.Report(node, what + " has " + std::to_string(numbers->size()) + " number" +
+    file.Report(node, what() + " has " + std::to_string(numbers->size()) + " number" +
                           (numbers->size() == 1 ? "" : "s") + "; it takes " +
                           std::to_string(count));
     return Read::kBad;
   }
   for (double x : *numbers) {
     if (!std::isfinite(x)) {
-      file.Report(node, what + " is not finite");
+      file.Report(node, what() + " is not finite");
       return Read::kBad;
     }
   }
@@ -116,10 +120,20 @@ std::string ClosestName(std::string_view name, const std::vector<std::string>& c
   std::string best;
   // As the resolver's suggestions: within a quarter of the name's length, at least 2 edits.
   std::size_t best_distance = std::max<std::size_t>(2, name.size() / 4) + 1;
+  std::size_t best_prefix = 0;
+  auto common_prefix = [&](const std::string& candidate) {
+    std::size_t n = 0;
+    while (n < name.size() && n < candidate.size() && name[n] == candidate[n]) ++n;
+    return n;
+  };
   for (const std::string& candidate : candidates) {
     const std::size_t distance = EditDistance(name, candidate);
-    if (distance < best_distance) {
+    // Between equally close names, the one that shares the longest start: `iiwa_link_e` lost a
+    // letter of `iiwa_link_ee` rather than being a changed `iiwa_link_0`.
+    const std::size_t prefix = common_prefix(candidate);
+    if (distance < best_distance || (distance == best_distance && prefix > best_prefix)) {
       best_distance = distance;
+      best_prefix = prefix;
       best = candidate;
     }
   }

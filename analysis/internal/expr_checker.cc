@@ -1,24 +1,9 @@
 #include "analysis/internal/expr_checker.h"
 
+#include "analysis/internal/closest_name.h"
 #include "frontend/lexer.h"
 
 namespace lr::internal {
-namespace {
-
-std::string Closest(std::string_view name, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(1, name.size() / 3) + 1;
-  for (const std::string& candidate : candidates) {
-    const std::size_t distance = EditDistance(name, candidate);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = candidate;
-    }
-  }
-  return best;
-}
-
-}  // namespace
 
 bool IsZeroLiteral(const ast::Expr& expr) {
   if (const auto* i = std::get_if<ast::IntLiteral>(&expr.node)) return i->value == 0;
@@ -51,7 +36,7 @@ Type ExprChecker::Check(const ast::Expr& expr, const ExprEnv& env) {
                                              "`");
             std::vector<std::string> names;
             for (const auto& [name, span] : *program_.poses) names.push_back(name);
-            if (std::string best = Closest(node.name.name, names); !best.empty()) {
+            if (std::string best = ClosestName(node.name.name, names); !best.empty()) {
               d.help = "did you mean `@" + best + "`?";
               d.notes.push_back({"pose `" + best + "` is taught here", program_.poses->at(best)});
             }
@@ -75,7 +60,7 @@ Type ExprChecker::Check(const ast::Expr& expr, const ExprEnv& env) {
                                            env.where);
           std::vector<std::string> names;
           for (const ParamInfo& param : env.params) names.push_back(param.decl->name.name);
-          if (std::string best = Closest(node.name.name, names); !best.empty()) {
+          if (std::string best = ClosestName(node.name.name, names); !best.empty()) {
             d.help = "did you mean `" + best + "`?";
           } else if (names.empty()) {
             d.notes.push_back({env.where + " has no parameters", Span{}});
@@ -111,7 +96,7 @@ Type ExprChecker::CheckMember(const ast::Expr& expr, const ast::MemberExpr& memb
     Diagnostic& d = sink_.Report(Code::LR106, member.member.span,
                                  "interface `" + TypeName(base) + "` has no method `" +
                                      member.member.name + "`");
-    if (std::string best = Closest(member.member.name, program_.MethodNames(base.interface));
+    if (std::string best = ClosestName(member.member.name, program_.MethodNames(base.interface));
         !best.empty()) {
       d.help = "did you mean `" + best + "`?";
     }

@@ -1,6 +1,7 @@
 #pragma once
 // State shared by the resolve_*.cc passes. Not for use outside analysis/.
 
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -15,6 +16,16 @@ struct ResolveContext {
   DiagnosticSink& sink;
   ExprChecker checker;
   std::vector<std::unique_ptr<FileScope>> scopes;  // one per loaded file (null: no model)
+  /// Findings about another model's declarations, held back until every model is resolved.
+  std::deque<std::pair<const ModelSymbol*, Diagnostic>> deferred;
+
+  /// A finding in one model about the declarations of `about` (its parameters, outcomes or
+  /// methods). It is reported only if `about` resolves without errors of its own: a misspelt or
+  /// broken declaration is one finding where it is, not one more in every model that uses it
+  /// (as clang stays silent about uses of an invalid declaration).
+  Diagnostic& ReportAbout(const ModelSymbol& about, Code code, Span span, std::string message);
+  /// Reports the held-back findings whose model has no errors of its own.
+  void ReportDeferred();
 
   Type ResolveType(const ast::TypeRef& type, FileScope& scope);
   /// Parameters of a model: types resolved, duplicates reported (LR102), defaults checked.

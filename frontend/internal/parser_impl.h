@@ -35,8 +35,11 @@ class Parser {
   void ErrorExpected(std::string_view expected, std::string_view context = {},
                      bool after_previous = false);
   /// Skips to just after the next `;` or to the `}` that closes the current block (not
-  /// consumed), stepping over nested braces. Ends panic mode.
-  void Recover();
+  /// consumed), stepping over nested braces. Inside a section block it also stops before a
+  /// section keyword (`stop_at_sections`) or a line indented no deeper than `stop_indent`,
+  /// where the block's `}` is evidently missing. Ends panic mode.
+  static constexpr std::uint32_t kNoIndent = 0xffffffffu;
+  void Recover(std::uint32_t stop_indent = kNoIndent, bool stop_at_sections = false);
   std::uint32_t previous_end() const { return previous_end_; }
   Span SpanFrom(std::uint32_t begin) const { return Span{id_, begin, previous_end_}; }
 
@@ -80,9 +83,38 @@ class Parser {
   /// `( Expr { , Expr } )` into `values`; false after a syntax error.
   bool ParseTuple(std::string_view context, std::vector<ast::ExprPtr>& values, Span& span);
 
-  /// Parses `{ item* }` calling `item` until `}`; recovers after each failed item.
+  /// What may end a block whose `}` is missing.
+  enum class BlockKind {
+    kModel,    // a model's body: only the end of the file
+    kSection,  // a block inside a model (`parameters`, `execution`, an interface): also a
+               // section keyword that cannot start an item of it, or a line indented no deeper
+               // than the line that opened it (when its items are indented deeper)
+  };
+  struct OpenBlockState {
+    std::string_view what;
+    BlockKind kind;
+    Span open;                 // the `{`, or where it was assumed
+    std::uint32_t indent = 0;  // of the line that opened the block
+    bool first_item = true;
+    bool items_deeper = false;  // the first item starts a line indented deeper than `indent`
+  };
+  /// Parses `{ item* }` of `what` ("the net", "`parameters`"), calling `item` for each item and
+  /// recovering after each failed one. A missing `{` is reported and assumed; a missing `}` is
+  /// reported where the block evidently ended and assumed there, so that the rest of the file
+  /// parses as intended (one mistake, one finding).
   template <typename ItemFn>
-  void ParseBlockItems(ItemFn&& item);
+  void ParseBlock(std::string_view what, BlockKind kind, ItemFn&& item);
+  /// The `{` of a block: consumed, or reported and assumed.
+  OpenBlockState OpenBlock(std::string_view what, BlockKind kind);
+  /// True (after reporting) when the `}` of `block` is evidently missing before the current
+  /// token.
+  bool BlockEndsWithoutBrace(OpenBlockState& block);
+  /// The closing `}` of a block: consumed, or reported (at the end of the file, once).
+  void CloseBlock(const OpenBlockState& block);
+  /// Leading white space of the line holding `offset`, and whether `offset` starts its line.
+  std::uint32_t IndentOfLine(std::uint32_t offset) const;
+  bool FirstOnLine(std::uint32_t offset) const;
+
 
   const SourceFile& file_;
   FileId id_;
@@ -93,23 +125,28 @@ class Parser {
   bool has_peeked_ = false;
   std::uint32_t previous_end_ = 0;
   bool panic_ = false;  // an error was reported and not yet recovered from
+  bool unclosed_at_end_reported_ = false;  // one "found end of file" for all open blocks
   int depth_ = 0;
   bool too_deep_reported_ = false;
 };
 
 template <typename ItemFn>
-void Parser::ParseBlockItems(ItemFn&& item) {
+void Parser::ParseBlock(std::string_view what, BlockKind kind, ItemFn&& item) {
+  OpenBlockState block = OpenBlock(what, kind);
   while (!At(TokenKind::kRightBrace) && !At(TokenKind::kEndOfFile)) {
+    if (BlockEndsWithoutBrace(block)) return;
     const std::uint32_t before = current_.span.begin;
-    const bool before_was_eof = At(TokenKind::kEndOfFile);
     if (!item() || panic_) {
-      Recover();
+      Recover(block.kind == BlockKind::kSection && block.items_deeper ? block.indent : kNoIndent,
+              block.kind == BlockKind::kSection);
       // Always make progress, whatever the item did.
-      if (current_.span.begin == before && !before_was_eof && !At(TokenKind::kRightBrace)) {
+      if (current_.span.begin == before && !At(TokenKind::kEndOfFile) &&
+          !At(TokenKind::kRightBrace)) {
         Advance();
       }
     }
   }
+  CloseBlock(block);
 }
 
 }  // namespace lr::internal

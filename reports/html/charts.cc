@@ -1,6 +1,7 @@
 #include "reports/html/charts.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "reports/html/html_writer.h"
 
@@ -33,27 +34,76 @@ std::string BarChartSvg(const std::vector<Bar>& bars, double max_value) {
   return svg + "</svg>";
 }
 
+namespace {
+
+// The step of at most five axis divisions over [0, top]: 1, 2 or 5 times a power of ten.
+double NiceStep(double top) {
+  const double raw = top / 5;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0}) {
+    if (m * power >= raw) return m * power;
+  }
+  return 10 * power;
+}
+
+std::string SvgText(double x, double y, const std::string& cls, const std::string& anchor,
+                 const std::string& text, const std::string& extra = {}) {
+  return "<text class=\"" + cls + "\" x=\"" + Number(x, 1) + "\" y=\"" + Number(y, 1) +
+         "\" text-anchor=\"" + anchor + "\"" + extra + ">" + Escape(text) + "</text>";
+}
+
+std::string SvgLine(double x1, double y1, double x2, double y2, const std::string& cls) {
+  return "<line class=\"" + cls + "\" x1=\"" + Number(x1, 2) + "\" y1=\"" + Number(y1, 2) +
+         "\" x2=\"" + Number(x2, 2) + "\" y2=\"" + Number(y2, 2) + "\"/>";
+}
+
+}  // namespace
+
 std::string ClearancePlotSvg(const std::vector<ClearancePoint>& profile, double min_clearance) {
-  constexpr double kWidth = 180, kHeight = 48, kLeft = 30, kBottom = 12;
-  double top = min_clearance * 2;
-  for (const ClearancePoint& p : profile) top = std::max(top, p.distance);
-  top = std::max(top, 1e-3);
-  const double plot_w = kWidth - kLeft - 2, plot_h = kHeight - kBottom - 4;
+  // The minimum's label sits right of the plot, where the profile never runs over it.
+  constexpr double kWidth = 420, kHeight = 160, kLeft = 52, kRight = 62, kTop = 10,
+                   kBottom = 38;
+  // The clearance axis in mm, from 0 to a round value above the profile and the minimum.
+  double top_mm = min_clearance * 2000;
+  for (const ClearancePoint& p : profile) top_mm = std::max(top_mm, p.distance * 1000);
+  top_mm = std::max(top_mm, 1.0);
+  const double step = NiceStep(top_mm);
+  top_mm = std::ceil(top_mm / step - 1e-9) * step;
+  const int digits = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
+  const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
   auto x = [&](double f) { return kLeft + plot_w * std::clamp(f, 0.0, 1.0); };
-  auto y = [&](double d) { return 4 + plot_h * (1 - std::clamp(d / top, 0.0, 1.0)); };
+  auto y = [&](double metres) {
+    return kTop + plot_h * (1 - std::clamp(metres * 1000 / top_mm, 0.0, 1.0));
+  };
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart clearance\" width=\"" +
                     Number(kWidth) + "\" height=\"" + Number(kHeight) + "\" viewBox=\"0 0 " +
                     Number(kWidth) + " " + Number(kHeight) + "\">";
-  svg += "<rect class=\"frame\" x=\"" + Number(kLeft) + "\" y=\"4\" width=\"" + Number(plot_w) +
-         "\" height=\"" + Number(plot_h) + "\"/>";
-  svg += "<text class=\"axis\" x=\"" + Number(kLeft - 3) + "\" y=\"11\" text-anchor=\"end\">" +
-         Number(top * 1000, 0) + "</text>";
-  svg += "<text class=\"axis\" x=\"" + Number(kLeft - 3) + "\" y=\"" + Number(4 + plot_h) +
-         "\" text-anchor=\"end\">0</text>";
-  svg += "<text class=\"axis\" x=\"" + Number(kLeft + plot_w / 2) + "\" y=\"" +
-         Number(kHeight - 1) + "\" text-anchor=\"middle\">mm along the path</text>";
-  svg += "<line class=\"minimum\" x1=\"" + Number(kLeft) + "\" x2=\"" + Number(kLeft + plot_w) +
-         "\" y1=\"" + Number(y(min_clearance)) + "\" y2=\"" + Number(y(min_clearance)) + "\"/>";
+  svg += "<rect class=\"frame\" x=\"" + Number(kLeft) + "\" y=\"" + Number(kTop) +
+         "\" width=\"" + Number(plot_w) + "\" height=\"" + Number(plot_h) + "\"/>";
+  // Clearance ticks with a grid line each, and the axis title.
+  for (int k = 0; k * step <= top_mm + 1e-9; ++k) {
+    const double mm = k * step;
+    const double at = y(mm / 1000);
+    svg += SvgLine(kLeft - 4, at, kLeft, at, "tick y");
+    if (k > 0) svg += SvgLine(kLeft, at, kLeft + plot_w, at, "grid");
+    svg += SvgText(kLeft - 6, at + 3.5, "tick-label y", "end", Number(mm, digits));
+  }
+  const double middle_y = kTop + plot_h / 2;
+  svg += SvgText(12, middle_y, "axis-title y", "middle", "clearance (mm)",
+              " transform=\"rotate(-90 12 " + Number(middle_y, 1) + ")\"");
+  // Ticks along the path, in per cent of its joint-space length.
+  for (int k = 0; k <= 4; ++k) {
+    const double at = x(k / 4.0);
+    svg += SvgLine(at, kTop + plot_h, at, kTop + plot_h + 4, "tick x");
+    svg += SvgText(at, kTop + plot_h + 14, "tick-label x", "middle", std::to_string(25 * k) + "%");
+  }
+  svg += SvgText(kLeft + plot_w / 2, kHeight - 4, "axis-title x", "middle",
+              "along the path (% of its joint-space length)");
+  // The configured minimum, labelled.
+  const double minimum_y = y(min_clearance);
+  svg += SvgLine(kLeft, minimum_y, kLeft + plot_w, minimum_y, "minimum");
+  svg += SvgText(kLeft + plot_w + 4, minimum_y + 3.5, "minimum-label", "start",
+                 "min " + Number(min_clearance * 1000, 1) + " mm");
   std::string points;
   for (const ClearancePoint& p : profile) {
     if (!points.empty()) points += ' ';
@@ -63,7 +113,7 @@ std::string ClearancePlotSvg(const std::vector<ClearancePoint>& profile, double 
   for (const ClearancePoint& p : profile) {
     if (!p.collision) continue;
     svg += "<circle class=\"collision\" cx=\"" + Number(x(p.fraction), 2) + "\" cy=\"" +
-           Number(y(0), 2) + "\" r=\"2\"/>";
+           Number(y(0), 2) + "\" r=\"3\"/>";
   }
   return svg + "</svg>";
 }

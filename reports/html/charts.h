@@ -20,8 +20,8 @@ struct Bar {
 /// Bars scaled to `max_value` (the largest value when 0).
 std::string BarChartSvg(const std::vector<Bar>& bars, double max_value = 0);
 
-/// Clearance (mm) over the fraction of the path, with the configured minimum as a dashed line and
-/// collisions as red marks.
+/// Clearance (mm) over the fraction of the path (by joint-space length), both axes with ticks
+/// and units, the configured minimum as a labelled dashed line and collisions as red marks.
 std::string ClearancePlotSvg(const std::vector<ClearancePoint>& profile, double min_clearance);
 
 }  // namespace lr::html

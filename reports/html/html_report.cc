@@ -1,7 +1,10 @@
 #include "reports/html/html_report.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <map>
+#include <string_view>
+#include <vector>
 
 #include "reports/html/charts.h"
 #include "reports/html/execution_view.h"
@@ -257,6 +260,43 @@ void WritePoses(HtmlWriter& out, const ReportData& data) {
   out.Close("section");
 }
 
+// Why an `ok` motion that came closer than the minimum clearance is ok: the minimum is checked
+// at the taught poses (LR607), and a compliant motion is meant to end in contact.
+std::string VerdictReason(const MotionRow& row, const ReportData& data) {
+  bool touches = false;
+  for (const ClearancePoint& p : row.profile) touches = touches || p.collision;
+  if (row.verdict != "ok" || !row.min_clearance ||
+      (*row.min_clearance >= data.min_clearance && !touches)) {
+    return {};
+  }
+  std::string between;
+  if (const std::size_t dash = row.closest.find(" – "); dash != std::string::npos) {
+    between = " between `" + row.closest.substr(0, dash) + "` and `" +
+              row.closest.substr(dash + std::string_view(" – ").size()) + "`";
+  } else if (!row.closest.empty()) {
+    between = " at `" + row.closest + "`";
+  }
+  const std::string observed =
+      (touches ? "touching" + between : Mm(*row.min_clearance) + between) +
+      " is below the minimum clearance of " + Mm(data.min_clearance) + ", and that is ok: ";
+  if (row.kind == "compliant") {
+    std::string contacts;
+    for (const std::string& c : data.compliant_contacts) {
+      contacts += (contacts.empty() ? "" : ", ") + c;
+    }
+    return observed +
+           "a compliant motion is meant to end in contact, so it may come closer than the "
+           "minimum" +
+           (contacts.empty() ? std::string(" (the workcell allows it no contact)")
+                             : " and touch what the workcell's `contact` pairs allow (" +
+                                   contacts + ")") +
+           "; only a collision fails it";
+  }
+  return observed +
+         "nothing collides along the path, and the minimum clearance is checked at the taught "
+         "poses (LR607), not along motions";
+}
+
 void WriteMotions(HtmlWriter& out, const ReportData& data) {
   out.Open("section", {{"id", "motions"}});
   out.Element("h2", "Motions");
@@ -265,24 +305,61 @@ void WriteMotions(HtmlWriter& out, const ReportData& data) {
     out.Close("section");
     return;
   }
+  // The simulation meets a motion once per explored path through it: identical rows are one
+  // row with the count.
+  struct Shown {
+    const MotionRow* row;
+    std::string plot;
+    std::size_t count;
+  };
+  std::vector<Shown> shown;
+  std::map<std::string, std::size_t> index;
+  for (const MotionRow& row : data.motions) {
+    std::string plot = row.profile.empty() ? std::string()
+                                           : ClearancePlotSvg(row.profile, data.min_clearance);
+    std::string key;
+    for (const std::string* field : std::initializer_list<const std::string*>{
+             &row.where, &row.from, &row.to, &row.kind, &row.held, &row.verdict, &row.profile_source,
+          &row.closest, &plot}) {
+      key += *field + '\n';
+    }
+    key += (row.min_clearance ? Mm(*row.min_clearance) : "-") + '\n' + Number(row.duration, 2);
+    auto [it, added] = index.emplace(std::move(key), shown.size());
+    if (added) {
+      shown.push_back({&row, std::move(plot), 1});
+    } else {
+      ++shown[it->second].count;
+    }
+  }
+  out.Element("p",
+              std::to_string(data.motions.size()) + " motions checked on the explored paths, " +
+                  std::to_string(shown.size()) + " different; `runs` counts the identical ones.",
+              {{"class", "motions-summary"}});
   out.Open("table", {{"class", "motions"}});
   out.Open("tr");
   for (const char* h : {"action", "from", "to", "kind", "held", "verdict", "min clearance",
-                        "duration", "clearance along the path"}) {
+                        "duration", "runs", "clearance along the path"}) {
     out.Element("th", h);
   }
   out.Close("tr");
-  for (const MotionRow& row : data.motions) {
-    out.Open("tr", {{"class", row.verdict == "ok" ? "ok" : "bad"}});
+  for (const Shown& shown_row : shown) {
+    const MotionRow& row = *shown_row.row;
+    out.Open("tr", {{"class", row.verdict == "ok" ? "ok" : "bad"},
+                    {"data-runs", std::to_string(shown_row.count)}});
     out.Element("td", row.where)
         .Element("td", row.from)
         .Element("td", row.to)
         .Element("td", row.kind);
-    out.Element("td", row.held.empty() ? "—" : row.held).Element("td", row.verdict);
+    out.Element("td", row.held.empty() ? "—" : row.held);
+    out.Open("td", {{"class", "verdict"}}).Text(row.verdict);
+    const std::string reason = VerdictReason(row, data);
+    if (!reason.empty()) out.Element("div", reason, {{"class", "why"}});
+    out.Close("td");
     out.Element("td", row.min_clearance ? Mm(*row.min_clearance) : "—", {{"class", "num"}});
     out.Element("td", Number(row.duration, 2) + " s", {{"class", "num"}});
+    out.Element("td", "×" + std::to_string(shown_row.count), {{"class", "num runs"}});
     out.Open("td", {{"class", "plot"}});
-    if (!row.profile.empty()) out.Raw(ClearancePlotSvg(row.profile, data.min_clearance));
+    if (!shown_row.plot.empty()) out.Raw(shown_row.plot);
     if (!row.profile_source.empty())
       out.Element("div", row.profile_source, {{"class", "location"}});
     out.Close("td");

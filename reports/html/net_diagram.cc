@@ -114,7 +114,9 @@ std::string NetSvg(const NetGraph& net, int net_index, std::string_view id_prefi
     Set(a, "fontsize", "9");
     Set(a, "id", prefix + "e" + std::to_string(e));
     if (!edge.label.empty()) Set(a, big ? "tooltip" : "label", Label(edge.label));
-    Set(a, "class", edge.dead ? "edge dead" : "edge");
+    std::string classes = edge.dead ? "edge dead" : "edge";
+    if (!edge.worst.empty()) classes += " sev-" + edge.worst;
+    Set(a, "class", classes);
   }
   GVC_t* context = Context();
   std::string svg;

@@ -54,6 +54,13 @@ pre.source { background: #fff; border: 1px solid #ddd; padding: 6px 10px; font-s
 .edge.dead path { stroke: #c62828; stroke-dasharray: 5 4; }
 .edge.dead polygon { fill: #c62828; stroke: #c62828; }
 .edge.dead text { fill: #c62828; }
+.edge.sev-note path { stroke: #3a7bd5; stroke-width: 2; }
+.edge.sev-note polygon { fill: #3a7bd5; stroke: #3a7bd5; }
+.edge.sev-warning path { stroke: #c08000; stroke-width: 2; }
+.edge.sev-warning polygon { fill: #c08000; stroke: #c08000; }
+.edge.sev-error path { stroke: #c62828; stroke-width: 2; }
+.edge.sev-error polygon { fill: #c62828; stroke: #c62828; }
+.edge.sev-error text { fill: #c62828; }
 .node.active path, .node.active polygon, .node.active ellipse { fill: #9cc8ff; stroke: #0b57d0; stroke-width: 3; }
 .node.active-parent path, .node.active-parent polygon { stroke: #0b57d0; stroke-width: 2.5; }
 .legend span { display: inline-block; margin-right: 12px; font-size: 12px; }
@@ -63,10 +70,16 @@ svg.chart rect.bar { fill: #7a9cc6; }
 svg.chart rect.bar.ok { fill: #4caf50; }
 svg.chart rect.bar.fail { fill: #e57373; }
 svg.chart rect.frame { fill: none; stroke: #bbb; }
-svg.chart .axis { font-size: 8px; fill: #666; }
-svg.chart line.minimum { stroke: #e0a000; stroke-dasharray: 3 2; }
+svg.chart line.tick { stroke: #666; }
+svg.chart line.grid { stroke: #e4e4e4; }
+svg.chart .tick-label { font-size: 10px; fill: #444; }
+svg.chart .axis-title { font-size: 11px; fill: #333; }
+svg.chart line.minimum { stroke: #e0a000; stroke-width: 1.5; stroke-dasharray: 5 3; }
+svg.chart .minimum-label { font-size: 10px; fill: #a86f00; }
 svg.chart polyline.profile { fill: none; stroke: #1d4f85; stroke-width: 1.5; }
 svg.chart circle.collision { fill: #c62828; }
+table.motions td.plot { min-width: 420px; }
+table.motions td.verdict .why { font-size: 12px; color: #555; max-width: 320px; margin-top: 2px; }
 .controls { margin: 6px 0; }
 .controls .slider { width: 420px; vertical-align: middle; }
 .exec-grid { display: flex; flex-wrap: wrap; gap: 12px; }
@@ -84,8 +97,10 @@ svg.workcell .tcp { fill: #c62828; }
 table.state td { font-family: monospace; font-size: 12px; min-width: 160px; }
 .exec-diagrams { display: flex; flex-direction: column; }
 .exec-net svg { max-width: 100%; height: auto; }
-ol.steps { font-family: monospace; font-size: 12px; columns: 2; }
-ol.steps li { cursor: pointer; }
+/* The numbers of the second column sit in the gap: wider than the list's indent, so that a
+   highlighted row never runs under them; a long path wraps inside its column. */
+ol.steps { font-family: monospace; font-size: 12px; columns: 2; padding-left: 3.5em; column-gap: 4em; }
+ol.steps li { cursor: pointer; overflow-wrap: anywhere; break-inside: avoid; }
 ol.steps li.current { background: #9cc8ff; }
 )css";
 }

@@ -54,6 +54,7 @@ struct NetEdge {
   int from = 0, to = 0;  // node indices
   std::string label;     // the source outcome, empty for `start` and outcome-less transitions
   bool dead = false;     // LR402
+  std::string worst;     // the worst severity of the findings in its assignments, or empty
 };
 
 struct NetGraph {
@@ -93,6 +94,7 @@ struct MotionRow {
   std::optional<double> min_clearance;  // m, from the profile
   std::vector<ClearancePoint> profile;  // empty when the motion could not be sampled
   std::string profile_source;           // how the profile was obtained, or why there is none
+  std::string closest;                  // the bodies at `min_clearance`, "a – b"
 };
 
 struct NetProbability {
@@ -151,6 +153,7 @@ struct ReportData {
   std::vector<ActionInfo> actions;
   std::string workcell;          // path, empty without `--workcell`
   double min_clearance = 0.010;  // m, the configured LR607 minimum (a line in the plots)
+  std::vector<std::string> compliant_contacts;  // the workcell's `contact` pairs, "a with b"
   std::vector<PoseRow> poses;
   std::vector<MotionRow> motions;
   std::vector<NetProbability> probabilities;

@@ -1,17 +1,22 @@
-// Every code of LANGUAGE.md §9 has a long explanation, and its erroneous example produces
-// exactly that code (rustc's `compile_fail,E0382`), while its fixed example has no errors.
+// Every diagnostic code has a long explanation, and its erroneous example produces exactly that
+// code (rustc's `compile_fail,E0382`), while its fixed example has no errors. The user
+// documentation stands on its own and its language reference covers every model language.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/driver.h"
 #include "cli/explanations.h"
 #include "sim/simulation.h"
+#include "tests/analysis/golden.h"
 #include "verification/verify.h"
 
 namespace lr {
@@ -216,6 +221,139 @@ TEST(Explanations, DiagnosticsReferenceIsUpToDate) {
   committed << in.rdbuf();
   EXPECT_EQ(committed.str(), out.str())
       << "regenerate with `build/cli/lightrocks explain --all > docs/diagnostics.md`";
+}
+
+// Users have docs/ and `lightrocks explain`, not the project's internal specification: nothing
+// they read may send them there.
+const std::vector<std::string> kInternalDocuments = {"LANGUAGE.md", "VERIFICATION.md",
+                                                     "ARCHITECTURE.md", "STYLE.md", "shared/spec"};
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Every text users read: the files under docs/ and the explanations built into the binary.
+std::vector<std::pair<std::string, std::string>> UserDocuments() {
+  std::vector<std::pair<std::string, std::string>> documents;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(LR_SOURCE_DIR) / "docs")) {
+    if (entry.is_regular_file()) {
+      documents.emplace_back(entry.path().string(), ReadText(entry.path()));
+    }
+  }
+  for (const Explanation& e : AllExplanations()) {
+    documents.emplace_back("the embedded explanation of " + std::string(e.code),
+                           std::string(e.markdown));
+  }
+  return documents;
+}
+
+TEST(Documentation, CitesNoInternalSpecification) {
+  const auto documents = UserDocuments();
+  ASSERT_GT(documents.size(), 2 * AllExplanations().size());
+  for (const auto& [name, text] : documents) {
+    for (const std::string& internal : kInternalDocuments) {
+      EXPECT_EQ(text.find(internal), std::string::npos) << name << " mentions " << internal;
+    }
+  }
+}
+
+// The headings of a markdown text, without the `#`s, outside fenced code blocks.
+std::vector<std::pair<int, std::string>> Headings(const std::string& markdown) {
+  std::vector<std::pair<int, std::string>> headings;
+  std::istringstream lines(markdown);
+  bool in_code = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("```")) in_code = !in_code;
+    if (in_code || !line.starts_with("#")) continue;
+    const std::size_t level = line.find_first_not_of('#');
+    if (level == std::string::npos || line[level] != ' ') continue;
+    headings.emplace_back(static_cast<int>(level), line.substr(level + 1));
+  }
+  return headings;
+}
+
+TEST(Documentation, LanguageReferenceHasASectionPerLanguage) {
+  const fs::path path = fs::path(LR_SOURCE_DIR) / "docs/language.md";
+  ASSERT_TRUE(fs::is_regular_file(path)) << path;
+  const std::string markdown = ReadText(path);
+  const auto headings = Headings(markdown);
+  for (const std::string extension :
+       {".cd", ".action", ".skill", ".task", ".process", ".workcell"}) {
+    const std::string tag = "(`" + extension + "`)";
+    const auto heading = std::find_if(headings.begin(), headings.end(),
+                                      [&](const auto& h) { return h.second.ends_with(tag); });
+    ASSERT_NE(heading, headings.end()) << "docs/language.md has no section for " << extension;
+    // The section has a grammar or an example: a fenced block before the next heading.
+    const std::size_t begin = markdown.find("# " + heading->second + "\n");
+    ASSERT_NE(begin, std::string::npos);
+    const std::size_t next = markdown.find("\n#", begin + 1);
+    const std::size_t fence = markdown.find("\n```", begin);
+    EXPECT_LT(fence, next) << "the section for " << extension << " has no grammar or example";
+  }
+  const auto scenario = std::find_if(headings.begin(), headings.end(),
+                                     [](const auto& h) { return h.second == "Scenario files"; });
+  EXPECT_NE(scenario, headings.end()) << "docs/language.md has no section for scenario files";
+}
+
+// "docs/language.md, Workcells" in the documentation names a section that exists.
+TEST(Documentation, LanguageReferenceCitationsNameItsSections) {
+  std::vector<std::string> titles;
+  const std::string language = ReadText(fs::path(LR_SOURCE_DIR) / "docs/language.md");
+  for (const auto& [level, title] : Headings(language)) {
+    titles.push_back(title.substr(0, title.find(" (`")));  // `Workcells (`.workcell`)`
+  }
+  const std::string cite = "docs/language.md, ";
+  std::size_t citations = 0;
+  for (const auto& [name, text] : UserDocuments()) {
+    for (std::size_t at = text.find(cite); at != std::string::npos; at = text.find(cite, at + 1)) {
+      ++citations;
+      const std::string_view rest = std::string_view(text).substr(at + cite.size());
+      const bool known = std::any_of(titles.begin(), titles.end(),
+                                     [&](const std::string& t) { return rest.starts_with(t); });
+      EXPECT_TRUE(known) << name << " cites a section docs/language.md does not have: "
+                         << rest.substr(0, 40);
+    }
+  }
+  EXPECT_GT(citations, 0u);
+}
+
+}  // namespace
+}  // namespace lr
+
+// Carbon's coverage test over every code of the registry, LR001 to LR618: each is produced by a
+// golden case (tests/golden/cases, checked in full by golden_test.cc) or by the erroneous
+// example of its explanation. A code that nothing produces fails here.
+
+namespace lr {
+namespace {
+
+TEST(Coverage, EveryCodeIsProducedByAGoldenCaseOrItsExplanation) {
+  std::string golden;
+  for (const std::string& name : golden::CaseNames()) golden += golden::Findings(name);
+  std::size_t by_golden = 0, by_example = 0;
+  for (const CodeInfo& info : AllCodes()) {
+    const std::string code(info.name);
+    if (golden.find("[" + code + "]: ") != std::string::npos) {
+      ++by_golden;
+      continue;
+    }
+    const fs::path dir = fs::temp_directory_path() / ("lr-coverage-" + code);
+    fs::remove_all(dir);
+    const auto files = Blocks(Section(MarkdownOf(code), "## Erroneous example"));
+    bool produced = false;
+    if (!files.empty()) {
+      for (const Diagnostic& d : RunExample(files, dir)) produced = produced || d.code == info.code;
+    }
+    fs::remove_all(dir);
+    by_example += produced;
+    EXPECT_TRUE(produced) << code << " is produced by no golden case and not by the erroneous "
+                          << "example of docs/explanations/" << code << ".md";
+  }
+  std::printf("%zu codes shown by golden cases, %zu by their explanations only\n", by_golden,
+              by_example);
 }
 
 }  // namespace

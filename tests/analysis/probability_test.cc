@@ -305,6 +305,63 @@ TEST(Probability, OutcomeStatisticsAreLaplaceSmoothed) {
   EXPECT_NEAR(Runs(twice, "prob.Try"), 1 / 0.3, 1e-12);
 }
 
+// `analyze --workcell` simulates every requested net as a root, and a task run on its own
+// (its poses unbound) measures nothing: a net that a simulated net uses takes the durations of
+// its instances in that net's runs, so that its expected time comes from the same timing data.
+TEST(Probability, SubNetsTakeTheirDurationsFromTheRunsOfTheNetsThatUseThem) {
+  const Loaded loaded = Load(kModels + "/prob", kModels);
+  const std::map<std::string, double> measured = {
+      {"TwoDice/warmUp/attempt", 5},  // in TwoDice's run
+      {"TwoDice/first/s0", 1},        // the two instances of Die differ
+      {"TwoDice/second/s0", 3},
+      {"Retry/attempt", 0},  // Retry run on its own
+      {"Die/s0", 0},
+  };
+  ProbabilityOptions options;
+  options.simulated_durations = &measured;
+  DiagnosticSink sink;
+  ProbabilityAnalysis analysis(*loaded.run->program, sink, options);
+  const NetProbabilities& retry = analysis.Analyze(*loaded.Model("Retry"));
+  ASSERT_TRUE(retry.solved) << retry.error;
+  EXPECT_NEAR(retry.expected_time, 5 / 0.3, 1e-9);  // 1/0.3 tries of 5 s, not of 0 s
+  EXPECT_EQ(retry.durations_simulated, 1u);
+  // Die: s0 runs once, at the mean over its instances (2 s); the 8/3 other flips take 1 s.
+  const NetProbabilities& die = analysis.Analyze(*loaded.Model("Die"));
+  EXPECT_NEAR(die.expected_time, 2 + 8.0 / 3, 1e-9);
+  EXPECT_EQ(die.durations_simulated, 1u);
+  EXPECT_EQ(die.durations_declared, 6u);
+  // The top-level net keeps its own: warm-up, then `first` 6/5 times (it repeats on six), then
+  // `second` when `first` ends low (3/5), each instance with its own s0.
+  const NetProbabilities& two = analysis.Analyze(*loaded.Model("TwoDice"));
+  EXPECT_NEAR(two.expected_time, 5 / 0.3 + 6.0 / 5 * (11.0 / 3) + 0.6 * (11.0 / 3 + 2), 1e-9);
+  EXPECT_TRUE(sink.diagnostics().empty());
+}
+
+// `success_outcomes = ["high"]` names an outcome of TwoDice only: Die, which declares none of
+// the listed outcomes, succeeds with its first declared outcome, as without a list; so does
+// Retry, whose own table names no outcome it has.
+TEST(Probability, NetsThatDeclareNoListedSuccessOutcomeSucceedWithTheirFirst) {
+  const Loaded loaded = Load(kModels + "/prob", kModels);
+  ProbabilityOptions options;
+  options.default_success = {"high"};
+  options.success_by_model["Retry"] = {"seven"};
+  DiagnosticSink sink;
+  ProbabilityAnalysis analysis(*loaded.run->program, sink, options);
+  const NetProbabilities& two = analysis.Analyze(*loaded.Model("TwoDice"));
+  EXPECT_EQ(two.success, (std::vector<std::string>{"high"}));
+  EXPECT_NEAR(two.success_probability, Outcome(two, "high"), 1e-12);
+  const NetProbabilities& die = analysis.Analyze(*loaded.Model("Die"));
+  EXPECT_EQ(die.success, (std::vector<std::string>{"one"}));
+  EXPECT_NEAR(die.success_probability, 1.0 / 6, 1e-12);
+  // Its success is not a failure path; the most likely failures end in the other faces.
+  ASSERT_FALSE(die.failure_paths.empty());
+  for (const FailurePath& path : die.failure_paths) EXPECT_NE(path.end, "one");
+  const NetProbabilities& retry = analysis.Analyze(*loaded.Model("Retry"));
+  EXPECT_EQ(retry.success, (std::vector<std::string>{"done"}));
+  EXPECT_NEAR(retry.success_probability, 1, 1e-12);
+  EXPECT_TRUE(retry.failure_paths.empty());
+}
+
 // A random block of `size` states whose edges stay within a window, so it falls into several
 // strongly connected components and singletons. Absorbing state 0 is "pass" (to the next copy,
 // when blocks are put in series), 1 is "fail".

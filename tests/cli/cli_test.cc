@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -267,7 +268,7 @@ TEST(CliReports, WerrorMakesWarningsFail) {
 TEST(CliReports, BaselineReportsOnlyNewFindings) {
   const std::string baseline = TempFile("baseline.json");
   Result first = Lightrocks("check models/examples/faulty --write-baseline " + baseline);
-  EXPECT_EQ(first.status, 1);
+  EXPECT_EQ(first.status, 0) << first.out;  // recording the findings accepts them
   Result again = Lightrocks("check models/examples/faulty --baseline " + baseline);
   EXPECT_EQ(again.status, 0) << again.out;
   EXPECT_NE(again.out.find("no findings"), std::string::npos) << again.out;
@@ -403,7 +404,8 @@ TEST(CliVerify, NumericOptionsAreCheckedNumbersInRange) {
   // A word, a value that rounds to nothing or would never end, NaN: one line, exit 2 (these
   // aborted or hung before).
   for (const char* option : {"--resolution-mm abc", "--resolution-mm 0.0000001", "--resolution-mm nan",
-                             "--min-clearance-mm -1", "--plan-budget nan", "--max-cycles 0",
+                             "--min-clearance-mm -1", "--plan-iterations 0",
+                             "--plan-iterations 2.5", "--plan-iterations 1e9", "--max-cycles 0",
                              "--joint-margin-deg x"}) {
     const Result bad = Lightrocks(std::string("verify ") + option +
                                       " --workcell models/cells/ScrewCell.workcell models/assembly/screwing",
@@ -447,6 +449,381 @@ TEST(CliVerify, ExitCodesAndTables) {
   EXPECT_TRUE(motion_flow) << faulty.out;
   EXPECT_EQ(Lightrocks("verify models/assembly/screwing").status, 2);  // no --workcell
   EXPECT_EQ(Lightrocks("verify --workcell does/not/exist.workcell models").status, 2);
+}
+
+// `--workcell` is compared with the loaded files in one canonical form, however it is spelled:
+// LR109 (an `@pose` the workcell does not teach) was skipped when the path was absolute, or
+// relative with a `..` that leaves the folder, while the folder was given relatively.
+TEST(CliCheck, WorkcellIsFoundHoweverItsPathIsSpelled) {
+  const std::string folder = "tests/golden/cases/lr109_unknown_pose";
+  const std::string cell = folder + "/demo/Cell.workcell";
+  const std::string source = fs::canonical(LR_SOURCE_DIR).string();
+  const std::string up = "../" + fs::canonical(LR_SOURCE_DIR).filename().string() + "/";
+  const std::pair<std::string, std::string> spellings[] = {
+      {folder, cell},
+      {folder, source + "/" + cell},                                   // absolute
+      {folder, "./" + folder + "/../lr109_unknown_pose/demo/./Cell.workcell"},  // ./ and ..
+      {folder, up + cell},                                             // out and back in
+      {source + "/" + folder, cell},                                   // the folder absolute
+  };
+  for (const auto& [paths, workcell] : spellings) {
+    const Result r = Lightrocks("check " + paths + " -I " + paths + " -I tests/golden/lib --workcell " +
+                                workcell + " --format json");
+    EXPECT_EQ(r.status, 1) << workcell << "\n" << r.out;
+    const nlohmann::json findings = nlohmann::json::parse(r.out, nullptr, false)["findings"];
+    std::vector<std::string> codes;
+    for (const auto& finding : findings) codes.push_back(finding["code"].get<std::string>());
+    EXPECT_EQ(codes, std::vector<std::string>{"LR109"}) << paths << " --workcell " << workcell << "\n" << r.out;
+  }
+  // `verify` looks the workcell up the same way, and checks the models against it first.
+  const Result verify = Lightrocks("verify --workcell " + up + cell + " " + folder + " -I " + folder +
+                                       " -I tests/golden/lib",
+                                   true);
+  EXPECT_EQ(verify.out.find("holds no workcell"), std::string::npos) << verify.out;
+  EXPECT_NE(verify.out.find("Pick.skill:11:31: error[LR109]"), std::string::npos) << verify.out;
+}
+
+}  // namespace
+
+// Issue 14, items 5 and 6 (a new user's first steps): the usage without a command, "did you
+// mean" for commands and options, `--color` on every command that prints findings, `fmt
+// --check` as a unified diff, and `--write-baseline` saying what it wrote.
+namespace {
+
+const std::vector<std::string> kCommands = {"check",  "fmt",     "verify",     "simulate",
+                                            "robot",  "report",  "statechart", "analyze",
+                                            "generate", "explain"};
+
+TEST(CliUsage, BareCommandPrintsTheUsageAndEveryCommand) {
+  const Result bare = Lightrocks("", true);
+  EXPECT_EQ(bare.status, 2);  // a usage error (docs/decisions.md); `--help` is the exit-0 way
+  EXPECT_NE(bare.out.find("Usage: lightrocks [OPTIONS] SUBCOMMAND"), std::string::npos) << bare.out;
+  for (const std::string& command : kCommands) {
+    EXPECT_NE(bare.out.find("\n  " + command + " "), std::string::npos) << command << "\n" << bare.out;
+  }
+  // The usage is the error output: nothing on stdout.
+  EXPECT_EQ(Lightrocks("").out, "");
+  // A command group alone: its own usage and sub-commands.
+  const Result robot = Lightrocks("robot", true);
+  EXPECT_EQ(robot.status, 2);
+  EXPECT_NE(robot.out.find("Usage: lightrocks robot [OPTIONS] SUBCOMMAND"), std::string::npos) << robot.out;
+  EXPECT_NE(robot.out.find("\n  acm "), std::string::npos) << robot.out;
+}
+
+TEST(CliUsage, MisspelledCommandsGetTheClosest) {
+  for (const std::string& command : kCommands) {
+    const std::string typo = command.substr(0, 1) + command.substr(2);  // a letter lost
+    const Result r = Lightrocks(typo + " models", true);
+    EXPECT_EQ(r.status, 2) << typo;
+    EXPECT_EQ(r.out, "lightrocks: error: `lightrocks` has no command `" + typo + "`; did you mean `" +
+                         command + "`? (`lightrocks --help` lists the commands)\n");
+  }
+  const Result nested = Lightrocks("robot acn some.urdf", true);
+  EXPECT_EQ(nested.status, 2);
+  EXPECT_NE(nested.out.find("`lightrocks robot` has no command `acn`; did you mean `acm`?"),
+            std::string::npos)
+      << nested.out;
+  // Nothing close: no guess, still the pointer to the list.
+  EXPECT_EQ(Lightrocks("frobnicate", true).out,
+            "lightrocks: error: `lightrocks` has no command `frobnicate` (`lightrocks --help` lists the "
+            "commands)\n");
+}
+
+TEST(CliUsage, MisspelledLongOptionsGetTheClosest) {
+  // Each command, in `lightrocks` and in `lightrocks-verify`, with a long option one edit away:
+  // arguments, the typo, what was meant, and the command it was given to.
+  const std::vector<std::array<std::string, 4>> cases = {
+      {"check models", "--werorr", "--werror", "check"},
+      {"fmt models", "--chek", "--check", "fmt"},
+      {"analyze models", "--colr=never", "--color", "analyze"},
+      {"generate models", "--trget", "--target", "generate"},
+      {"statechart Screwing", "--formt", "--format", "statechart"},
+      {"explain", "--al", "--all", "explain"},
+      {"verify models", "--workcel", "--workcell", "verify"},
+      {"simulate Screwing", "--scenaro", "--scenario", "simulate"},
+      {"analyze --workcell models/cells/ScrewCell.workcell models", "--outcome-stat", "--outcome-stats",
+       "analyze"},
+      {"report models", "--titel", "--title", "report"},
+      {"robot acm x.urdf", "--sampels", "--samples", "robot acm"},
+      {"", "--verison", "--version", ""}};
+  for (const auto& [args, typo, meant, command] : cases) {
+    const Result r = Lightrocks(args + " " + typo, true);
+    EXPECT_EQ(r.status, 2) << args << " " << typo;
+    const std::string path = command.empty() ? "lightrocks" : "lightrocks " + command;
+    const std::string option = typo.substr(0, typo.find('='));
+    EXPECT_EQ(r.out, "lightrocks: error: `" + path + "` has no option `" + option + "`; did you mean `" +
+                         meant + "`? (`" + path + " --help` lists its options)\n")
+        << args;
+  }
+}
+
+// Every command that prints findings takes `--color auto|always|never` (docs/decisions.md):
+// `always` paints the severity, `never` and `auto` into a pipe do not, anything else is a usage
+// error.
+TEST(CliUsage, ColorIsAcceptedByEveryCommandThatPrintsFindings) {
+  const fs::path dir = fs::temp_directory_path() / "lr-cli-color";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "demo");
+  std::ofstream(dir / "demo/S.skill") << "package demo;\nskill S { outcomes ok; start -> ; }\n";
+  const std::string wrong_mount =
+      "models/examples/faulty/cells/WrongMountCell.workcell models/examples/faulty/cells/WrongMountCell.workcell";
+  const std::string hand = "tests/verification/robots/hand_description/urdf/";
+  const std::vector<std::string> commands = {
+      "check models/examples/faulty/NoStart.skill -I models",
+      "analyze models/examples/faulty/NoStart.skill -I models",
+      "generate --target dot -o '" + (dir / "out").string() + "' models/examples/faulty/NoStart.skill -I models",
+      "fmt '" + dir.string() + "'",
+      "statechart models/examples/faulty/NoStart.skill -I models",
+      "verify -I models --workcell " + wrong_mount,
+      "simulate ScrewAssembly models/assembly/screwing -I models --workcell " + wrong_mount,
+      "analyze -I models models/assembly/screwing --workcell " + wrong_mount,
+      "robot acm " + hand + "arm_hand.urdf --tool " + hand + "offset_gripper.urdf --mount flang"};
+  const std::string painted = "\x1b[1;31merror[LR";
+  for (const std::string& command : commands) {
+    const Result always = Lightrocks(command + " --color always", true);
+    EXPECT_EQ(always.status, 1) << command << "\n" << always.out;
+    EXPECT_NE(always.out.find(painted), std::string::npos) << command << "\n" << always.out;
+    for (const char* plain : {" --color never", " --color auto", ""}) {
+      const Result r = Lightrocks(command + plain, true);
+      EXPECT_EQ(r.status, 1) << command << plain << "\n" << r.out;
+      EXPECT_NE(r.out.find("error[LR"), std::string::npos) << command << plain << "\n" << r.out;
+      EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << command << plain << "\n" << r.out;
+    }
+    EXPECT_EQ(Lightrocks(command + " --color sometimes").status, 2) << command;
+  }
+  fs::remove_all(dir);
+}
+
+// `fmt --check` prints what `fmt --write` would change as a unified diff, the one GNU diff
+// prints, which `patch -p0` applies; it changes nothing and exits 1.
+TEST(CliFmt, CheckPrintsTheUnifiedDiffOfWhatWriteWouldChange) {
+  const fs::path dir = fs::temp_directory_path() / "lr-cli-fmt-diff";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "demo");
+  // A canonical file, then two lines far apart laid out badly: two hunks.
+  const fs::path file = dir / "demo/Pick.skill";
+  std::ofstream(file) << "package demo;\nskill Pick{outcomes ok;\nA a;A b;A c;A d;A e;A f;A g;A h;A i;A j;A k;A l;\n"
+                         "start->a;a->b;b->c;c->d;d->e;e->f;f->g;g->h;h->i;i->j;j->k;k->l;l->ok;}\n";
+  const std::string canonical = Lightrocks("fmt '" + file.string() + "'").out;
+  ASSERT_NE(canonical.find("  start -> a;\n"), std::string::npos) << canonical;
+  std::string messy = canonical;
+  messy.replace(messy.find("  A b;\n"), 7, "  A   b ;\n");
+  messy.replace(messy.find("  k -> l;\n"), 10, "  k->l;\n");
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << messy;
+  const std::string path = file.string();
+
+  const Result check = Lightrocks("fmt --check '" + path + "'");
+  EXPECT_EQ(check.status, 1);
+  EXPECT_EQ(Read(file), messy);  // nothing written
+  EXPECT_EQ(check.out.rfind("--- " + path + "\n+++ " + path + "\n@@ -", 0), 0u) << check.out;
+  EXPECT_EQ(std::count(check.out.begin(), check.out.end(), '@'), 8) << check.out;  // two hunks
+  EXPECT_NE(check.out.find("\n-  A   b ;\n+  A b;\n"), std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("\n-  k->l;\n+  k -> l;\n"), std::string::npos) << check.out;
+  // Byte for byte what `diff -u` prints for the same change.
+  const fs::path formatted = dir / "formatted.skill";
+  std::ofstream(formatted, std::ios::binary) << canonical;
+  FILE* pipe = popen(("diff -u --label '" + path + "' --label '" + path + "' '" + path + "' '" +
+                      formatted.string() + "'").c_str(), "r");
+  std::string gnu;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) gnu.append(buffer.data(), n);
+  pclose(pipe);
+  EXPECT_EQ(check.out, gnu);
+  // Applied with `patch -p0`, it gives what `--write` writes.
+  std::ofstream(dir / "fmt.patch", std::ios::binary) << check.out;
+  ASSERT_EQ(std::system(("cd / && patch -s -p0 < '" + (dir / "fmt.patch").string() + "'").c_str()), 0);
+  EXPECT_EQ(Read(file), canonical);
+  // Canonical files: no diff, exit 0.
+  const Result clean = Lightrocks("fmt --check '" + path + "'", true);
+  EXPECT_EQ(clean.status, 0);
+  EXPECT_EQ(clean.out, "");
+  fs::remove_all(dir);
+}
+
+TEST(CliFmt, CheckDiffMarksALastLineWithoutNewline) {
+  const fs::path dir = fs::temp_directory_path() / "lr-cli-fmt-eol";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "demo");
+  const fs::path file = dir / "demo/S.skill";
+  std::ofstream(file) << "package demo;\n\nskill S {\n  outcomes ok;\n\n  A a;\n\n  start -> a;\n  a -> ok;\n}";
+  const Result check = Lightrocks("fmt --check '" + file.string() + "'");
+  EXPECT_EQ(check.status, 1);
+  const std::string path = file.string();
+  EXPECT_EQ(check.out, "--- " + path + "\n+++ " + path +
+                           "\n@@ -7,4 +7,4 @@\n \n   start -> a;\n   a -> ok;\n-}\n\\ No newline at end of file\n+}\n");
+  fs::remove_all(dir);
+}
+
+TEST(CliReports, WriteBaselineSaysWhatItWroteAndSucceeds) {
+  const std::string baseline = TempFile("written-baseline.json");
+  fs::remove(baseline);
+  const auto json = nlohmann::json::parse(Lightrocks("check models/examples/faulty --format json").out);
+  const int findings = json["summary"]["errors"].get<int>() + json["summary"]["warnings"].get<int>() +
+                       json["summary"]["notes"].get<int>();
+  ASSERT_GT(findings, 1);
+  const Result r = Lightrocks("check models/examples/faulty --write-baseline " + baseline, true);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out, "wrote baseline " + baseline + " with " + std::to_string(findings) + " findings\n");
+  EXPECT_FALSE(nlohmann::json::parse(Read(baseline))["fingerprints"].empty());
+  // The baseline then accepts them all.
+  EXPECT_EQ(Lightrocks("check models/examples/faulty --baseline " + baseline).status, 0);
+  fs::remove(baseline);
+}
+
+// ---------------------------------------------------------------------------------------------
+// `analyze` on sub-nets (issue 14, item 5): simulated durations and success outcomes reach every
+// net, not only the top-level one.
+
+// The nets of `analyze --format json`, by qualified name.
+std::map<std::string, nlohmann::ordered_json> AnalyzedNets(const std::string& args) {
+  const Result r = Lightrocks("analyze --format json " + args);
+  EXPECT_EQ(r.status, 0) << r.out;
+  const nlohmann::ordered_json report = nlohmann::ordered_json::parse(r.out);
+  std::map<std::string, nlohmann::ordered_json> nets;
+  for (const auto& net : report["results"]["nets"]) {
+    nets[net["model"].get<std::string>()] = net;
+  }
+  return nets;
+}
+
+TEST(CliAnalyzeSubNets, WorkcellDurationsGiveEverySubNetItsTimeFromTheSameRuns) {
+  auto nets = AnalyzedNets("--workcell models/cells/LightbulbCell.workcell models/assembly/lightbulb "
+                           "models/cells/LightbulbCell.workcell");
+  const std::string pkg = "assembly.lightbulb.";
+  for (const char* name :
+       {"ScrewInLightbulb", "PickUpBulb", "DeliverBulb", "ScrewBulb", "ActivateSwitch", "PressSwitch"}) {
+    const nlohmann::ordered_json& net = nets[pkg + name];
+    ASSERT_TRUE(net.contains("expected_time")) << name;
+    EXPECT_GT(net["expected_time"].get<double>(), 0.5) << name;  // every one moves the arm
+    EXPECT_GT(net["durations"]["simulated"].get<int>(), 0) << name;
+  }
+  // Each task runs once in the process: the process's expected time is the tasks' times weighted
+  // by the probability of getting to them, so every task's time is the one the process used.
+  auto time = [&](const char* name) { return nets[pkg + name]["expected_time"].get<double>(); };
+  auto p = [&](const char* name, const char* outcome) {
+    return nets[pkg + name]["outcomes"][outcome].get<double>();
+  };
+  const double picked = p("PickUpBulb", "pickedUp");
+  const double delivered = picked * p("DeliverBulb", "delivered");
+  const double screwed = delivered * p("ScrewBulb", "screwedIn");
+  EXPECT_NEAR(time("ScrewInLightbulb"),
+              time("PickUpBulb") + picked * time("DeliverBulb") + delivered * time("ScrewBulb") +
+                  screwed * time("ActivateSwitch"),
+              1e-9);
+}
+
+TEST(CliAnalyzeSubNets, NetsWithoutAListedSuccessOutcomeSucceedWithTheirFirst) {
+  const fs::path dir = fs::path(testing::TempDir()) / "lr-cli-analyze-success";
+  fs::create_directories(dir);
+  std::ofstream(dir / "lightrocks.toml") << "[thresholds]\nsuccess_outcomes = [\"done\"]\n";
+  const std::string args = "-I models models/assembly/lightbulb --config " + (dir / "lightrocks.toml").string();
+  const Result text = Lightrocks("analyze " + args);
+  EXPECT_EQ(text.out.find("success ():"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("success (pickedUp): 0.9\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("success (lightOn): 0.622317\n"), std::string::npos) << text.out;
+  for (const auto& [name, net] : AnalyzedNets(args)) {
+    ASSERT_EQ(net["success_outcomes"].size(), 1u) << name;
+    const std::string success = net["success_outcomes"][0].get<std::string>();
+    EXPECT_EQ(success, net["outcomes"].begin().key()) << name;  // the first declared outcome
+    EXPECT_NEAR(net["success_probability"].get<double>(), net["outcomes"][success].get<double>(),
+                1e-12)
+        << name;
+    // Its success path is no failure path.
+    for (const auto& failure : net["failure_paths"]) EXPECT_NE(failure["end"], success) << name;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+// SRDF group states are taught poses for LR109 too (docs/verification.md, "SRDF group states"):
+// `check --workcell` reported LR109 for a model's `@home` that only the robot's SRDF teaches,
+// while `verify` used the state.
+namespace {
+
+const char kArmSrdf[] =
+    "<?xml version=\"1.0\"?>\n"
+    "<robot name=\"arm\">\n"
+    "  <group name=\"arm\"><chain base_link=\"base_link\" tip_link=\"tool0\"/></group>\n"
+    "  <group_state name=\"home\" group=\"arm\">\n"
+    "    <joint name=\"joint1\" value=\"0\"/>\n"
+    "    <joint name=\"joint2\" value=\"0.2\"/>\n"
+    "    <joint name=\"joint3\" value=\"0.3\"/>\n"
+    "  </group_state>\n"
+    "</robot>\n";
+
+// The 3-joint arm of tests/golden/cases/lr618_unchecked_motions: its task `Fetch` goes to `@pick`
+// and then to `@home` (or `home`, spelled so), the workcell teaches `pick` and names the SRDF
+// `srdf`, which teaches `home`. Returns the arguments of a check or verify.
+std::string SrdfStateCase(const std::string& name, const std::string& srdf,
+                          const std::string& home = "home") {
+  const fs::path source = fs::path(LR_SOURCE_DIR) / "tests/golden/cases/lr618_unchecked_motions";
+  const fs::path dir = fs::path(testing::TempDir()) / ("lr-cli-srdf-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir / "cells");
+  fs::copy(source / "demo", dir / "demo", fs::copy_options::recursive);
+  fs::copy(source / "robots", dir / "robots", fs::copy_options::recursive);
+  std::ofstream(dir / "robots/arm.srdf") << srdf;
+  std::string fetch = Read(source / "demo/Fetch.task");
+  fetch.replace(fetch.find("@home"), 5, "@" + home);
+  std::ofstream(dir / "demo/Fetch.task") << fetch;
+  std::ofstream(dir / "cells/Cell.workcell")
+      << "package cells;\n\nimport demo.Robot;\n\nworkcell Cell {\n"
+         "  robot arm urdf \"../robots/arm.urdf\" srdf \"../robots/arm.srdf\" base (0 m, 0 m, 0.5 m);\n"
+         "  tool gripper urdf \"../robots/gripper.urdf\" mount tool0 tcp (0 m, 0 m, 0.09 m);\n"
+         "  box table size (0.6 m, 0.6 m, 0.04 m) at (0.5 m, 0 m, 0.41 m);\n"
+         "  pose pick joints (0 deg, 30 deg, 30 deg);\n"
+         "  bind Arm -> arm;\n}\n";
+  return "--workcell '" + (dir / "cells/Cell.workcell").string() + "' -I '" + dir.string() +
+         "' '" + (dir / "demo").string() + "'";
+}
+
+std::vector<std::string> Codes(const std::string& json) {
+  std::vector<std::string> codes;
+  const nlohmann::json report = nlohmann::json::parse(json, nullptr, false);
+  if (report.is_discarded()) return {"(no JSON)"};
+  for (const auto& finding : report["findings"]) codes.push_back(finding["code"].get<std::string>());
+  return codes;
+}
+
+TEST(CliCheck, SrdfGroupStatesAreTaughtPoses) {
+  const std::string args = SrdfStateCase("known", kArmSrdf);
+  const Result check = Lightrocks("check " + args + " --format json");
+  EXPECT_EQ(check.status, 0) << check.out;
+  EXPECT_EQ(Codes(check.out), std::vector<std::string>{}) << check.out;
+  // `verify` agrees: the state is the pose, and every motion is checked.
+  const Result verify = Lightrocks("verify " + args, true);
+  EXPECT_EQ(verify.status, 0) << verify.out;
+  EXPECT_EQ(verify.out.find("[LR109]"), std::string::npos) << verify.out;
+  EXPECT_NE(verify.out.find("| home | ok | (0.0, 11.5, 17.2) deg | SRDF group state |"),
+            std::string::npos)
+      << verify.out;
+}
+
+TEST(CliCheck, MisspelledSrdfGroupStateIsOneLR109WithTheState) {
+  const std::string args = SrdfStateCase("misspelled", kArmSrdf, "homw");
+  const Result check = Lightrocks("check " + args);
+  EXPECT_EQ(check.status, 1) << check.out;
+  EXPECT_NE(check.out.find("error[LR109]: the workcell has no taught pose `homw`"), std::string::npos)
+      << check.out;
+  EXPECT_NE(check.out.find("help: did you mean `@home`?"), std::string::npos) << check.out;
+  // The note points at the robot line's `srdf "…"`, where the workcell takes the state from.
+  EXPECT_NE(check.out.find("note: pose `home` is taught here (") , std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("cells/Cell.workcell:6:44)"), std::string::npos) << check.out;
+  const Result verify = Lightrocks("verify " + args + " --format json");
+  EXPECT_EQ(Codes(verify.out), (std::vector<std::string>{"LR616", "LR109"})) << verify.out;
+}
+
+TEST(CliCheck, UnreadableSrdfTeachesNothing) {
+  // Not XML: `verify` reports the file (LR610), and no state is known to either command.
+  const std::string args = SrdfStateCase("broken", "<robot name=\"arm\"><group_state name=\"home\"");
+  const Result check = Lightrocks("check " + args + " --format json");
+  EXPECT_EQ(check.status, 1) << check.out;
+  EXPECT_EQ(Codes(check.out), std::vector<std::string>{"LR109"}) << check.out;
+  const Result verify = Lightrocks("verify " + args);
+  EXPECT_EQ(verify.status, 1) << verify.out;
+  EXPECT_NE(verify.out.find("error[LR610]: the SRDF is not well-formed XML"), std::string::npos)
+      << verify.out;
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/missing_tool.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -48,7 +50,7 @@ bool HavePanda() {
 }
 
 TEST(RobotAcm, WritesAnSrdfAndASummary) {
-  if (!HavePanda()) GTEST_SKIP() << "the shared robot descriptions (../shared/robots) are absent";
+  if (!HavePanda()) LR_MISSING_TOOL() << "the shared robot descriptions (../shared/robots) are absent";
   const fs::path srdf = fs::temp_directory_path() / "lr-robot-acm-panda.srdf";
   const Result r = Lightrocks("robot acm " + kPanda + " --samples 2000 -o '" + srdf.string() + "'");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -73,7 +75,7 @@ TEST(RobotAcm, WritesAnSrdfAndASummary) {
 }
 
 TEST(RobotAcm, TwoRunsGiveTheSameBytes) {
-  if (!HavePanda()) GTEST_SKIP() << "the shared robot descriptions (../shared/robots) are absent";
+  if (!HavePanda()) LR_MISSING_TOOL() << "the shared robot descriptions (../shared/robots) are absent";
   const Result first = Lightrocks("robot acm " + kPanda + " --samples 1500 --seed 9");
   const Result second = Lightrocks("robot acm " + kPanda + " --samples 1500 --seed 9");
   ASSERT_EQ(first.status, 0);

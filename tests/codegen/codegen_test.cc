@@ -10,6 +10,7 @@
 
 #include "cli/driver.h"
 #include "codegen/generator.h"
+#include "tests/missing_tool.h"
 
 namespace lr {
 namespace {
@@ -221,13 +222,15 @@ TEST(Codegen, HostileNamesCompileInCppAndJava) {
     EXPECT_EQ(std::system(("javac -Xlint:all -Werror -d '" + (dir / "classes").string() + "'" + sources +
                            " > /dev/null 2>&1").c_str()),
               0);
+  } else if (testing_util::MissingToolFails()) {
+    ADD_FAILURE() << "javac is not installed under CI (CI=true; Debian default-jdk-headless)";
   }
   fs::remove_all(dir);
 }
 
 TEST(Codegen, CompactJavaOfTheNxtCaseStudyCompiles) {
   if (std::system("javac -version > /dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "javac is not installed (Debian default-jdk-headless; .ci/run installs it)";
+    LR_MISSING_TOOL() << "javac is not installed (Debian default-jdk-headless; .ci/run installs it)";
   }
   for (const char* folder : {"/models/nxt", "/models/assembly"}) {
     auto run = RunCheck(CheckOptionsFor({kSource + folder}, {kSource + "/models"}));
@@ -254,7 +257,7 @@ TEST(Codegen, CompactJavaOfTheNxtCaseStudyCompiles) {
 TEST(Codegen, QtScxmlCompilerAcceptsEveryShippedModel) {
   const char* qscxmlc = "/usr/lib/qt6/libexec/qscxmlc";
   if (!fs::exists(qscxmlc)) {
-    GTEST_SKIP() << "Qt's SCXML compiler is not installed (Debian libqt6scxml6-bin; .ci/run installs it)";
+    LR_MISSING_TOOL() << "Qt's SCXML compiler is not installed (Debian libqt6scxml6-bin; .ci/run installs it)";
   }
   auto run = RunCheck(CheckOptionsFor({kSource + "/models/assembly", kSource + "/models/nxt"},
                                       {kSource + "/models"}));

@@ -20,6 +20,7 @@
 #include "analysis/statechart.h"
 #include "cli/driver.h"
 #include "codegen/generator.h"
+#include "tests/missing_tool.h"
 
 namespace lr {
 namespace {
@@ -345,12 +346,14 @@ TEST(Promela, HostileNamesAreMangled) {
     Tally tally;
     CrossCheck(*run, "hostile", Roots::kCoverAll, tally);
     EXPECT_EQ(tally.instances, 1u);
+  } else if (testing_util::MissingToolFails()) {
+    ADD_FAILURE() << "spin is not on PATH under CI (CI=true; Debian package spin)";
   }
   fs::remove_all(dir);
 }
 
 TEST(Promela, SpinAgreesWithTheAnalysisOnTheCaseStudies) {
-  if (!HaveSpin()) GTEST_SKIP() << "spin is not on PATH (Debian package spin; .ci/run installs it)";
+  if (!HaveSpin()) LR_MISSING_TOOL() << "spin is not on PATH (Debian package spin; .ci/run installs it)";
   Tally tally;
   for (const char* folder : {"assembly", "nxt"}) {
     auto run = RunCheck(CheckOptionsFor({kSource + "/models/" + folder}, {kSource + "/models"}));
@@ -367,7 +370,7 @@ TEST(Promela, SpinAgreesWithTheAnalysisOnTheCaseStudies) {
 // unreachable outcome, a stuck skill nested in a task, a livelock, and a retry loop that is not
 // one.
 TEST(Promela, SpinAgreesWithTheAnalysisOnTheFaultyExamples) {
-  if (!HaveSpin()) GTEST_SKIP() << "spin is not on PATH (Debian package spin; .ci/run installs it)";
+  if (!HaveSpin()) LR_MISSING_TOOL() << "spin is not on PATH (Debian package spin; .ci/run installs it)";
   std::vector<std::string> files;
   for (const char* file :
        {"GripNoRetry.skill", "RetryGrip.skill", "SpinForever.skill", "StuckTask.task"}) {
@@ -484,7 +487,7 @@ std::map<std::string, std::string> RandomModel(std::mt19937& random, const std::
 }
 
 TEST(Promela, SpinAgreesWithTheAnalysisOnRandomNets) {
-  if (!HaveSpin()) GTEST_SKIP() << "spin is not on PATH (Debian package spin; .ci/run installs it)";
+  if (!HaveSpin()) LR_MISSING_TOOL() << "spin is not on PATH (Debian package spin; .ci/run installs it)";
   const auto began = std::chrono::steady_clock::now();
   std::mt19937 random(20261214);
   Tally tally;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <random>
 
+#include "cli/config.h"
 #include "cli/driver.h"
 #include "tests/frontend/test_util.h"
 
@@ -37,7 +38,18 @@ TEST(HostileInput, RandomTokenSoupGivesDiagnostics) {
       text += ' ';
     }
     auto p = ParseText(text);
-    SUCCEED();
+    // No crash, and what is wrong is said: at least one error, every finding inside the file.
+    std::size_t errors = 0;
+    for (const Diagnostic& d : p->diagnostics) {
+      errors += d.severity == Severity::kError;
+      ASSERT_TRUE(d.span.valid()) << "round " << round << ": " << d.message << "\n" << text;
+      EXPECT_EQ(d.span.file, 0u) << "round " << round;
+      EXPECT_LE(d.span.begin, d.span.end) << "round " << round << ": " << d.message;
+      EXPECT_LE(d.span.end, text.size()) << "round " << round << ": " << d.message;
+      EXPECT_FALSE(d.message.empty()) << "round " << round;
+    }
+    EXPECT_GE(errors, 1u) << "round " << round << " parsed without an error:\n" << text;
+    EXPECT_LE(p->diagnostics.size(), 102u) << "round " << round;
   }
 }
 
@@ -70,6 +82,53 @@ TEST(HostileInput, InvalidUtf8InCommentsAndStrings) {
   std::vector<Code> codes;
   for (const Diagnostic& d : p->diagnostics) codes.push_back(d.code);
   EXPECT_EQ(codes, (std::vector<Code>{Code::LR001, Code::LR001}));
+}
+
+// lightrocks.toml from memory (found by tests/fuzz/fuzz_config.cc): a gate must be a number it
+// can compare with, and a refusal says why on one line whatever the text quoted in it holds.
+TEST(HostileInput, ConfigRefusesGatesThatAreNotFinite) {
+  std::string error;
+  EXPECT_FALSE(ParseConfig("/cfg/lightrocks.toml", "[thresholds]\nmin_success_probability = nan\n",
+                           error));
+  EXPECT_NE(error.find("`min_success_probability` must be a number in [0, 1]"), std::string::npos)
+      << error;
+  for (const char* time : {"nan s", "inf s", "-inf s", "infinity ms", "1e999 s"}) {
+    error.clear();
+    const std::string text =
+        "[thresholds.ScrewAssembly]\nmax_expected_cycle_time = \"" + std::string(time) + "\"\n";
+    EXPECT_FALSE(ParseConfig("/cfg/lightrocks.toml", text, error)) << time;
+    EXPECT_NE(error.find("must be a duration such as"), std::string::npos) << error;
+  }
+  const auto fine = ParseConfig("/cfg/lightrocks.toml",
+                                "[thresholds]\nmax_expected_cycle_time = \"0x1p3 s\"\n", error);
+  ASSERT_TRUE(fine) << error;
+  EXPECT_EQ(fine->thresholds.max_expected_cycle_seconds, 8.0);
+}
+
+TEST(HostileInput, ConfigErrorsStayOnOneLine) {
+  for (const char* text : {"roots = [t\n]\n", "[severity]\n\"LR\\n409\" = \"off\"\n",
+                           "[thresholds]\nmax_expected_cycle_time = \"1\\r\\n s\"\n",
+                           "a = \"\x01\"\nb = \x02\n"}) {
+    std::string error;
+    EXPECT_FALSE(ParseConfig("/cfg/lightrocks.toml", text, error)) << text;
+    EXPECT_FALSE(error.empty()) << text;
+    EXPECT_EQ(error.find_first_of("\n\r\x01\x02"), std::string::npos) << error;
+  }
+  std::string error;
+  EXPECT_FALSE(ParseConfig("/cfg/lightrocks.toml", "roots = [t\n]\n", error));
+  EXPECT_NE(error.find("saw 't\\n'"), std::string::npos) << error;
+}
+
+TEST(HostileInput, ConfigFromMemoryResolvesPathsAgainstItsFile) {
+  std::string error;
+  const auto config = ParseConfig("/cfg/sub/lightrocks.toml",
+                                  "roots = [\"models\", \"../lib\"]\n[severity]\nlr409 = \"off\"\n",
+                                  error);
+  ASSERT_TRUE(config) << error;
+  EXPECT_EQ(config->path, "/cfg/sub/lightrocks.toml");
+  EXPECT_EQ(config->roots, (std::vector<std::string>{"/cfg/sub/models", "/cfg/lib"}));
+  ASSERT_EQ(config->severity.size(), 1u);
+  EXPECT_FALSE(config->severity.begin()->second.has_value());
 }
 
 }  // namespace

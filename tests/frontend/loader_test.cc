@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "cli/driver.h"
 #include "frontend/loader.h"
@@ -142,6 +143,189 @@ TEST(Loader, SymbolTableIndexesModelsPackagesAndInterfaces) {
   EXPECT_TRUE(table.PackageExists("r"));
   ASSERT_NE(table.FindInterface("r.R.G"), nullptr);
   EXPECT_TRUE(table.FindInterface("r.R.G")->robot_api);
+}
+
+// --- in-memory sources (SourceOverlays) ---
+
+TEST(SourceOverlays, PathsAreComparedAbsoluteAndNormal) {
+  SourceOverlays overlays;
+  overlays.Set("/lib/demo/./x/../Open.action", "a");
+  ASSERT_NE(overlays.Find("/lib/demo/Open.action"), nullptr);
+  EXPECT_EQ(*overlays.Find("//lib//demo/Open.action"), "a");
+  EXPECT_EQ(overlays.Find("/lib/demo/open.action"), nullptr);
+  overlays.Set("relative/R.cd", "b");
+  ASSERT_NE(overlays.Find((fs::current_path() / "relative/R.cd").string()), nullptr);
+  overlays.Set("/lib/demo/Open.action", "replaced");
+  EXPECT_EQ(overlays.size(), 2u);
+  EXPECT_EQ(*overlays.Find("/lib/demo/Open.action"), "replaced");
+  EXPECT_TRUE(overlays.Erase("/lib/demo/Open.action"));
+  EXPECT_FALSE(overlays.Erase("/lib/demo/Open.action"));
+  EXPECT_EQ(overlays.Find("/lib/demo/Open.action"), nullptr);
+}
+
+TEST(SourceOverlays, FoldersExistWhereOverlaysLie) {
+  SourceOverlays overlays;
+  overlays.Set("/lib/a/b/Deep.skill", "");
+  overlays.Set("/lib/a.skill", "");
+  overlays.Set("/lib/a/Top.task", "");
+  overlays.Set("/lib/z/Z.cd", "");
+  EXPECT_TRUE(overlays.HoldsFolder("/lib"));
+  EXPECT_TRUE(overlays.HoldsFolder("/lib/a/"));
+  EXPECT_TRUE(overlays.HoldsFolder("/"));
+  EXPECT_FALSE(overlays.HoldsFolder("/lib/a/b/Deep.skill"));
+  EXPECT_FALSE(overlays.HoldsFolder("/li"));
+  std::vector<std::string> listed;
+  for (const SourceOverlays::Entry& e : overlays.List("/lib")) {
+    listed.push_back(e.name + (e.is_folder ? "/" : ""));
+  }
+  // `a.skill` sorts between `a` and `a/b`: the folder `a` is still listed once.
+  EXPECT_EQ(listed, (std::vector<std::string>{"a/", "a.skill", "z/"}));
+  ASSERT_EQ(overlays.List("/lib/a").size(), 2u);
+  EXPECT_TRUE(overlays.List("/elsewhere").empty());
+}
+
+TEST(SourceOverlays, AFolderIsNoOverlayPath) {
+  SourceOverlays overlays;
+  EXPECT_THROW(overlays.Set("/lib/demo/", "x"), std::invalid_argument);
+  EXPECT_THROW(overlays.Set("/lib/..", "x"), std::invalid_argument);
+  EXPECT_THROW(overlays.Set("", "x"), std::invalid_argument);
+  EXPECT_TRUE(overlays.empty());
+}
+
+TEST(Loader, OverlayStandsInForItsFile) {
+  TempDir dir("overlay-over-file");
+  dir.Write("demo/Open.action", kOpen);
+  SourceOverlays overlays;
+  // The unsaved buffer renamed the model: the file on disk does not count.
+  std::string renamed = kOpen;
+  renamed.replace(renamed.find("Open"), 4, "Shut");
+  overlays.Set((dir.path() / "demo/Open.action").string(), renamed);
+  LoadOptions options;
+  options.paths = {dir.path().string()};
+  options.overlays = &overlays;
+  DiagnosticSink sink;
+  ModelSet set = LoadModels(options, sink);
+  ASSERT_EQ(set.files.size(), 1u);
+  EXPECT_EQ(set.sources.file(set.files[0].id).text(), renamed);
+  EXPECT_EQ(set.files[0].display_path, (dir.path() / "demo/Open.action").generic_string());
+  ASSERT_EQ(sink.diagnostics().size(), 1u);
+  EXPECT_EQ(sink.diagnostics()[0].code, Code::LR005);
+}
+
+TEST(Loader, OverlayWithoutFileIsFoundBesideTheFiles) {
+  TempDir dir("overlay-new-file");
+  dir.Write("demo/Open.action", kOpen);
+  dir.Write("demo/Use.skill",
+            "package demo;\nskill Use {\n  outcomes done;\n  Close c;\n  start -> c;\n  c -> done;\n}\n");
+  std::string close = kOpen;
+  close.replace(close.find("Open"), 4, "Close");
+  SourceOverlays overlays;
+  overlays.Set((dir.path() / "demo/Close.action").string(), close);
+  // In a folder that does not exist on disk either.
+  overlays.Set((dir.path() / "extra/New.cd").string(),
+               "package extra;\nclassdiagram New {\n  interface I { void f(); }\n}\n");
+  CheckOptions options = CheckOptionsFor({dir.path().string()});
+  auto unknown = [](const CheckRun& run) {  // LR101: `Close` names no model
+    const auto codes = Codes(run);
+    return std::count(codes.begin(), codes.end(), "LR101");
+  };
+  EXPECT_EQ(unknown(*RunCheck(options)), 1);
+  options.overlays = &overlays;
+  auto run = RunCheck(options);
+  EXPECT_EQ(unknown(*run), 0);
+  std::vector<std::string> paths;
+  for (const LoadedFile& file : run->models.files) {
+    paths.push_back(fs::path(file.display_path).lexically_relative(dir.path()).generic_string());
+  }
+  EXPECT_EQ(paths, (std::vector<std::string>{"demo/Close.action", "demo/Open.action",
+                                             "demo/Use.skill", "extra/New.cd"}));
+  EXPECT_EQ(run->requested_files, 4u);
+  EXPECT_FALSE(run->has_fatal_io_problem());
+}
+
+TEST(Loader, LibraryInMemoryAloneLoadsWithoutTheDisk) {
+  const std::string root = "/nonexistent/lightrocks-overlay-library";
+  SourceOverlays overlays;
+  overlays.Set(root + "/demo/Open.action", kOpen);
+  overlays.Set(root + "/demo/notes.txt", "not a model");
+  overlays.Set(root + "/other/Misplaced.action", std::string(kOpen).replace(21, 4, "Misplaced"));
+  LoadOptions options;
+  options.paths = {root};
+  options.overlays = &overlays;
+  options.use_disk = false;
+  DiagnosticSink sink;
+  ModelSet set = LoadModels(options, sink);
+  EXPECT_TRUE(set.io_problems.empty());
+  ASSERT_EQ(set.files.size(), 2u);
+  EXPECT_EQ(set.files[0].display_path, root + "/demo/Open.action");
+  EXPECT_EQ(set.files[0].folder_package, "demo");
+  EXPECT_TRUE(set.files[0].requested);
+  EXPECT_EQ(set.files[1].folder_package, "other");
+  ASSERT_EQ(sink.diagnostics().size(), 1u);  // `package demo` in the folder `other`
+  EXPECT_EQ(sink.diagnostics()[0].code, Code::LR006);
+  EXPECT_EQ(set.roots, std::vector<std::string>{root});
+
+  // A lone overlay file finds its root from its package, and extra files may be overlays too.
+  options.paths = {root + "/demo/Open.action"};
+  options.extra_files = {root + "/other/Misplaced.action"};
+  DiagnosticSink lone_sink;
+  ModelSet lone = LoadModels(options, lone_sink);
+  EXPECT_TRUE(lone.io_problems.empty());
+  ASSERT_EQ(lone.files.size(), 2u);
+  EXPECT_EQ(lone.files[0].folder_package, "demo");
+  EXPECT_TRUE(lone.files[0].requested);
+  EXPECT_FALSE(lone.files[1].requested);
+}
+
+TEST(Loader, WithoutTheDiskFilesDoNotExist) {
+  TempDir dir("no-disk");
+  dir.Write("demo/Open.action", kOpen);
+  LoadOptions options;
+  options.paths = {dir.path().string()};
+  options.use_disk = false;
+  DiagnosticSink sink;
+  ModelSet set = LoadModels(options, sink);
+  EXPECT_TRUE(set.files.empty());
+  ASSERT_EQ(set.io_problems.size(), 1u);
+  EXPECT_TRUE(set.io_problems[0].fatal);
+  EXPECT_NE(set.io_problems[0].message.find("does not exist"), std::string::npos);
+}
+
+TEST(Loader, OverlaysAreExcludedAndCappedAsFiles) {
+  const std::string root = "/nonexistent/lightrocks-overlay-limits";
+  SourceOverlays overlays;
+  overlays.Set(root + "/demo/Open.action", kOpen);
+  overlays.Set(root + "/skipped/Gone.action", "not even a model");
+  overlays.Set(root + "/demo/Big.skill", std::string(3u << 20, ' '));
+  LoadOptions options;
+  options.paths = {root};
+  options.exclude = {root + "/skipped/**"};
+  options.max_file_bytes = 2u << 20;
+  options.overlays = &overlays;
+  options.use_disk = false;
+  DiagnosticSink sink;
+  ModelSet set = LoadModels(options, sink);
+  ASSERT_EQ(set.files.size(), 2u);  // Big.skill (not read) and Open.action
+  ASSERT_EQ(sink.diagnostics().size(), 1u);
+  EXPECT_EQ(sink.diagnostics()[0].code, Code::LR001);
+  EXPECT_NE(sink.diagnostics()[0].message.find("limited to 2 MiB"), std::string::npos);
+}
+
+TEST(Loader, OverlayFileReplacesAFolderOfTheSameName) {
+  TempDir dir("overlay-over-folder");
+  dir.Write("demo/Odd.action/Inner.action", kOpen);
+  SourceOverlays overlays;
+  std::string odd = kOpen;
+  odd.replace(odd.find("Open"), 4, "Odd");
+  overlays.Set((dir.path() / "demo/Odd.action").string(), odd);
+  LoadOptions options;
+  options.paths = {dir.path().string()};
+  options.overlays = &overlays;
+  DiagnosticSink sink;
+  ModelSet set = LoadModels(options, sink);
+  ASSERT_EQ(set.files.size(), 1u);
+  EXPECT_EQ(set.sources.file(set.files[0].id).text(), odd);
+  EXPECT_TRUE(sink.diagnostics().empty());
 }
 
 }  // namespace

@@ -239,3 +239,115 @@ TEST(Parser, SpansCoverTheirNodes) {
 
 }  // namespace
 }  // namespace lr
+
+namespace lr {
+namespace {
+
+using testing_util::LexAll;
+using testing_util::ParseText;
+
+// One mistake, one finding: a missing brace is reported where it is missing, and the rest of
+// the file parses as written.
+TEST(BraceRecovery, MissingCloseBeforeASectionIsOneFindingAndTheNetParses) {
+  auto p = ParseText(R"(package a;
+skill S {
+  parameters {
+    Pose target;
+  outcomes done, failed;
+  MoveTo go;
+  start -> go (target = target);
+  go -> done;
+}
+)");
+  ASSERT_EQ(p->codes, std::vector<std::string>{"LR003@4:17"}) << p->diagnostics[0].message;
+  EXPECT_EQ(p->diagnostics[0].message,
+            "expected `}` to close `parameters` before keyword `outcomes`");
+  ASSERT_EQ(p->diagnostics[0].notes.size(), 1u);
+  EXPECT_EQ(p->diagnostics[0].notes[0].message, "this `{` is never closed");
+  const auto& net = std::get<ast::Net>(p->file.model);
+  EXPECT_EQ(net.parameters.parameters.size(), 1u);
+  EXPECT_EQ(net.outcomes.size(), 2u);
+  EXPECT_EQ(net.nodes.size(), 1u);
+  EXPECT_EQ(net.transitions.size(), 2u);
+}
+
+TEST(BraceRecovery, MissingCloseIsFoundByIndentationWhereNoKeywordTellsIt) {
+  auto p = ParseText(R"(package a;
+classdiagram D {
+  interface Arm {
+    void moveTo(Pose target);
+  interface Gripper {
+    void open();
+  }
+}
+)");
+  ASSERT_EQ(p->codes, std::vector<std::string>{"LR003@4:30"});
+  const auto& cd = std::get<ast::ClassDiagram>(p->file.model);
+  ASSERT_EQ(cd.interfaces.size(), 2u);
+  EXPECT_EQ(cd.interfaces[0].methods.size(), 1u);
+  EXPECT_EQ(cd.interfaces[1].methods.size(), 1u);
+}
+
+TEST(BraceRecovery, MissingOpenIsAssumedAndTheBlockParses) {
+  auto p = ParseText(R"(package a;
+action A
+  parameters
+    Arm arm;
+  }
+  execution {
+    arm.stop();
+  }
+  exit done: true;
+}
+)");
+  ASSERT_EQ(p->codes, (std::vector<std::string>{"LR003@2:9", "LR003@3:13"}));
+  EXPECT_EQ(p->diagnostics[0].message,
+            "expected `{` to open action `A`, found keyword `parameters`");
+  const auto& action = std::get<ast::Action>(p->file.model);
+  EXPECT_EQ(action.parameters.parameters.size(), 1u);
+  EXPECT_EQ(action.execution.size(), 1u);
+  EXPECT_EQ(action.exits.size(), 1u);
+}
+
+TEST(BraceRecovery, UnclosedBlocksAtTheEndAreOneFinding) {
+  auto p = ParseText(R"(package a;
+action A {
+  execution {
+    arm.stop();
+)");
+  ASSERT_EQ(p->codes, std::vector<std::string>{"LR003@4:16"});
+  EXPECT_EQ(p->diagnostics[0].message, "expected `}` to close `execution`, found end of file");
+}
+
+TEST(BraceRecovery, FlatLayoutIsNeverMistakenForAMissingBrace) {
+  auto p = ParseText(R"(package a;
+skill S {
+parameters {
+Pose target;
+}
+outcomes done;
+MoveTo go;
+start -> go;
+go -> done;
+}
+)");
+  EXPECT_TRUE(p->codes.empty()) << ::testing::PrintToString(p->codes);
+}
+
+TEST(UnitSpelling, CommonSpellingsSuggestTheUnit) {
+  std::vector<Diagnostic> diagnostics;
+  LexAll("200 mm/sec 1 m/sec 3 sec 90 degrees", &diagnostics);
+  std::vector<std::string> helps;
+  for (const Diagnostic& d : diagnostics) helps.push_back(d.help.value_or(""));
+  EXPECT_EQ(helps, (std::vector<std::string>{"did you mean `mm/s`?", "did you mean `m/s`?",
+                                             "did you mean `s`?", "did you mean `deg`?"}));
+  // A unit divided by a name stays a division.
+  diagnostics.clear();
+  const std::vector<Token> tokens = LexAll("5 mm/t", &diagnostics);
+  EXPECT_TRUE(diagnostics.empty());
+  ASSERT_EQ(tokens.size(), 3u);
+  EXPECT_EQ(tokens[0].unit_text, "mm");
+}
+
+}  // namespace
+}  // namespace lr

@@ -9,10 +9,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <pugixml.hpp>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "reports/html/charts.h"
@@ -305,6 +307,170 @@ TEST(HtmlReport, FaultyLibraryMarksUnreachableNodesAndDeadTransitions) {
   EXPECT_EQ(Count(page, "//div[contains(@class,'trace')]"), 0u);
 }
 
+// The lightbulb case study as a new user reports it: from its folder, on `.`, with the cell
+// (issue 14, item 5).
+class LightbulbReport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const fs::path page = fs::temp_directory_path() / "lr_report_test_lightbulb.html";
+    fs::remove(page);
+    const std::string command = "cd '" + kRoot + "/models/assembly/lightbulb' && '" LR_BINARY
+                                "' report --workcell ../../cells/LightbulbCell.workcell . "
+                                "../../cells/LightbulbCell.workcell -o '" +
+                                page.string() + "' > /dev/null 2>&1";
+    const int status = std::system(command.c_str());
+    exit_code_ = WEXITSTATUS(status);
+    html_ = new std::string(Slurp(page.string()));
+  }
+  static void TearDownTestSuite() { delete html_; }
+  static std::string* html_;
+  static int exit_code_;
+};
+std::string* LightbulbReport::html_ = nullptr;
+int LightbulbReport::exit_code_ = -1;
+
+// The text of an element and everything in it.
+std::string AllText(pugi::xml_node node) {
+  std::string text;
+  for (const pugi::xpath_node& t : node.select_nodes(".//text()")) text += t.node().value();
+  return text;
+}
+
+TEST_F(LightbulbReport, TitleNamesTheProcessAndTheFolderNotDot) {
+  Page page(*html_);
+  ASSERT_TRUE(page.parsed) << page.parsed.description();
+  EXPECT_EQ(exit_code_, 0);
+  EXPECT_STREQ(page.One("//title").text().get(), "LightRocks report: ScrewInLightbulb (lightbulb)");
+  EXPECT_STREQ(page.One("//header/h1").text().get(),
+               "LightRocks report: ScrewInLightbulb (lightbulb)");
+}
+
+TEST_F(LightbulbReport, OpensOnTheTopLevelProcess) {
+  Page page(*html_);
+  const pugi::xpath_node_set shown = page.All("//section[@id='diagrams']/div[@class='net']");
+  ASSERT_EQ(shown.size(), 1u);  // the others are hidden until chosen
+  EXPECT_STREQ(shown.first().node().attribute("data-name").value(),
+               "assembly.lightbulb.ScrewInLightbulb");
+  EXPECT_STREQ(shown.first().node().attribute("id").value(), "net-0");  // the script shows net 0
+  EXPECT_STREQ(page.One("//select[@id='net-select']/option").text().get(),
+               "process assembly.lightbulb.ScrewInLightbulb");
+}
+
+TEST_F(LightbulbReport, EverySubNetHasItsSimulatedExpectedTime) {
+  Page page(*html_);
+  std::size_t nets = 0;
+  for (const pugi::xpath_node& div : page.All("//div[@class='net-probability']")) {
+    const std::string net = div.node().attribute("data-net").value();
+    const std::string line = div.node().child("p").text().get();
+    const std::size_t at = line.find("expected time ");
+    ASSERT_NE(at, std::string::npos) << net << ": " << line;
+    EXPECT_GT(std::stod(line.substr(at + 14)), 0.5) << net << ": " << line;  // each moves the arm
+    ++nets;
+  }
+  EXPECT_EQ(nets, 6u);  // the process, its four tasks and PressSwitch
+}
+
+TEST_F(LightbulbReport, IdenticalMotionsAreOneRowWithTheirCount) {
+  Page page(*html_);
+  const pugi::xpath_node_set rows = page.All("//table[@class='motions']/tr[td]");
+  ASSERT_GT(rows.size(), 5u);
+  std::set<std::string> seen;
+  std::size_t runs = 0, repeated = 0;
+  for (const pugi::xpath_node& row : rows) {
+    std::string cells;
+    for (const pugi::xml_node td : row.node().children("td")) cells += AllText(td) + "\n";
+    EXPECT_TRUE(seen.insert(cells).second) << "a repeated row:\n" << cells;
+    const std::size_t count = std::stoul(row.node().attribute("data-runs").value());
+    EXPECT_STREQ(row.node().select_node("td[@class='num runs']").node().text().get(),
+                 ("×" + std::to_string(count)).c_str());
+    runs += count;
+    repeated += count > 1;
+  }
+  EXPECT_GT(repeated, 0u);  // the exhaustive run meets the motions after `screw` three times
+  // The counts add up to the motions checked.
+  const std::string summary = page.One("//p[@class='motions-summary']").text().get();
+  EXPECT_EQ(summary.rfind(std::to_string(runs) + " motions checked", 0), 0u) << summary;
+}
+
+TEST_F(LightbulbReport, OkMotionsBelowTheMinimumClearanceSayWhy) {
+  Page page(*html_);
+  std::size_t explained = 0;
+  for (const pugi::xpath_node& row : page.All("//table[@class='motions']/tr[td]")) {
+    const pugi::xml_node tr = row.node();
+    const std::string where = tr.child("td").text().get();
+    const pugi::xml_node verdict = tr.select_node("td[@class='verdict']").node();
+    ASSERT_TRUE(verdict) << where;
+    const std::string clearance = tr.select_node("td[@class='num'][1]").node().text().get();
+    const bool below = clearance != "—" && std::stod(clearance) < 10;
+    const pugi::xml_node why = verdict.child("div");
+    const bool ok = std::string(verdict.text().get()) == "ok";
+    EXPECT_EQ(static_cast<bool>(why), ok && below) << where << " at " << clearance;
+    if (!why) continue;
+    ++explained;
+    const std::string text = why.text().get();
+    EXPECT_EQ(text.rfind(clearance + " between `", 0), 0u) << text;  // what, and where
+    EXPECT_NE(text.find("is below the minimum clearance of 10 mm, and that is ok: "),
+              std::string::npos)
+        << text;
+    if (where == "activate/press/push") {  // compliant, 3 mm from the switch
+      EXPECT_NE(text.find("compliant motion is meant to end in contact"), std::string::npos)
+          << text;
+      EXPECT_NE(text.find("bulb with lampHolder"), std::string::npos) << text;
+    } else {
+      EXPECT_NE(text.find("checked at the taught poses (LR607)"), std::string::npos) << text;
+    }
+  }
+  EXPECT_EQ(explained, 2u);  // the push and the lift off the switch
+}
+
+// A finding in a process transition's assignments colours the transition and the node it
+// assigns, as a finding at a skill's transition colours its source node.
+TEST(HtmlReport, FindingsOnProcessTransitionsColourTheProcessDiagram) {
+  const fs::path dir = fs::temp_directory_path() / "lr_report_test_transition";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "BadBulb.process")
+      << "import assembly.lightbulb.PickUpBulb;\nimport assembly.lightbulb.DeliverBulb;\n"
+         "import domain.Assembly;\n\nprocess BadBulb {\n  parameters {\n    Workpiece bulb;\n  }\n"
+         "  outcomes delivered, failed;\n\n  PickUpBulb pickUp;\n  DeliverBulb deliver;\n\n"
+         "  start -> pickUp (aboveBulb = @aboveBulb, bulbPose = @graspBulb);\n"
+         "  pickUp:pickedUp -> deliver (viaPose = @transit, aboveThread = @aboveThread,\n"
+         "                              threadPose = @thread, bogus = @thread);\n"
+         "  pickUp:notPickedUp -> failed;\n  deliver:delivered -> delivered;\n"
+         "  deliver:notDelivered -> failed;\n}\n";
+  ReportCommandOptions options;
+  options.verify.check.check.paths = {dir.string()};
+  options.verify.check.check.roots = {dir.string(), kRoot + "/models"};
+  options.output = (dir / "report.html").string();
+  std::ostringstream out, err;
+  EXPECT_EQ(RunReportCommand(options, out, err), 1) << err.str();
+  Page page(Slurp(options.output));
+  ASSERT_TRUE(page.parsed);
+  const pugi::xml_node finding = page.One("//article[@data-code='LR304']");
+  ASSERT_TRUE(finding);
+  const std::string process = NetId(page, "BadBulb");
+  ASSERT_EQ(process, "net-0");
+  // The finding links to the process diagram, which lists it under `deliver`.
+  EXPECT_STREQ(finding.select_node(".//p[@class='see']/a").node().attribute("href").value(),
+               "#net-0");
+  EXPECT_NE(std::string(page.One("//div[@id='net-0']/ul[@class='net-findings']/li").text().get())
+                .find("deliver"),
+            std::string::npos);
+  const pugi::xml_node deliver = DiagramNode(page, process, "deliver");
+  ASSERT_TRUE(deliver);
+  EXPECT_TRUE(HasClass(deliver, "sev-error"));
+  EXPECT_FALSE(HasClass(DiagramNode(page, process, "pickUp"), "sev-error"));
+  // The edge `pickUp:pickedUp -> deliver` (the second: start's is the first) is red too.
+  std::vector<std::string> coloured;
+  for (const pugi::xpath_node& edge : page.All(
+           "//div[@id='net-0']//*[local-name()='g' and contains(@class,'edge') and "
+           "contains(@class,'sev-error')]")) {
+    coloured.push_back(edge.node().attribute("id").value());
+  }
+  EXPECT_EQ(coloured, (std::vector<std::string>{"d-0-e1"}));
+  fs::remove_all(dir);
+}
+
 html::ReportData Hostile() {
   const std::string evil = "<script>alert('x')</script>&amp;\"";
   html::ReportData data;
@@ -328,12 +494,16 @@ html::ReportData Hostile() {
   net.nodes = {{html::NetNode::Kind::kStart, "start", "", "", -1, -1, "", false, {}},
                {html::NetNode::Kind::kNode, evil, evil, "skill", 0, -1, "error", false, {0}},
                {html::NetNode::Kind::kOutcome, evil, "", "", -1, -1, "", false, {}}};
-  net.edges = {{0, 1, "", false}, {1, 2, evil, true}};
+  net.edges = {{0, 1, "", false, ""}, {1, 2, evil, true, evil}};
   data.nets.push_back(net);
   data.workcell = evil;
   data.poses.push_back({evil, evil, evil, 0.02, evil, 10});
   data.motions.push_back(
-      {evil, evil, evil, evil, evil, evil, 1, 0.01, {{0, 0.01, false}, {1, 0, true}}, evil});
+      {evil, evil, evil, evil, evil, evil, 1, 0.01, {{0, 0.01, false}, {1, 0, true}}, evil, evil});
+  // An ok compliant motion closer than the minimum: its explanation names bodies and contacts.
+  data.motions.push_back(
+      {evil, evil, evil, "compliant", "ok", evil, 1, 0.001, {{0, 0.001, false}}, evil, evil});
+  data.compliant_contacts = {evil};
   data.probabilities.push_back({evil, true, "", {{evil, 1}}, 0, 0, 2.0, 1, {evil}});
   html::Trace trace;
   trace.root = trace.mode = trace.end = evil;
@@ -358,6 +528,8 @@ TEST(HtmlReport, EscapesEveryString) {
   EXPECT_EQ(std::string(page.One("//title").text().get()), "<script>alert('x')</script>&amp;\"");
   EXPECT_EQ(std::string(page.One("//article//span[@class='message']").text().get()),
             "<script>alert('x')</script>&amp;\"");
+  const std::string why = page.One("//td[@class='verdict']/div[@class='why']").text().get();
+  EXPECT_NE(why.find("(<script>alert('x')</script>&amp;\")"), std::string::npos) << why;
   EXPECT_EQ(html.find("<script>alert"), std::string::npos);
   // In the trace data the markup characters are JSON escapes.
   EXPECT_NE(html.find("\\u003cscript\\u003ealert"), std::string::npos);
@@ -397,6 +569,43 @@ TEST(ExecutionView, ProjectsABoxOntoTopAndSide) {
   // Seen from above: the 200 x 100 mm rectangle, y up (negated on the page).
   EXPECT_EQ(html::ProjectedPath(box, true), "M0 -100 L200 -100 L200 0 L0 0 Z");
   EXPECT_EQ(html::ProjectedPath(box, false), "M0 -50 L200 -50 L200 0 L0 0 Z");
+}
+
+// Readable plots: labelled axes with ticks and units, the minimum labelled at its height.
+TEST(Charts, ClearancePlotHasLabelledAxesWithTicksAndUnits) {
+  const std::string svg = html::ClearancePlotSvg(
+      {{0, 0.043, false}, {0.25, 0.021, false}, {0.5, 0.003, false}, {1, 0.030, false}}, 0.01);
+  Page page(svg);
+  ASSERT_TRUE(page.parsed) << svg;
+  const pugi::xml_node root = page.One("/*");
+  EXPECT_GE(std::stod(root.attribute("width").value()), 300);
+  EXPECT_GE(std::stod(root.attribute("height").value()), 120);
+  // Clearance ticks from 0 over the largest value (43 mm) in round steps, with their labels.
+  std::vector<double> ticks;
+  std::map<double, double> tick_y;  // label → height of its tick
+  const pugi::xpath_node_set labels = page.All("//*[local-name()='text'][@class='tick-label y']");
+  const pugi::xpath_node_set marks = page.All("//*[local-name()='line'][@class='tick y']");
+  ASSERT_EQ(labels.size(), marks.size());
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    ticks.push_back(std::stod(labels[k].node().text().get()));
+    tick_y[ticks.back()] = std::stod(marks[k].node().attribute("y1").value());
+  }
+  EXPECT_EQ(ticks, (std::vector<double>{0, 10, 20, 30, 40, 50}));
+  std::vector<std::string> along;
+  for (const pugi::xpath_node& t : page.All("//*[local-name()='text'][@class='tick-label x']")) {
+    along.push_back(t.node().text().get());
+  }
+  EXPECT_EQ(along, (std::vector<std::string>{"0%", "25%", "50%", "75%", "100%"}));
+  EXPECT_STREQ(page.One("//*[local-name()='text'][@class='axis-title y']").text().get(),
+               "clearance (mm)");
+  EXPECT_NE(std::string(page.One("//*[local-name()='text'][@class='axis-title x']").text().get())
+                .find("% of"),
+            std::string::npos);
+  // The minimum: a line at the height of the 10 mm tick, labelled with its value.
+  const pugi::xml_node minimum = page.One("//*[local-name()='line'][@class='minimum']");
+  EXPECT_DOUBLE_EQ(std::stod(minimum.attribute("y1").value()), tick_y[10]);
+  EXPECT_STREQ(page.One("//*[local-name()='text'][@class='minimum-label']").text().get(),
+               "min 10 mm");
 }
 
 TEST(Charts, ClearancePlotMarksCollisions) {

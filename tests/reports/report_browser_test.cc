@@ -1,13 +1,17 @@
 // End to end in headless Chromium: `lightrocks report` of the screwing case study is loaded,
 // the page's test hook (`#test-step=N`) moves the slider, and the DOM Chromium serialises after
 // the scripts ran is checked; a screenshot is kept under the build folder for CI
-// (report-artifacts/, see docs/report.md). Skipped, with a message, only when Chromium is absent.
+// (report-artifacts/, see docs/report.md). Without Chromium: skipped with a message on a
+// developer's machine, a failure under CI (tests/missing_tool.h).
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
+
+#include "tests/missing_tool.h"
 
 namespace {
 
@@ -36,7 +40,7 @@ class ReportInBrowser : public ::testing::Test {
   void SetUp() override {
     chromium_ = Chromium();
     if (chromium_.empty())
-      GTEST_SKIP()
+      LR_MISSING_TOOL()
           << "chromium is not installed (Debian package `chromium`); the browser test is skipped";
     fs::create_directories(artifacts_);
     const std::string command = std::string("cd '") + LR_SOURCE_DIR + "' && '" + LR_BINARY +
@@ -129,6 +133,48 @@ TEST_F(ReportInBrowser, Screenshot) {
           "profile-shot");
   ASSERT_TRUE(fs::exists(shot));
   EXPECT_GT(fs::file_size(shot), 20'000u);  // a blank page compresses to a few kB
+}
+
+// The list of steps under the diagrams has two columns; the highlighted step must stay in its
+// own (issue 14, item 5): no step overflows or is split between columns, and none runs under
+// the step numbers of the second column, which sit in the gap between the columns. A script
+// appended to a copy of the page measures the layout Chromium made and writes it on <body>.
+TEST_F(ReportInBrowser, HighlightedStepStaysInItsColumn) {
+  const std::string probe = R"js(<script>
+(function () {
+  var items = Array.prototype.slice.call(document.querySelectorAll('#trace-0 ol.steps li'));
+  var list = document.querySelector('#trace-0 ol.steps').getBoundingClientRect();
+  var lefts = items.map(function (li) { return li.getBoundingClientRect().left; });
+  var first = Math.min.apply(null, lefts), second = Math.max.apply(null, lefts);
+  var indent = first - list.left;  // where the numbers of the first column are
+  var problems = [];
+  items.forEach(function (li) {
+    var r = li.getBoundingClientRect();
+    if (li.getClientRects().length !== 1) problems.push(li.id + ' is split');
+    if (li.scrollWidth > li.clientWidth + 1) problems.push(li.id + ' overflows');
+    if (second > first && r.left < second - 1 && r.right + indent > second + 1)
+      problems.push(li.id + ' runs under the next column');
+  });
+  document.body.setAttribute('data-step-layout', (second > first ? 'two columns' : 'one column') +
+                             (problems.length ? ': ' + problems.join(', ') : ''));
+})();
+</script>)js";
+  std::ifstream in(page_, std::ios::binary);
+  std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t body_end = html.rfind("</body>");
+  ASSERT_NE(body_end, std::string::npos);
+  html.insert(body_end, probe);
+  const fs::path probed = artifacts_ / "screwing-report-step-layout.html";
+  std::ofstream(probed, std::ios::binary) << html;
+  for (const char* width : {"700", "1400"}) {
+    const std::string dom =
+        Browser(std::string("--window-size=") + width + ",1400 --dump-dom 'file://" +
+                    probed.string() + "#test-step=3'",
+                "profile-layout");
+    ASSERT_FALSE(dom.empty()) << "chromium printed no DOM";
+    EXPECT_EQ(BodyAttribute(dom, "data-step-layout"), "two columns") << width << " px wide";
+  }
+  fs::remove(probed);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -117,12 +118,65 @@ TEST(Motion, DetourAroundAnObstacleIsFoundAndCollisionFree) {
   q1 << 1.5707, 0;
   const auto detour = PlanDetour(world, kin, q0, q1);
   ASSERT_TRUE(detour.has_value());
-  ASSERT_GE(detour->size(), 3u);
-  for (std::size_t i = 0; i + 1 < detour->size(); ++i) {
-    EXPECT_EQ(CheckPtp(world, kin, (*detour)[i], (*detour)[i + 1]).verdict,
+  const std::vector<Eigen::VectorXd>& waypoints = detour->waypoints;
+  ASSERT_GE(waypoints.size(), 3u);
+  EXPECT_EQ(waypoints.front(), q0);
+  EXPECT_EQ(waypoints.back(), q1);
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
+    EXPECT_EQ(CheckPtp(world, kin, waypoints[i], waypoints[i + 1]).verdict,
               MotionCheck::Verdict::kFree)
         << "segment " << i;
   }
+}
+
+// A detour is seeded from its own query: asked again after other queries it is the same path,
+// and the bound counts iterations, so exactly as many as the search took find that path again.
+TEST(Motion, DetourDependsOnlyOnItsQuery) {
+  Fixture f(PlanarArm());
+  ASSERT_TRUE(f.robot);
+  const double angle = M_PI / 4;
+  CollisionWorld world(*f.robot, Eigen::Isometry3d::Identity(), nullptr, f.robot->tip_link,
+                       {Box("post", {0.04, 0.04, 0.2}, {0.9 * std::cos(angle), 0.9 * std::sin(angle), 0})});
+  const Kinematics kin(*f.robot, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(2), q1(2);
+  q1 << 1.5707, 0;
+  const auto first = PlanDetour(world, kin, q0, q1);
+  ASSERT_TRUE(first.has_value());
+  // Other queries in between: the way back, the same ends in another context, other ends.
+  PlanOptions other_context;
+  other_context.context = 7;
+  Eigen::VectorXd q2(2);
+  q2 << 1.2, 0.3;
+  ASSERT_TRUE(PlanDetour(world, kin, q1, q0).has_value());
+  ASSERT_TRUE(PlanDetour(world, kin, q0, q1, other_context).has_value());
+  PlanDetour(world, kin, q2, q0);
+  const auto again = PlanDetour(world, kin, q0, q1);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->iterations, first->iterations);
+  EXPECT_EQ(again->waypoints, first->waypoints);
+
+  ASSERT_GT(first->iterations, 1u);
+  PlanOptions exact;
+  exact.max_iterations = first->iterations;
+  const auto bounded = PlanDetour(world, kin, q0, q1, exact);
+  ASSERT_TRUE(bounded.has_value());
+  EXPECT_EQ(bounded->waypoints, first->waypoints);
+  PlanOptions fewer;
+  fewer.max_iterations = first->iterations - 1;
+  EXPECT_FALSE(PlanDetour(world, kin, q0, q1, fewer).has_value());
+}
+
+// The seed is a hash of the query's content: the ends and the context, each value exactly.
+TEST(Motion, DetourSeedIsAHashOfTheQuery) {
+  Eigen::VectorXd a(2), b(2), c(2);
+  a << 0.0, 1.0;
+  b << -0.0, 1.0;  // the same configuration
+  c << 0.0, std::nextafter(1.0, 2.0);
+  EXPECT_EQ(DetourSeed(a, c, 0), DetourSeed(b, c, 0));
+  EXPECT_NE(DetourSeed(a, c, 0), DetourSeed(c, a, 0));
+  EXPECT_NE(DetourSeed(a, a, 0), DetourSeed(a, c, 0));
+  EXPECT_NE(DetourSeed(a, c, 0), DetourSeed(a, c, 1));
+  EXPECT_NE(ContentHash().Add("ab").Add("c").value(), ContentHash().Add("a").Add("bc").value());
 }
 
 TEST(Motion, NoDetourWhenTheGoalIsWalledOff) {
@@ -143,7 +197,9 @@ TEST(Motion, NoDetourWhenTheGoalIsWalledOff) {
   q1 << 1.45, 0.1;
   EXPECT_FALSE(world.Check(q0, false).in_collision);
   EXPECT_FALSE(world.Check(q1, false).in_collision);
-  EXPECT_FALSE(PlanDetour(world, kin, q0, q1, {0.3, 1}).has_value());
+  PlanOptions few;
+  few.max_iterations = 2000;
+  EXPECT_FALSE(PlanDetour(world, kin, q0, q1, few).has_value());
 }
 
 TEST(Kinematics, SolutionsOnlyOutsideTheLimitsAreReportedAsSuch) {

@@ -25,6 +25,7 @@
 #include "verification/internal/workcell_world.h"
 #include "verification/kinematic_cell.h"
 #include "verification/verify.h"
+#include "tests/missing_tool.h"
 
 namespace lr {
 namespace {
@@ -272,8 +273,8 @@ void CheckSetup(const RealSetup& s) {
 bool HaveRobots() { return fs::is_directory(kRobots); }
 
 #define REQUIRE_ROBOTS()                                                                   \
-  if (!HaveRobots()) GTEST_SKIP() << "the published robot descriptions are not at " << kRobots \
-                                  << " (../shared/robots next to the checkout)"
+  if (!HaveRobots()) LR_MISSING_TOOL() << "the published robot descriptions are not at " << kRobots \
+                                       << " (../shared/robots next to the checkout)"
 
 const char* kWsg =
     "  tool wsg urdf \"%R/wsg_50_description/urdf/wsg_50_mesh_collision.urdf\" mount iiwa_link_7 "

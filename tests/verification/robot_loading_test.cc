@@ -12,8 +12,10 @@
 #include <sstream>
 #include <thread>
 
+#include "verification/collision_matrix.h"
 #include "verification/internal/mesh.h"
 #include "verification/internal/robot_model.h"
+#include "tests/missing_tool.h"
 
 namespace lr::verification {
 namespace {
@@ -26,7 +28,7 @@ const fs::path kShared = fs::path(LR_SOURCE_DIR "/../shared/robots");
 
 #define SKIP_WITHOUT_PUBLISHED_ROBOTS()                                              \
   if (!fs::is_directory(kShared))                                                    \
-  GTEST_SKIP() << "the published robot descriptions are not at " << kShared.string() \
+  LR_MISSING_TOOL() << "the published robot descriptions are not at " << kShared.string() \
                << " (../shared/robots beside the checkout)"
 
 // A folder of its own for each test (CTest runs tests in parallel).
@@ -270,6 +272,35 @@ TEST(RobotChain, AnUnknownMountLinkIsLR610AtTheMountWithASuggestion) {
   EXPECT_EQ(found[0]->span, options.mount_span);
   EXPECT_NE(found[0]->message.find("no link `hnd` to mount the tool on"), std::string::npos);
   EXPECT_EQ(found[0]->help.value_or(""), "did you mean `hand`?");
+  ASSERT_EQ(found[0]->notes.size(), 1u);
+  EXPECT_EQ(found[0]->notes[0].message,
+            "its links are `base`, `link1`, `link2`, `link3`, `flange`, `hand`, `camera`, "
+            "`left_finger`, `right_finger` and `tcp`");
+}
+
+// `lightrocks robot acm --mount` with a link the robot does not have: the same list and
+// suggestion as a workcell's `mount` (it said only "give `--mount` one of the robot's links").
+TEST(RobotChain, AnUnknownAcmMountLinkListsTheRobotsLinks) {
+  SourceManager sources;
+  DiagnosticSink sink;
+  CollisionMatrixOptions options;
+  options.robot_urdf = (kHand / "urdf/arm_hand.urdf").string();
+  options.tool_urdf = (kHand / "urdf/offset_gripper.urdf").string();
+  options.mount_link = "flang";
+  options.samples = 1;
+  EXPECT_FALSE(ComputeCollisionMatrix(options, sources, sink));
+  std::vector<const Diagnostic*> found;
+  for (const Diagnostic& d : sink.diagnostics()) {
+    if (d.code == Code::LR610) found.push_back(&d);
+  }
+  ASSERT_EQ(found.size(), 1u);
+  const Diagnostic& d = *found[0];
+  EXPECT_EQ(d.message, "robot `arm_hand` has no link `flang` to mount the tool on");
+  ASSERT_EQ(d.notes.size(), 1u);
+  EXPECT_EQ(d.notes[0].message,
+            "its links are `base`, `link1`, `link2`, `link3`, `flange`, `hand`, `camera`, "
+            "`left_finger`, `right_finger` and `tcp`");
+  EXPECT_EQ(d.help.value_or(""), "did you mean `--mount flange`?");
 }
 
 TEST(RobotChain, SeveralMovingLeavesAreLR610NamingThemAndAFlange) {
@@ -827,6 +858,109 @@ TEST(Meshes, ConcurrentLoadsOfOneFileAgree) {
   }
   // After the first insert every load returns the cached mesh.
   EXPECT_EQ(LoadMesh(path.string(), Eigen::Vector3d::Ones()).mesh, meshes[0]);
+}
+
+TEST(Meshes, ManyScalesOfOneFileAreEachRightAndBounded) {
+  // A fuzzer's stream of scales: every one is right, and the same scale again still gives the
+  // same mesh while it is among the last ones kept.
+  const fs::path tetra = kHand / "meshes/tetra.stl";
+  const MeshLoad unit = LoadMesh(tetra.string(), Eigen::Vector3d::Ones());
+  ASSERT_TRUE(unit.mesh) << unit.problem;
+  for (int i = 1; i <= 600; ++i) {
+    const Eigen::Vector3d scale(1, 1, 1.0 + i * 1e-3);
+    const MeshLoad load = LoadMesh(tetra.string(), scale);
+    ASSERT_TRUE(load.mesh) << load.problem;
+    ASSERT_EQ(load.mesh->vertices.size(), unit.mesh->vertices.size());
+    EXPECT_DOUBLE_EQ(load.mesh->bounds.max().z(), unit.mesh->bounds.max().z() * scale.z());
+    EXPECT_EQ(LoadMesh(tetra.string(), scale).mesh, load.mesh);
+  }
+  EXPECT_EQ(LoadMesh(tetra.string(), Eigen::Vector3d::Ones()).mesh, unit.mesh);
+  const MeshLoad overflow = LoadMesh(tetra.string(), Eigen::Vector3d(1e308, 1, 1));
+  EXPECT_FALSE(overflow.mesh);
+  EXPECT_EQ(overflow.problem, "it has a vertex that is not a finite number once scaled");
+}
+
+// --- descriptions in memory (UrdfOptions::overlays) ---
+
+TEST(RobotOverlays, UrdfAndSrdfInMemoryNeedNoFile) {
+  SourceOverlays overlays;
+  const fs::path urdf = kHand / "urdf/unsaved.urdf";  // not on disk: meshes resolve beside it
+  const fs::path srdf = kHand / "srdf/unsaved.srdf";
+  overlays.Set(urdf.string(), ReadText(kHand / "urdf/arm_hand.urdf"));
+  overlays.Set(srdf.string(), R"(<robot name="arm_hand">
+  <disable_collisions link1="hand" link2="link3" reason="Adjacent"/>
+</robot>
+)");
+  UrdfOptions options;
+  options.overlays = &overlays;
+  options.srdf_path = srdf.string();
+  options.tip_link = "flange";
+  const auto l = Load(urdf, options);
+  ASSERT_TRUE(l->robot) << l->Dump();
+  EXPECT_EQ(l->Errors(), 0u) << l->Dump();
+  EXPECT_EQ(l->sources.file(l->robot->file_id).path(), urdf.lexically_normal().string());
+  EXPECT_EQ(l->robot->dof(), 3u);
+  const Link& finger = l->robot->links[l->robot->FindLink("left_finger")];
+  ASSERT_EQ(finger.shapes.size(), 1u);
+  EXPECT_TRUE(finger.shapes[0].mesh);
+  ASSERT_EQ(l->robot->filtered_pairs.size(), 1u);
+  EXPECT_EQ(l->robot->filtered_pairs[0].link_a, "hand");
+  EXPECT_EQ(l->File(l->robot->filtered_pairs[0].span), srdf.lexically_normal().string());
+}
+
+TEST(RobotOverlays, AnOverlayStandsInForTheFileOnDisk) {
+  SourceOverlays overlays;
+  const fs::path urdf = kHand / "urdf/arm_hand.urdf";
+  const std::string text = "<?xml version=\"1.0\"?>\n<robot name=\"arm_hand\">\n  <link>\n";
+  overlays.Set(urdf.string(), text);
+  UrdfOptions options;
+  options.overlays = &overlays;
+  const auto l = Load(urdf, options);
+  EXPECT_FALSE(l->robot);
+  const auto found = l->Of(Code::LR610);
+  ASSERT_EQ(found.size(), 1u) << l->Dump();
+  EXPECT_NE(found[0]->message.find("not well-formed XML"), std::string::npos);
+  // At the overlay's text (3 lines), not the file's.
+  EXPECT_EQ(l->sources.file(found[0]->span.file).text(), text);
+  EXPECT_LE(l->Line(found[0]->span), 4u);
+}
+
+// Found by tests/fuzz/fuzz_urdf.cc: the finding about an empty file had a span one byte past its
+// end, which a report would read.
+TEST(RobotOverlays, AnEmptyDescriptionIsLR610AtAnEmptySpan) {
+  SourceOverlays overlays;
+  const fs::path urdf = kHand / "urdf/empty.urdf";
+  overlays.Set(urdf.string(), "");
+  UrdfOptions options;
+  options.overlays = &overlays;
+  const auto l = Load(urdf, options);
+  EXPECT_FALSE(l->robot);
+  const auto found = l->Of(Code::LR610);
+  ASSERT_EQ(found.size(), 1u) << l->Dump();
+  EXPECT_EQ(found[0]->span.begin, 0u);
+  EXPECT_EQ(found[0]->span.end, 0u);
+}
+
+TEST(RobotOverlays, AXacroTextInMemoryIsRefusedWithoutRunningXacro) {
+  const fs::path dir = TestDir();
+  // A xacro on PATH that would leave a mark: it must not run.
+  const ScopedEnv env("PATH", FakeXacro(dir, "touch \"" + (dir / "ran").string() + "\"").string() +
+                                  ":" + std::getenv("PATH"));
+  SourceOverlays overlays;
+  const fs::path xacro = kHand / "urdf/unsaved.urdf.xacro";
+  overlays.Set(xacro.string(), ReadText(kHand / "urdf/arm.urdf.xacro"));
+  UrdfOptions options;
+  options.overlays = &overlays;
+  const auto l = Load(xacro, options);
+  EXPECT_FALSE(l->robot);
+  const auto found = l->Of(Code::LR610);
+  ASSERT_EQ(found.size(), 1u) << l->Dump();
+  EXPECT_NE(found[0]->message.find("`unsaved.urdf.xacro` is a xacro macro file whose text is "
+                                   "held in memory, and xacro expands only files"),
+            std::string::npos)
+      << found[0]->message;
+  EXPECT_NE(found[0]->help.value_or("").find("save it"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "ran"));
 }
 
 // A binary STL whose header claims `count` triangles, with room for `stored`.

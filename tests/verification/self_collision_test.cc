@@ -14,6 +14,7 @@
 #include "verification/collision_matrix.h"
 #include "verification/internal/robot_model.h"
 #include "verification/internal/self_collision_sampler.h"
+#include "tests/missing_tool.h"
 
 namespace lr::verification {
 namespace {
@@ -196,7 +197,7 @@ TEST(SelfCollision, IiwaSpheresWristLinks5And7CollideAlways) {
   const std::string path = kRobots +
                            "/drake/manipulation/models/iiwa_description/urdf/"
                            "iiwa14_spheres_collision.urdf";
-  if (!fs::exists(path)) GTEST_SKIP() << "the shared robot descriptions are absent: " << path;
+  if (!fs::exists(path)) LR_MISSING_TOOL() << "the shared robot descriptions are absent: " << path;
   SourceManager sources;
   DiagnosticSink sink;
   CollisionMatrixOptions options;
@@ -237,7 +238,7 @@ std::map<std::pair<std::string, std::string>, std::string> SrdfPairs(const std::
 TEST(SelfCollision, PandaAgreesWithItsPublishedSrdf) {
   const std::string root = kRobots + "/example-robot-data/robots/panda_description";
   if (!fs::exists(root + "/urdf/panda.urdf")) {
-    GTEST_SKIP() << "the shared robot descriptions are absent: " << root;
+    LR_MISSING_TOOL() << "the shared robot descriptions are absent: " << root;
   }
   SourceManager sources;
   DiagnosticSink sink;

@@ -2,7 +2,10 @@
 // the shipped case studies verifying clean on every simulated path.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "cli/commands.h"
 #include "reports/location.h"
@@ -195,6 +198,231 @@ TEST(Verify, BoxesSetBackIntoTheirSlotsArePickedAgainAlike) {
       EXPECT_NE(motion.find("\"held\": \"" + box + "\""), std::string::npos) << motion;
       EXPECT_NE(motion.find("\"verdict\": \"ok\""), std::string::npos) << motion;
     }
+  }
+}
+
+// A tool mounted on a link the robot does not have: LR610 at the link's name, listing the
+// robot's links and suggesting the closest (`iiwa_link_ee`, not the equally close
+// `iiwa_link_0`, which the suggestion took before).
+TEST(Verify, UnknownMountLinkIsLR610ListingTheRobotsLinks) {
+  VerifyCommandOptions options;
+  const std::string cell = "models/examples/faulty/cells/WrongMountCell.workcell";
+  options.check.check.paths = {std::string(LR_SOURCE_DIR) + "/" + cell};
+  options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models"};
+  options.check.check.workcell = options.check.check.paths[0];
+  std::ostringstream out, err;
+  EXPECT_EQ(RunVerifyCommand(options, out, err), 1) << err.str();
+  const std::string text = out.str();
+  const std::string at = std::string(LR_SOURCE_DIR) + "/" + cell + ":7:";
+  EXPECT_NE(text.find(at + "67: error[LR610]: robot `iiwa14` has no link `iiwa_link_e` to mount "
+                           "the tool on\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("note: its links are `iiwa_link_0`, `iiwa_link_1`, `iiwa_link_2`, "
+                      "`iiwa_link_3`, `iiwa_link_4`, `iiwa_link_5`, `iiwa_link_6`, `iiwa_link_7` "
+                      "and `iiwa_link_ee` ("),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("help: did you mean `iiwa_link_ee`?\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("error[LR6", text.find("error[LR610]") + 1), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace lr
+
+// Poses that are not joint poses and numbers that are no numbers: each a finding with its place,
+// and `verify` goes on (a Cartesian `home` crashed it with exit 139, a robot without moving
+// joints with 139, a box of infinite size with FCL's assertion, exit 134).
+namespace lr {
+namespace {
+
+namespace fs = std::filesystem;
+
+// `verify` of `paths` with the workcell `cell` written to `dir/cells/NAME.workcell` (package
+// `cells`, `dir` a model root beside models/), its findings as "path:line:col: severity[code]"
+// lines, paths relative to the source folder or to `dir`.
+Outcome VerifyWritten(const fs::path& dir, const std::string& name, const std::string& cell,
+                      const std::vector<std::string>& paths) {
+  fs::create_directories(dir / "cells");
+  const fs::path workcell = dir / "cells" / (name + ".workcell");
+  std::ofstream(workcell, std::ios::binary) << cell;
+  VerifyCommandOptions options;
+  for (const std::string& path : paths) {
+    options.check.check.paths.push_back(fs::path(path).is_absolute()
+                                            ? path
+                                            : std::string(LR_SOURCE_DIR) + "/" + path);
+  }
+  options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models", dir.string()};
+  options.check.check.workcell = workcell.string();
+  options.check.format = OutputFormat::kJson;
+  std::ostringstream out, err;
+  Outcome outcome;
+  outcome.status = RunVerifyCommand(options, out, err);
+  outcome.text = out.str() + err.str();
+  options.check.format = OutputFormat::kText;
+  std::ostringstream text;
+  RunVerifyCommand(options, text, err);
+  std::istringstream lines(text.str());
+  for (std::string line; std::getline(lines, line);) {
+    const auto bracket = line.find("]: ");
+    if (bracket == std::string::npos) continue;
+    for (const std::string prefix : {std::string(LR_SOURCE_DIR) + "/", dir.string() + "/"}) {
+      if (line.rfind(prefix, 0) == 0) {
+        outcome.findings += line.substr(prefix.size(), bracket + 1 - prefix.size()) + "\n";
+      }
+    }
+  }
+  return outcome;
+}
+
+fs::path ScratchDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("lr-verify-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// models/cells/ScrewCell.workcell as `workcell NAME` with its `home` line replaced.
+std::string ScrewCellWithHome(const std::string& name, const std::string& home) {
+  std::ifstream in(std::string(LR_SOURCE_DIR) + "/models/cells/ScrewCell.workcell");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const std::string robots = std::string(LR_SOURCE_DIR) + "/models/robots/";
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"workcell ScrewCell", "workcell " + name},
+        {"\"../robots/", "\"" + robots},
+        {"pose home joints (0 deg, 30 deg, 0 deg, -60 deg, 0 deg, 90 deg, 0 deg);", home}}) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+const std::vector<std::string> kScrewingAndHome = {"models/assembly/screwing",
+                                                   "models/assembly/common/MoveHome.skill"};
+
+TEST(VerifyWorkcellPoses, CartesianHomeIsSolvedByIkAndEveryRunStartsThere) {
+  const fs::path dir = ScratchDir("cartesian-home");
+  const std::string cell = ScrewCellWithHome(
+      "CartesianHomeCell", "pose home at (0.5 m, 0 m, 1.4 m) rpy (180 deg, 0 deg, 180 deg);");
+  const Outcome outcome = VerifyWritten(dir, "CartesianHomeCell", cell, kScrewingAndHome);
+  EXPECT_EQ(outcome.status, 0) << outcome.text;
+  EXPECT_EQ(outcome.findings, "models/assembly/screwing/Screwing.skill:20:3: note[LR409]\n")
+      << outcome.text;
+  // `@home` in MoveHome: the one solution, from zero joints; every motion checked from it.
+  EXPECT_NE(outcome.text.find("\"pose\": \"home\""), std::string::npos) << outcome.text;
+  EXPECT_NE(outcome.text.find("\"solved_from\": \"IK from zero joints\""), std::string::npos)
+      << outcome.text;
+  EXPECT_NE(outcome.text.find("\"from\": \"home\""), std::string::npos) << outcome.text;
+  const std::string unchecked = "\"motions_not_checked\": ";
+  std::size_t simulations = 0;
+  for (auto at = outcome.text.find(unchecked); at != std::string::npos;
+       at = outcome.text.find(unchecked, at + 1)) {
+    EXPECT_EQ(outcome.text.compare(at + unchecked.size(), 2, "0,"), 0) << outcome.text.substr(at, 40);
+    ++simulations;
+  }
+  EXPECT_EQ(simulations, 2u) << outcome.text;  // ScrewAssembly and MoveHome
+  EXPECT_EQ(outcome.text.find("LR611"), std::string::npos) << outcome.text;
+  // Deterministic: the same IK answer, the same report.
+  EXPECT_EQ(VerifyWritten(dir, "CartesianHomeCell", cell, kScrewingAndHome).text, outcome.text);
+}
+
+TEST(VerifyWorkcellPoses, UnreachableCartesianHomeIsOneLR601AtThePose) {
+  const fs::path dir = ScratchDir("far-home");
+  const Outcome outcome = VerifyWritten(
+      dir, "FarHomeCell",
+      ScrewCellWithHome("FarHomeCell",
+                        "pose home at (3 m, 0 m, 1.4 m) rpy (180 deg, 0 deg, 180 deg);"),
+      kScrewingAndHome);
+  EXPECT_EQ(outcome.status, 1);
+  // At the workcell's `home`, not once more at MoveHome's `@home`; no LR611 ("no `home`"): the
+  // motions it leaves unchecked are LR618's.
+  EXPECT_EQ(outcome.findings,
+            "cells/FarHomeCell.workcell:16:3: error[LR601]\n"
+            "models/assembly/common/MoveHome.skill:4:7: warning[LR618]\n"
+            "models/assembly/screwing/ScrewAssembly.process:6:9: warning[LR618]\n"
+            "models/assembly/screwing/Screwing.skill:20:3: note[LR409]\n")
+      << outcome.text;
+  EXPECT_NE(outcome.text.find("taught pose `home`, where every run starts, is unreachable: "
+                              "3.003 m from the shoulder"),
+            std::string::npos)
+      << outcome.text;
+}
+
+// The 3-joint arm of tests/golden/cases/lr618_unchecked_motions with its task `Fetch` (to `@pick`,
+// then to `@home`), in a workcell with `items` and the robot line `robot`.
+Outcome VerifyArm(const std::string& name, const std::string& items,
+                  const std::string& robot = "robot arm urdf \"../robots/arm.urdf\" base (0 m, "
+                                             "0 m, 0.5 m);") {
+  const fs::path dir = ScratchDir(name);
+  const fs::path source = fs::path(LR_SOURCE_DIR) / "tests/golden/cases/lr618_unchecked_motions";
+  fs::copy(source / "demo", dir / "demo", fs::copy_options::recursive);
+  fs::copy(source / "robots", dir / "robots", fs::copy_options::recursive);
+  // The same arm with every joint fixed.
+  std::ifstream in(source / "robots/arm.urdf");
+  std::stringstream urdf;
+  urdf << in.rdbuf();
+  std::string fixed = urdf.str();
+  for (std::size_t at; (at = fixed.find("type=\"revolute\"")) != std::string::npos;) {
+    fixed.replace(at, 15, "type=\"fixed\"");
+  }
+  std::ofstream(dir / "robots/fixed_arm.urdf") << fixed;
+  const std::string cell =
+      "package cells;\n\nimport demo.Robot;\n\nworkcell Cell {\n  " + robot +
+      "\n  tool gripper urdf \"../robots/gripper.urdf\" mount tool0 tcp (0 m, 0 m, 0.09 m);\n" +
+      items + "  bind Arm -> arm;\n}\n";
+  return VerifyWritten(dir, "Cell", cell, {(dir / "demo").string()});
+}
+
+TEST(VerifyWorkcellPoses, HomeWithTheWrongJointCountIsLR610AndNoLR611) {
+  const Outcome outcome = VerifyArm("home-count",
+                                    "  pose home joints (0 deg, 0 deg);\n"
+                                    "  pose pick joints (0 deg, 30 deg, 30 deg);\n");
+  EXPECT_EQ(outcome.status, 1);
+  // The motions to and from it are not checked (LR618 names it), not "targets left to the
+  // model that uses it" (LR616).
+  EXPECT_EQ(outcome.findings,
+            "cells/Cell.workcell:8:20: error[LR610]\n"
+            "demo/Fetch.task:3:6: warning[LR618]\n")
+      << outcome.text;
+  EXPECT_NE(outcome.text.find("pose `home` has 2 joint values; robot `arm` has 3 moving joints"),
+            std::string::npos)
+      << outcome.text;
+}
+
+TEST(VerifyWorkcellPoses, RobotWithoutMovingJointsIsLR610AtTheUrdf) {
+  const Outcome outcome = VerifyArm(
+      "no-moving-joints",
+      "  pose home at (0.3 m, 0 m, 1.0 m) rpy (0 deg, 0 deg, 0 deg);\n"
+      "  pose pick at (0.3 m, 0 m, 1.0 m) rpy (0 deg, 0 deg, 0 deg);\n",
+      "robot arm urdf \"../robots/fixed_arm.urdf\" base (0 m, 0 m, 0.5 m);");
+  EXPECT_EQ(outcome.status, 1) << outcome.text;
+  EXPECT_EQ(outcome.findings, "cells/Cell.workcell:6:18: error[LR610]\n") << outcome.text;
+  EXPECT_NE(outcome.text.find("robot `arm` has no moving joints on its chain to `tool0`"),
+            std::string::npos)
+      << outcome.text;
+}
+
+TEST(VerifyWorkcellPoses, NumbersThatAreNoFiniteNumbersAreLR610AtTheValue) {
+  const Outcome outcome = VerifyArm(
+      "not-finite",
+      "  box wall size (1e308 m * 10, 1 m, 1 m) at (2 m, 0 m, 0 m);\n"
+      "  sphere ball radius 0 m at (2 m, 0 m, 0 m);\n"
+      "  pose home joints (0 deg, 0 deg, 0 deg);\n"
+      "  pose pick joints (1e308 deg * 1000 - 1e308 deg * 1000, 30 deg, 30 deg);\n");
+  EXPECT_EQ(outcome.status, 1) << outcome.text;
+  EXPECT_EQ(outcome.findings,
+            "cells/Cell.workcell:8:18: error[LR610]\n"
+            "cells/Cell.workcell:9:22: error[LR610]\n"
+            "cells/Cell.workcell:11:21: error[LR610]\n"
+            "demo/Fetch.task:3:6: warning[LR618]\n")
+      << outcome.text;
+  for (const char* message : {"the size x of `wall` is not a finite number",
+                              "the radius of `ball` is 0 m; it must be positive",
+                              "joint value 1 of pose `pick` is not a finite number"}) {
+    EXPECT_NE(outcome.text.find(message), std::string::npos) << message << "\n" << outcome.text;
   }
 }
 

@@ -37,8 +37,10 @@ inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{128} << 20;
 /// `problem` set: a missing or unreadable file, a file over kMaxMeshFileBytes, a binary STL whose
 /// header counts more than kMaxMeshTriangles triangles or more than the file holds (both before
 /// importing), more than kMaxMeshTriangles triangles after importing, no triangles, non-finite
-/// vertices. Results are cached for the process per (canonical path, size, modification time,
-/// scale), so a mesh used by several links or runs is read once; thread-safe.
+/// vertices (also once scaled). A file is imported once per process (per canonical path, size
+/// and modification time), so a mesh used by several links, scales or runs is read once; the
+/// same file at the same scale gives the same mesh while at most 256 scaled meshes are kept;
+/// thread-safe.
 MeshLoad LoadMesh(const std::string& path, const Eigen::Vector3d& scale);
 
 }  // namespace lr::verification

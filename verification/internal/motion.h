@@ -2,12 +2,15 @@
 // Checking motions for collisions without gaps, and planning detours with OMPL.
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "verification/internal/collision_world.h"
 #include "verification/internal/kinematics.h"
+#include "verification/verify_options.h"
 
 namespace lr::verification {
 
@@ -52,16 +55,48 @@ MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinema
                            const Eigen::Vector3d& axis, const MotionOptions& options = {});
 
 struct PlanOptions {
-  double time_budget = 1.0;  // s
-  unsigned seed = 1;
+  /// RRTConnect iterations at most (each samples one configuration, grows one tree towards it
+  /// and the other tree towards the first). A count, never a time: a query gives the same
+  /// answer on any machine under any load.
+  std::size_t max_iterations = kDefaultPlanIterations;
+  /// What the query depends on besides its two ends: what the tool holds and where the objects
+  /// are (KinematicCell::Detour hashes its ObjectLayout). Mixed into the seed.
+  std::uint64_t context = 0;
+};
+
+/// A 64-bit FNV-1a hash over values, for seeds that come from what a query asks: the same
+/// values give the same hash in every process, build and order of queries.
+class ContentHash {
+ public:
+  ContentHash& Add(double value);  // by value: -0.0 and 0.0 hash alike
+  ContentHash& Add(std::uint64_t value);
+  ContentHash& Add(std::string_view text);  // with its length, so that "ab","c" ≠ "a","bc"
+  ContentHash& Add(const Eigen::VectorXd& values);
+  std::uint64_t value() const { return state_; }
+
+ private:
+  void AddBytes(const void* data, std::size_t size);
+  std::uint64_t state_ = 14695981039346656037ull;
+};
+
+/// The seed of a detour query: a hash of the (clamped) ends, `context` and the kind of query.
+/// The iteration bound is not part of it, so that a search with more iterations repeats the
+/// shorter one first and finds every detour the shorter one finds.
+std::uint64_t DetourSeed(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                         std::uint64_t context);
+
+struct PlannedDetour {
+  std::vector<Eigen::VectorXd> waypoints;  // q0, the via configurations, q1
+  std::size_t iterations = 0;              // RRTConnect iterations until the trees connected
 };
 
 /// A collision-free joint-space path from `q0` to `q1` found with OMPL's RRTConnect and
-/// simplified, as waypoints including both ends; nullopt when none is found in the budget.
-std::optional<std::vector<Eigen::VectorXd>> PlanDetour(const CollisionWorld& world,
-                                                       const Kinematics& kinematics,
-                                                       const Eigen::VectorXd& q0,
-                                                       const Eigen::VectorXd& q1,
-                                                       const PlanOptions& options = {});
+/// shortened, nullopt when none is found within `options.max_iterations` or an end collides.
+/// Deterministic: every random number of the search comes from generators seeded with
+/// DetourSeed(q0, q1, options.context), so that the answer depends only on the query (and the
+/// world's state), not on earlier queries, the process or the machine's load.
+std::optional<PlannedDetour> PlanDetour(const CollisionWorld& world, const Kinematics& kinematics,
+                                        const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                        const PlanOptions& options = {});
 
 }  // namespace lr::verification

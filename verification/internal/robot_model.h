@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "frontend/diagnostic.h"
+#include "frontend/overlays.h"
 #include "verification/internal/mesh.h"
 
 namespace lr::verification {
@@ -131,15 +132,29 @@ struct UrdfOptions {
   double xacro_timeout_seconds = 10;
   /// false for tools: no joint is a degree of freedom, all sit at their fixed position.
   bool chain = true;
+  /// In-memory texts (not owned; null: none): the URDF at `path` and the SRDF at `srdf_path` are
+  /// read from an overlay that names them instead of from their files (an editor's unsaved
+  /// buffer, a fuzzer's input), and need not exist on disk. Paths are matched as overlays.h
+  /// says; mesh paths resolve against the overlay's path. Meshes are always read from their
+  /// files, and a xacro text in memory is refused (xacro expands only files).
+  const SourceOverlays* overlays = nullptr;
 };
 
 /// Reads a URDF (or a xacro file, expanded with `xacro` when it is on PATH), its drake collision
-/// filter groups and the SRDF of `options.srdf_path`. Problems are LR610 findings at the line of
+/// filter groups and the SRDF of `options.srdf_path`, from `options.overlays` when one names
+/// them. Problems are LR610 findings at the line of
 /// the URDF or SRDF (the files are added to `sources`) with a note at `referenced_at` (the
 /// workcell's `urdf "…"`); links that have a visual or a mass but no collision geometry get one
 /// LR617 note. nullopt when the robot is unusable; SRDF and filter-group problems leave it usable.
 std::optional<RobotModel> LoadUrdf(const std::string& path, const UrdfOptions& options,
                                    SourceManager& sources, DiagnosticSink& sink,
                                    Span referenced_at);
+
+/// The SRDF step of LoadUrdf alone, on a robot it loaded (an SRDF edited beside an unchanged
+/// URDF): reads `options.srdf_path` (from `options.overlays` when one names it) and adds its
+/// `disable_collisions` pairs to `model.filtered_pairs` and its `group_state`s to
+/// `model.named_states`. Bad entries are LR610 findings at their SRDF line and left out.
+void LoadSrdf(const UrdfOptions& options, SourceManager& sources, DiagnosticSink& sink,
+              RobotModel& model);
 
 }  // namespace lr::verification

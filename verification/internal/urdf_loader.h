@@ -86,8 +86,9 @@ std::string FindOnPath(std::string_view program);
 XacroRun RunXacro(const std::string& executable, const std::string& file, double timeout_seconds,
                   std::size_t max_bytes);
 
-/// Reads the robot description at `path` into `sources` (the expanded text for a xacro file,
-/// under the xacro file's path). nullopt, with a finding, when there is no URDF text to load.
+/// Reads the robot description at `path` (UrdfOptions::overlays first, then the disk) into
+/// `sources` (the expanded text for a xacro file, under the xacro file's path). nullopt, with a
+/// finding, when there is no URDF text to load.
 std::optional<FileId> ReadDescription(const std::string& path, const UrdfOptions& options,
                                       SourceManager& sources, DiagnosticSink& sink,
                                       Span referenced_at);
@@ -160,8 +161,9 @@ void PlaceOffChainJoints(XmlFile& file, const pugi::xml_node& robot, const UrdfO
 
 /// `<drake:collision_filter_group>` elements into `model.filtered_pairs`.
 void ReadDrakeFilterGroups(XmlFile& file, const pugi::xml_node& robot, RobotModel& model);
-/// The SRDF of `options.srdf_path`: `disable_collisions` and `group_state`. Bad entries are
-/// reported and left out; the robot stays usable.
+/// The SRDF of `options.srdf_path` (UrdfOptions::overlays first, then the disk):
+/// `disable_collisions` and `group_state`. Bad entries are reported and left out; the robot
+/// stays usable.
 void ReadSrdf(const UrdfOptions& options, SourceManager& sources, DiagnosticSink& sink,
               RobotModel& model);
 

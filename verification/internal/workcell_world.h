@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "frontend/ast.h"
@@ -34,12 +35,24 @@ struct Cell {
   std::unique_ptr<Kinematics> kinematics;
   std::unique_ptr<CollisionWorld> world;
   std::map<std::string, TaughtPose> poses;
+  /// Obstacles and objects of the workcell left out of the world, each with its LR610 (a mesh
+  /// that cannot be read, a value that is no finite number, a size that is not positive).
+  std::set<std::string> left_out;
   /// The movable objects in workcell order, where the workcell places them.
   std::vector<std::pair<std::string, Eigen::Isometry3d>> objects;
   std::map<std::string, std::string> binds;  // interface (simple and qualified) -> device
   std::map<std::string, Span> bind_spans;
   Eigen::VectorXd home;
   bool has_home = false;
+  /// `home` is a Cartesian pose, solved once by IK from zero joints (or its `near`): `home` holds
+  /// that solution, the configuration every run starts in.
+  bool home_solved = false;
+  /// Poses the workcell teaches that cannot be used, each with its finding at the workcell:
+  /// LR610 (a joint count that does not fit the robot, a value that is no finite number; such a
+  /// pose is not in `poses`) or LR601 (a Cartesian `home` without IK solution). Motions to them
+  /// are not checked (LR618 names them); without a usable `home` runs start in no known
+  /// configuration, and there is no LR611.
+  std::set<std::string> failed_poses;
 };
 
 /// Builds the cell; problems with files are LR610 findings. `world` is null when the robot
