@@ -4,6 +4,7 @@
 #include "analysis/net_analysis.h"
 
 #include <algorithm>
+#include <set>
 #include <unordered_map>
 
 namespace lr {
@@ -25,8 +26,9 @@ struct Target {
 class NetAnalyzer {
  public:
   NetAnalyzer(const Program& program, const ModelSymbol& model, NetAnalysis& analysis,
-              DiagnosticSink& sink)
-      : program_(program),
+              DiagnosticSink& sink, bool structure_broken)
+      : structure_broken_(structure_broken),
+        program_(program),
         model_(model),
         net_(std::get<ast::Net>(model.file->model)),
         info_(program.info(&model)),
@@ -36,6 +38,7 @@ class NetAnalyzer {
   OutcomeSummary Run();
 
  private:
+  bool structure_broken_;
   const std::vector<std::string>& Declared(int node) const {
     return program_.info(info_.node_models[node]).outcomes;
   }
@@ -478,10 +481,10 @@ OutcomeSummary NetAnalyzer::Run() {
     }
   }
   if (!started || !complete_) return OutcomeSummary{info_.outcomes, false};
-  // A net with errors of its own (a misspelt node, a syntax error) is not analysed: its
-  // reachability findings would be consequences of those errors, and its declared outcomes
-  // stand in for its parents.
-  if (sink_.ErrorCount(model_.file->file) > 0) return OutcomeSummary{info_.outcomes, false};
+  // A net whose structure is broken (a syntax error, a misspelt node, outcome or target) is not
+  // analysed: its reachability findings would be consequences of that error. Its declared
+  // outcomes stand in for its parents.
+  if (structure_broken_) return OutcomeSummary{info_.outcomes, false};
   Explore();
   CoReachability();
   ReportFindings();
@@ -496,7 +499,35 @@ OutcomeSummary NetAnalyzer::Run() {
 
 }  // namespace
 
+namespace {
+
+// Errors that change what a net's graph is: syntax errors, unresolved or duplicate names, and
+// transitions whose source, outcome or target is unknown or ambiguous. Type, unit and layer
+// errors leave the graph as written, so the net is still analysed.
+bool BreaksStructure(Code code) {
+  switch (code) {
+    case Code::LR001:
+    case Code::LR002:
+    case Code::LR003:
+    case Code::LR004:
+    case Code::LR101:
+    case Code::LR102:
+    case Code::LR103:
+    case Code::LR104:
+    case Code::LR408: return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
 auto AnalyzeNets(const Program& program, DiagnosticSink& sink) -> NetAnalysis {
+  std::set<FileId> broken;
+  for (const Diagnostic& d : sink.diagnostics()) {
+    if (d.severity == Severity::kError && d.span.valid() && BreaksStructure(d.code)) {
+      broken.insert(d.span.file);
+    }
+  }
   NetAnalysis analysis;
   analysis.summaries.resize(program.infos().size());
   const auto& models = program.symbols().models();
@@ -509,7 +540,9 @@ auto AnalyzeNets(const Program& program, DiagnosticSink& sink) -> NetAnalysis {
                               ast::ModelKind::kProcess}) {
     for (std::size_t i = 0; i < models.size(); ++i) {
       if (models[i].kind != kind) continue;
-      analysis.summaries[i] = NetAnalyzer(program, models[i], analysis, sink).Run();
+      analysis.summaries[i] =
+          NetAnalyzer(program, models[i], analysis, sink, broken.contains(models[i].file->file))
+              .Run();
     }
   }
   return analysis;

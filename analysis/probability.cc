@@ -82,9 +82,10 @@ std::map<std::string, double> DurationsByRoot(const Program& program,
     const ModelSymbol* root = root_of(path);
     if (root != nullptr && used.contains(root)) continue;  // measured again in its users' runs
     out.emplace(path, seconds);
+    const double measured_seconds = seconds;  // a structured binding is not captured (clang 14)
     walk(path, [&](const ModelSymbol& net, const std::string& rest) {
       auto& sum = in_context[&net][rest];
-      sum.first += seconds;
+      sum.first += measured_seconds;
       ++sum.second;
     });
   }

@@ -46,7 +46,7 @@ class Lexer {
 
 /// True if `text` is valid UTF-8.
 bool IsValidUtf8(std::string_view text);
-/// Levenshtein distance, for "did you mean" suggestions.
+/// Edit distance (insertions, deletions, substitutions, swapped neighbours), for "did you mean".
 std::size_t EditDistance(std::string_view a, std::string_view b);
 
 }  // namespace lr

@@ -145,3 +145,73 @@ TEST(Layers, OutcomeOmittedWithSeveralOutcomesIsLR408) {
 
 }  // namespace
 }  // namespace lr
+
+namespace lr {
+namespace {
+
+std::vector<Diagnostic> CheckFiles(const std::string& name,
+                                   const std::vector<std::pair<std::string, std::string>>& files) {
+  const fs::path dir = fs::temp_directory_path() / ("lr-resolve-" + name);
+  fs::remove_all(dir);
+  for (const auto& [relative, text] : files) {
+    fs::create_directories((dir / relative).parent_path());
+    std::ofstream(dir / relative, std::ios::binary) << text;
+  }
+  auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string(), kLibrary.string()}, {}));
+  fs::remove_all(dir);
+  return run->diagnostics;
+}
+
+// The errors' codes (a parameter left unused by a typo is also an LR308 warning).
+std::vector<std::string> Codes(std::vector<Diagnostic>& ds) {
+  std::erase_if(ds, [](const Diagnostic& d) { return d.severity != Severity::kError; });
+  std::vector<std::string> codes;
+  for (const Diagnostic& d : ds) codes.emplace_back(Info(d.code).name);
+  return codes;
+}
+
+// One mistake, one finding: a misspelt declaration is reported where it is, and the models that
+// use it stay silent about what it seems to lack.
+TEST(Poisoning, MisspeltParameterIsOneFindingWhereItIs) {
+  auto ds = CheckFiles(
+      "misspelt-parameter",
+      {{"demo/Go.skill",
+        "package demo;\nimport common.*;\nskill Go {\n  parameters {\n    Pose traget;\n  }\n"
+        "  outcomes done;\n  Move m;\n  start -> m (target = target);\n  m -> done;\n}\n"},
+       {"demo/Fetch.task",
+        "package demo;\ntask Fetch {\n  outcomes fetched;\n  Go go;\n"
+        "  start -> go (target = @p);\n  go -> fetched;\n}\n"}});
+  ASSERT_EQ(Codes(ds), std::vector<std::string>{"LR105"}) << ds[0].message;
+  EXPECT_EQ(ds[0].help.value_or(""), "did you mean `traget`?");
+}
+
+TEST(Poisoning, NetWithAnErrorIsNotAnalysedAndItsParentsSeeItsOutcomes) {
+  auto ds = CheckFiles(
+      "net-with-error",
+      {{"demo/Go.skill",
+        "package demo;\nimport common.*;\nskill Go {\n  outcomes done;\n  Move m;\n"
+        "  start -> m (target = @p);\n  m -> doen;\n}\n"},
+       {"demo/Fetch.task",
+        "package demo;\ntask Fetch {\n  outcomes fetched;\n  Go go;\n"
+        "  start -> go;\n  go:done -> fetched;\n}\n"}});
+  // No livelock, unhandled or unreachable outcome in `Go` or in `Fetch`: only the typo.
+  ASSERT_EQ(Codes(ds), std::vector<std::string>{"LR104"}) << ds[0].message;
+  EXPECT_EQ(ds[0].help.value_or(""), "did you mean `done`?");
+}
+
+TEST(Poisoning, UnresolvedTypeIsOneFindingNotAnUnassignedParameterInEveryUser) {
+  auto ds = CheckFiles(
+      "unresolved-type",
+      {{"demo/Hold.action",
+        "package demo;\nimport robot.Robot;\naction Hold {\n  parameters {\n    Arm arm;\n"
+        "    Grippr gripper;\n  }\n  execution {\n    arm.moveTo(@p, 1 m/s);\n  }\n"
+        "  exit done: true;\n}\n"},
+       {"demo/Keep.skill",
+        "package demo;\nskill Keep {\n  outcomes kept;\n  Hold a;\n  Hold b;\n"
+        "  start -> a;\n  a -> b;\n  b -> kept;\n}\n"}});
+  ASSERT_EQ(Codes(ds), std::vector<std::string>{"LR101"}) << ds[0].message;
+  EXPECT_EQ(ds[0].help.value_or(""), "did you mean `Gripper`?");
+}
+
+}  // namespace
+}  // namespace lr

@@ -351,3 +351,18 @@ TEST(UnitSpelling, CommonSpellingsSuggestTheUnit) {
 
 }  // namespace
 }  // namespace lr
+
+namespace lr {
+namespace {
+
+TEST(EditDistance, SwappedNeighboursAreOneEdit) {
+  EXPECT_EQ(EditDistance("doen", "done"), 1u);
+  EXPECT_EQ(EditDistance("traget", "target"), 1u);
+  EXPECT_EQ(EditDistance("kitten", "sitting"), 3u);
+  EXPECT_EQ(EditDistance("", "abc"), 3u);
+  EXPECT_EQ(EditDistance("abc", "abc"), 0u);
+  EXPECT_EQ(EditDistance("ca", "abc"), 3u);  // optimal string alignment: no edit of a swap
+}
+
+}  // namespace
+}  // namespace lr

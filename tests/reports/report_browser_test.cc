@@ -43,17 +43,26 @@ class ReportInBrowser : public ::testing::Test {
       LR_MISSING_TOOL()
           << "chromium is not installed (Debian package `chromium`); the browser test is skipped";
     fs::create_directories(artifacts_);
+    // CTest runs these tests in parallel: each writes the page under a name of its own and
+    // renames it into place, so that none reads a page another is still writing.
+    const fs::path written = page_.string() + "." + TestName();
     const std::string command = std::string("cd '") + LR_SOURCE_DIR + "' && '" + LR_BINARY +
                                 "' report --workcell models/cells/ScrewCell.workcell -I models "
                                 "models/assembly/screwing models/cells/ScrewCell.workcell -o '" +
-                                page_.string() + "' 2>&1";
+                                written.string() + "' 2>&1";
     const std::string output = Shell(command);
-    ASSERT_TRUE(fs::exists(page_)) << output;
+    ASSERT_TRUE(fs::exists(written)) << output;
+    fs::rename(written, page_);
   }
 
-  // Chromium with a fresh profile, no network, no first-run work.
+  static std::string TestName() {
+    return ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  }
+
+  // Chromium with a fresh profile (one per test, as they run in parallel), no network, no
+  // first-run work.
   std::string Browser(const std::string& args, const std::string& profile) const {
-    const fs::path dir = artifacts_.parent_path() / "report-chromium" / profile;
+    const fs::path dir = artifacts_.parent_path() / "report-chromium" / (profile + "-" + TestName());
     fs::remove_all(dir);
     const std::string out =
         Shell("timeout 120 '" + chromium_ +
@@ -135,11 +144,17 @@ TEST_F(ReportInBrowser, Screenshot) {
   EXPECT_GT(fs::file_size(shot), 20'000u);  // a blank page compresses to a few kB
 }
 
+// The page and the browser profile of its own, so that it can run beside the tests above.
+class StepListInBrowser : public ReportInBrowser {
+ protected:
+  StepListInBrowser() { page_ = artifacts_ / "screwing-report-step-list.html"; }
+};
+
 // The list of steps under the diagrams has two columns; the highlighted step must stay in its
 // own (issue 14, item 5): no step overflows or is split between columns, and none runs under
 // the step numbers of the second column, which sit in the gap between the columns. A script
-// appended to a copy of the page measures the layout Chromium made and writes it on <body>.
-TEST_F(ReportInBrowser, HighlightedStepStaysInItsColumn) {
+// appended to the page measures the layout Chromium made and writes it on <body>.
+TEST_F(StepListInBrowser, HighlightedStepStaysInItsColumn) {
   const std::string probe = R"js(<script>
 (function () {
   var items = Array.prototype.slice.call(document.querySelectorAll('#trace-0 ol.steps li'));
@@ -164,7 +179,7 @@ TEST_F(ReportInBrowser, HighlightedStepStaysInItsColumn) {
   const std::size_t body_end = html.rfind("</body>");
   ASSERT_NE(body_end, std::string::npos);
   html.insert(body_end, probe);
-  const fs::path probed = artifacts_ / "screwing-report-step-layout.html";
+  const fs::path probed = artifacts_ / "screwing-report-step-list-probed.html";
   std::ofstream(probed, std::ios::binary) << html;
   for (const char* width : {"700", "1400"}) {
     const std::string dom =
@@ -175,6 +190,7 @@ TEST_F(ReportInBrowser, HighlightedStepStaysInItsColumn) {
     EXPECT_EQ(BodyAttribute(dom, "data-step-layout"), "two columns") << width << " px wide";
   }
   fs::remove(probed);
+  fs::remove(page_);
 }
 
 }  // namespace

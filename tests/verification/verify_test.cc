@@ -266,7 +266,7 @@ Outcome VerifyWritten(const fs::path& dir, const std::string& name, const std::s
   for (std::string line; std::getline(lines, line);) {
     const auto bracket = line.find("]: ");
     if (bracket == std::string::npos) continue;
-    for (const std::string prefix : {std::string(LR_SOURCE_DIR) + "/", dir.string() + "/"}) {
+    for (const std::string& prefix : {std::string(LR_SOURCE_DIR) + "/", dir.string() + "/"}) {
       if (line.rfind(prefix, 0) == 0) {
         outcome.findings += line.substr(prefix.size(), bracket + 1 - prefix.size()) + "\n";
       }
@@ -293,9 +293,10 @@ std::string ScrewCellWithHome(const std::string& name, const std::string& home) 
        {std::pair<std::string, std::string>{"workcell ScrewCell", "workcell " + name},
         {"\"../robots/", "\"" + robots},
         {"pose home joints (0 deg, 30 deg, 0 deg, -60 deg, 0 deg, 90 deg, 0 deg);", home}}) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
+    EXPECT_NE(text.find(from), std::string::npos) << from;
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+      text.replace(at, from.size(), to);
+    }
   }
   return text;
 }
