@@ -19,29 +19,38 @@ struct Outcome {
   std::string text;
 };
 
-Outcome Verify(const std::string& workcell, const std::string& models) {
-  VerifyCommandOptions options;
-  options.check.check.paths = {std::string(LR_SOURCE_DIR) + "/" + models};
-  options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models"};
-  options.check.check.workcell = std::string(LR_SOURCE_DIR) + "/" + workcell;
+// Runs `options` for JSON (the exit status and text) and for text, whose findings become
+// "path:line:col: severity[code]" lines with the paths relative to the first of `prefixes` that
+// starts them. Pulling code and place out of the text format keeps a failing test readable.
+Outcome RunVerify(VerifyCommandOptions options, const std::vector<std::string>& prefixes) {
   options.check.format = OutputFormat::kJson;
   std::ostringstream out, err;
   Outcome outcome;
   outcome.status = RunVerifyCommand(options, out, err);
   outcome.text = out.str() + err.str();
-  // Pull code and place out of the JSON text without a JSON dependency here: the text format
-  // is easier to read in a failing test.
   options.check.format = OutputFormat::kText;
   std::ostringstream text;
   RunVerifyCommand(options, text, err);
   std::istringstream lines(text.str());
-  const std::string prefix = std::string(LR_SOURCE_DIR) + "/";
   for (std::string line; std::getline(lines, line);) {
     const auto bracket = line.find("]: ");
-    if (bracket == std::string::npos || line.rfind(prefix, 0) != 0) continue;
-    outcome.findings += line.substr(prefix.size(), bracket + 1 - prefix.size()) + "\n";
+    if (bracket == std::string::npos) continue;
+    for (const std::string& prefix : prefixes) {
+      if (line.rfind(prefix, 0) == 0) {
+        outcome.findings += line.substr(prefix.size(), bracket + 1 - prefix.size()) + "\n";
+        break;
+      }
+    }
   }
   return outcome;
+}
+
+Outcome Verify(const std::string& workcell, const std::string& models) {
+  VerifyCommandOptions options;
+  options.check.check.paths = {std::string(LR_SOURCE_DIR) + "/" + models};
+  options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models"};
+  options.check.check.workcell = std::string(LR_SOURCE_DIR) + "/" + workcell;
+  return RunVerify(options, {std::string(LR_SOURCE_DIR) + "/"});
 }
 
 TEST(Verify, FaultyCellShowsEachPoseAndMotionFinding) {
@@ -254,25 +263,7 @@ Outcome VerifyWritten(const fs::path& dir, const std::string& name, const std::s
   }
   options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models", dir.string()};
   options.check.check.workcell = workcell.string();
-  options.check.format = OutputFormat::kJson;
-  std::ostringstream out, err;
-  Outcome outcome;
-  outcome.status = RunVerifyCommand(options, out, err);
-  outcome.text = out.str() + err.str();
-  options.check.format = OutputFormat::kText;
-  std::ostringstream text;
-  RunVerifyCommand(options, text, err);
-  std::istringstream lines(text.str());
-  for (std::string line; std::getline(lines, line);) {
-    const auto bracket = line.find("]: ");
-    if (bracket == std::string::npos) continue;
-    for (const std::string& prefix : {std::string(LR_SOURCE_DIR) + "/", dir.string() + "/"}) {
-      if (line.rfind(prefix, 0) == 0) {
-        outcome.findings += line.substr(prefix.size(), bracket + 1 - prefix.size()) + "\n";
-      }
-    }
-  }
-  return outcome;
+  return RunVerify(options, {std::string(LR_SOURCE_DIR) + "/", dir.string() + "/"});
 }
 
 fs::path ScratchDir(const std::string& name) {
