@@ -86,11 +86,20 @@ const Unit* SuggestUnit(std::string_view spelling, bool nearest) {
     if (const Unit* unit = FindUnit(rewritten)) return unit;
   }
   if (!nearest) return nullptr;
+  // The nearest spelling; between equally near ones the one sharing the longer start (`Nmm` is
+  // `Nm` rather than `mm`).
+  auto shared_start = [&](std::string_view unit) {
+    std::size_t n = 0;
+    while (n < unit.size() && n < spelling.size() && unit[n] == spelling[n]) ++n;
+    return n;
+  };
   const Unit* best = nullptr;
   std::size_t best_distance = 3;
   for (const Unit& unit : kUnits) {
     const std::size_t distance = EditDistance(spelling, unit.spelling);
-    if (distance < best_distance) {
+    if (distance < best_distance ||
+        (best != nullptr && distance == best_distance &&
+         shared_start(unit.spelling) > shared_start(best->spelling))) {
       best_distance = distance;
       best = &unit;
     }
