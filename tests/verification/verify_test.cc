@@ -22,6 +22,8 @@ struct Outcome {
 // Runs `options` for JSON (the exit status and text) and for text, whose findings become
 // "path:line:col: severity[code]" lines with the paths relative to the first of `prefixes` that
 // starts them. Pulling code and place out of the text format keeps a failing test readable.
+// The lines are grouped by prefix, in the tool's order within each: the tool orders files by
+// their full path, so between two trees the order would depend on where the checkout lives.
 Outcome RunVerify(VerifyCommandOptions options, const std::vector<std::string>& prefixes) {
   options.check.format = OutputFormat::kJson;
   std::ostringstream out, err;
@@ -31,17 +33,19 @@ Outcome RunVerify(VerifyCommandOptions options, const std::vector<std::string>& 
   options.check.format = OutputFormat::kText;
   std::ostringstream text;
   RunVerifyCommand(options, text, err);
+  std::vector<std::string> by_prefix(prefixes.size());
   std::istringstream lines(text.str());
   for (std::string line; std::getline(lines, line);) {
     const auto bracket = line.find("]: ");
     if (bracket == std::string::npos) continue;
-    for (const std::string& prefix : prefixes) {
-      if (line.rfind(prefix, 0) == 0) {
-        outcome.findings += line.substr(prefix.size(), bracket + 1 - prefix.size()) + "\n";
+    for (std::size_t i = 0; i < prefixes.size(); ++i) {
+      if (line.rfind(prefixes[i], 0) == 0) {
+        by_prefix[i] += line.substr(prefixes[i].size(), bracket + 1 - prefixes[i].size()) + "\n";
         break;
       }
     }
   }
+  for (const std::string& group : by_prefix) outcome.findings += group;
   return outcome;
 }
 
@@ -332,10 +336,10 @@ TEST(VerifyWorkcellPoses, UnreachableCartesianHomeIsOneLR601AtThePose) {
   // At the workcell's `home`, not once more at MoveHome's `@home`; no LR611 ("no `home`"): the
   // motions it leaves unchecked are LR618's.
   EXPECT_EQ(outcome.findings,
-            "cells/FarHomeCell.workcell:16:3: error[LR601]\n"
             "models/assembly/common/MoveHome.skill:4:7: warning[LR618]\n"
             "models/assembly/screwing/ScrewAssembly.process:6:9: warning[LR618]\n"
-            "models/assembly/screwing/Screwing.skill:20:3: note[LR409]\n")
+            "models/assembly/screwing/Screwing.skill:20:3: note[LR409]\n"
+            "cells/FarHomeCell.workcell:16:3: error[LR601]\n")
       << outcome.text;
   EXPECT_NE(outcome.text.find("taught pose `home`, where every run starts, is unreachable: "
                               "3.003 m from the shoulder"),
