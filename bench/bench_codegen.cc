@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "codegen/generator.h"
 
 namespace {

@@ -9,7 +9,7 @@
 
 #include "analysis/markov_chain.h"
 #include "analysis/probability.h"
-#include "cli/driver.h"
+#include "pipeline/check.h"
 
 namespace {
 

@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "verification/internal/collision_world.h"
 #include "verification/internal/kinematics.h"
 #include "verification/internal/workcell_world.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "sim/simulation.h"
 #include "verification/verify.h"
 

@@ -7,33 +7,27 @@ add_custom_command(
   DEPENDS ${LR_EXPLANATION_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_explanations.cmake
   COMMENT "Embedding diagnostic explanations")
 
-# pugixml: the names of an SRDF's group states, taught poses for LR109 (srdf_poses.h).
-find_package(pugixml REQUIRED)
 add_library(lr_driver
-  driver.cc
   explain_command.cc
   fmt_command.cc
   unified_diff.cc
   check_command.cc
   cli_common.cc
-  config.cc
   statechart_command.cc
   analyze_command.cc
   generate_command.cc
-  srdf_poses.cc
   "${LR_EXPLANATIONS_CC}"
 )
 target_include_directories(lr_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lr_driver PUBLIC lr_analysis lr_codegen lr_reports lr_frontend CLI11::CLI11
-                      PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-                              pugixml::pugixml)
+target_link_libraries(lr_driver PUBLIC lr_pipeline lr_analysis lr_codegen lr_reports lr_frontend
+                      CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(lr_driver PUBLIC LR_VERSION="${PROJECT_VERSION}")
 
 # `verify` links the verification libraries; it is its own library and executable so that
 # `lightrocks` itself starts fast.
 add_library(lr_verify_driver verify_command.cc report_command.cc report_findings.cc report_replay.cc
             robot_command.cc)
-target_link_libraries(lr_verify_driver PUBLIC lr_driver lr_verification lr_sim lr_html_report
+target_link_libraries(lr_verify_driver PUBLIC lr_driver lr_pipeline_kinematic lr_html_report
                       PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(lightrocks-verify verify_main.cc)

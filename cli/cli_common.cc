@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/config.h"
+#include "pipeline/config.h"
 #include "frontend/lexer.h"
 
 namespace lr {

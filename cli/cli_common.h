@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "cli/config.h"
+#include "pipeline/config.h"
 
 namespace lr {
 

@@ -14,8 +14,8 @@
 
 #include "analysis/outcome_stats.h"
 #include "analysis/probability.h"
-#include "cli/config.h"
-#include "cli/driver.h"
+#include "pipeline/config.h"
+#include "pipeline/check.h"
 
 namespace lr {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "reports/html/html_report.h"
 #include "sim/simulation.h"
 #include "verification/kinematic_cell.h"

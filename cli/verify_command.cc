@@ -1,5 +1,5 @@
-// `lightrocks verify` and `lightrocks simulate`: the workcell is built once; `Verify` checks
-// the taught poses and bindings, and the simulation checks every motion on every path.
+// `lightrocks verify` and `lightrocks simulate`: the flags become the pipeline's options
+// (pipeline/kinematic.h), and its result is rendered as text, JSON, SARIF or JUnit.
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "cli/commands.h"
+#include "pipeline/kinematic.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/trace.h"
@@ -17,68 +18,6 @@ namespace lr {
 namespace {
 
 namespace fs = std::filesystem;
-
-// What both commands share: the checked models, the workcell and the options.
-struct KinematicRun {
-  std::unique_ptr<CheckRun> run;
-  const ModelSymbol* workcell = nullptr;
-  VerifyOptions verify;
-  SimOptions sim;
-  std::optional<Scenario> scenario;
-  std::vector<bool> requested;
-};
-
-// Returns 0, the exit code of a usage or I/O problem, or -1 when the run's findings (a
-// workcell that does not parse) are to be shown instead.
-int Prepare(const VerifyCommandOptions& options, KinematicRun& k, DiagnosticSink& sink,
-            std::ostream& err) {
-  k.run = RunCheck(options.check.check);
-  for (const IoProblem& problem : k.run->io_problems) {
-    err << "lightrocks: " << (problem.fatal ? "error: " : "warning: ") << problem.message << "\n";
-  }
-  if (k.run->has_fatal_io_problem()) return 2;
-  k.workcell = FindWorkcell(*k.run, options.check.check.workcell);
-  if (k.workcell == nullptr) {
-    err << "lightrocks: error: `" << options.check.check.workcell << "` holds no workcell\n";
-    // A workcell that does not parse: its findings say why.
-    if (k.run->error_count() > 0) return -1;
-    return 2;
-  }
-  std::optional<VerifyOptions> verify = ToVerifyOptions(options, err);
-  if (!verify) return 2;
-  k.verify = std::move(*verify);
-  if (options.max_cycles < 1) {
-    err << "lightrocks: error: `--max-cycles` must be at least 1\n";
-    return 2;
-  }
-  k.sim.max_cycles = options.max_cycles;
-  if (!options.scenario.empty()) {
-    std::ifstream in(options.scenario, std::ios::binary);
-    if (!in) {
-      err << "lightrocks: error: cannot read scenario `" << options.scenario << "`\n";
-      return 2;
-    }
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const FileId file = k.run->models.sources.Add(options.scenario, std::move(text));
-    k.scenario = ParseScenario(k.run->models.sources, file, sink);
-    k.sim.mode = SimOptions::Mode::kScenario;
-    k.sim.scenario = &*k.scenario;
-  } else if (options.explore == "first") {
-    k.sim.mode = SimOptions::Mode::kFirst;
-  } else if (options.explore == "exhaustive") {
-    k.sim.mode = SimOptions::Mode::kExhaustive;
-  } else {
-    err << "lightrocks: error: `--explore " << options.explore
-        << "`: expected `exhaustive` or `first` (or give `--scenario FILE`)\n";
-    return 2;
-  }
-  k.requested.assign(k.run->models.sources.size(), false);
-  for (const LoadedFile& file : k.run->models.files) k.requested[file.id] = file.requested;
-  // The workcell's own findings (and its robot files) are reported too.
-  k.requested[k.run->models.files[k.workcell->file_index].id] = true;
-  return 0;
-}
-
 
 // The tables of `verify` and `simulate` for `--format json` (docs/json-format.md).
 std::string ResultsJson(const VerifyReport& verify, const std::vector<SimulationReport>& simulations) {
@@ -126,34 +65,15 @@ std::string ResultsJson(const VerifyReport& verify, const std::vector<Simulation
 
 DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::ostream& err) {
   return [options, &err](CheckRun& run, DiagnosticSink& sink, bool& ok) {
-    std::map<std::string, double> durations;
-    const ModelSymbol* workcell = FindWorkcell(run, options.check.check.workcell);
-    if (workcell == nullptr) {
+    auto durations =
+        SimulatedActionDurations(run, options.check.check.workcell, options.max_cycles, sink);
+    if (!durations) {
       err << "lightrocks: error: `" << options.check.check.workcell
           << "` holds no workcell (give it among the paths too)\n";
       ok = false;
-      return durations;
+      return std::map<std::string, double>{};
     }
-    VerifyOptions verify;
-    std::unique_ptr<KinematicCell> cell =
-        BuildKinematicCell(*run.program, *workcell, run.models.sources, sink, verify);
-    if (!cell->usable()) return durations;
-    SimOptions sim;
-    sim.max_cycles = std::max(1, options.max_cycles);
-    // Findings of the simulation belong to `verify`; here only the durations are wanted.
-    DiagnosticSink scratch;
-    for (const ModelSymbol& model : run.symbols->models()) {
-      const bool net = model.kind == ast::ModelKind::kSkill || model.kind == ast::ModelKind::kTask ||
-                       model.kind == ast::ModelKind::kProcess;
-      if (!net || !run.models.files[model.file_index].requested) continue;
-      const SimulationReport report = Simulate(*run.program, model, *cell, scratch, sim);
-      for (const auto& [path, measured] : report.action_durations) {
-        if (measured.second > 0) {
-          durations[model.name + "/" + path] = measured.first / static_cast<double>(measured.second);
-        }
-      }
-    }
-    return durations;
+    return std::move(*durations);
   };
 }
 
@@ -195,72 +115,88 @@ std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options
   return verify;
 }
 
+namespace {
+
+// The command line's options as the pipeline's, or the exit code of a usage error.
+std::optional<KinematicOptions> ToKinematicOptions(const VerifyCommandOptions& options,
+                                                   std::ostream& err) {
+  std::optional<VerifyOptions> verify = ToVerifyOptions(options, err);
+  if (!verify) return std::nullopt;
+  KinematicOptions k;
+  k.check = options.check.check;
+  k.verify = std::move(*verify);
+  if (options.max_cycles < 1) {
+    err << "lightrocks: error: `--max-cycles` must be at least 1\n";
+    return std::nullopt;
+  }
+  k.sim.max_cycles = options.max_cycles;
+  k.scenario_path = options.scenario;
+  if (!options.scenario.empty()) {
+    k.sim.mode = SimOptions::Mode::kScenario;
+  } else if (options.explore == "first") {
+    k.sim.mode = SimOptions::Mode::kFirst;
+  } else if (options.explore == "exhaustive") {
+    k.sim.mode = SimOptions::Mode::kExhaustive;
+  } else {
+    err << "lightrocks: error: `--explore " << options.explore
+        << "`: expected `exhaustive` or `first` (or give `--scenario FILE`)\n";
+    return std::nullopt;
+  }
+  return k;
+}
+
+// The exit code of a run that did not get to the workcell (its problem written to `err`), or
+// -1 when it did.
+int ProblemExit(KinematicResult& k, const CheckCommandOptions& options, std::ostream& out,
+                std::ostream& err) {
+  for (const IoProblem& problem : k.run->io_problems) {
+    err << "lightrocks: " << (problem.fatal ? "error: " : "warning: ") << problem.message << "\n";
+  }
+  switch (k.problem) {
+    case KinematicProblem::kNone:
+      return -1;
+    case KinematicProblem::kIo:
+      return 2;
+    case KinematicProblem::kWorkcellBroken:
+      // A workcell that does not parse: its findings say why.
+      err << "lightrocks: error: " << k.problem_message << "\n";
+      return EmitRun(*k.run, options, "", out, err);
+    default:
+      err << "lightrocks: error: " << k.problem_message << "\n";
+      return 2;
+  }
+}
+
+}  // namespace
+
 int RunVerifyCommand(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
-  KinematicRun k;
-  DiagnosticSink sink;
-  if (const int code = Prepare(options, k, sink, err); code != 0) {
-    return code < 0 ? EmitRun(*k.run, options.check, "", out, err) : code;
-  }
-  std::unique_ptr<KinematicCell> cell =
-      BuildKinematicCell(*k.run->program, *k.workcell, k.run->models.sources, sink, k.verify);
-  VerifyReport report = Verify(*k.run->program, *cell, k.requested, sink);
-  std::vector<SimulationReport> simulations;
-  if (cell->usable()) {
-    for (const ModelSymbol* root : SimulationRoots(*k.run->program, k.requested)) {
-      simulations.push_back(Simulate(*k.run->program, *root, *cell, sink, k.sim));
-      for (MotionRow& row : simulations.back().motions) report.motions.push_back(std::move(row));
-    }
-  }
-  AdoptFindings(*k.run, sink.Take(), options.check.check);
+  const std::optional<KinematicOptions> k_options = ToKinematicOptions(options, err);
+  if (!k_options) return 2;
+  KinematicResult k = RunVerification(*k_options);
+  if (const int code = ProblemExit(k, options.check, out, err); code >= 0) return code;
   return EmitRun(*k.run, options.check,
-                 RenderVerifyTables(report) + RenderSimulationTable(simulations), out, err,
-                 ResultsJson(report, simulations));
+                 RenderVerifyTables(k.report) + RenderSimulationTable(k.simulations), out, err,
+                 ResultsJson(k.report, k.simulations));
 }
 
 int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
                        std::ostream& err) {
-  KinematicRun k;
-  DiagnosticSink sink;
-  if (const int code = Prepare(options.verify, k, sink, err); code != 0) {
-    return code < 0 ? EmitRun(*k.run, options.verify.check, "", out, err) : code;
-  }
-  // The model: a loaded file, or a qualified or simple model name.
-  const ModelSymbol* root = nullptr;
-  if (const auto index = FindLoadedFile(k.run->models, options.model)) {
-    root = k.run->symbols->ModelOfFile(*index);
-  }
-  for (const ModelSymbol& model : k.run->symbols->models()) {
-    if (root == nullptr && (model.qualified_name == options.model || model.name == options.model)) {
-      root = &model;
-    }
-  }
-  if (root == nullptr || root->kind == ast::ModelKind::kAction ||
-      root->kind == ast::ModelKind::kClassDiagram || root->kind == ast::ModelKind::kWorkcell) {
-    err << "lightrocks: error: `" << options.model
-        << "` is no process, task or skill among the loaded models\n";
-    return 2;
-  }
-  std::unique_ptr<KinematicCell> cell =
-      BuildKinematicCell(*k.run->program, *k.workcell, k.run->models.sources, sink, k.verify);
-  SimOptions sim = k.sim;
-  sim.trace = true;
-  SimulationReport report;
-  if (cell->usable()) report = Simulate(*k.run->program, *root, *cell, sink, sim);
-  std::string tables;
-  if (sim.mode == SimOptions::Mode::kExhaustive) {
-    tables = RenderSimulationTable({report});
-  } else {
-    tables = "\n" + RenderTrace(report);
-  }
-  if (!options.trace.empty() && cell->usable()) {
+  const std::optional<KinematicOptions> k_options = ToKinematicOptions(options.verify, err);
+  if (!k_options) return 2;
+  KinematicResult k = RunSimulation(*k_options, options.model);
+  if (const int code = ProblemExit(k, options.verify.check, out, err); code >= 0) return code;
+  const SimulationReport& report = k.simulations.front();
+  const std::string tables = k_options->sim.mode == SimOptions::Mode::kExhaustive
+                                 ? RenderSimulationTable({report})
+                                 : "\n" + RenderTrace(report);
+  if (!options.trace.empty() && k.cell->usable()) {
     std::ofstream trace(options.trace, std::ios::binary);
     if (!trace) {
       err << "lightrocks: error: cannot write `" << options.trace << "`\n";
       return 2;
     }
-    trace << TraceJsonLines(report, cell->joint_names());
+    trace << TraceJsonLines(report, k.cell->joint_names());
   }
-  AdoptFindings(*k.run, sink.Take(), options.verify.check.check);
   VerifyReport motions;
   motions.motions = report.motions;
   return EmitRun(*k.run, options.verify.check, tables, out, err, ResultsJson(motions, {report}));

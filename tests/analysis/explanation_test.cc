@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "cli/explanations.h"
 #include "sim/simulation.h"
 #include "tests/analysis/golden.h"

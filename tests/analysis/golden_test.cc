@@ -17,7 +17,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "reports/location.h"
 #include "reports/text_report.h"
 #include "sim/scenario.h"

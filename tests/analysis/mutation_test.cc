@@ -16,7 +16,7 @@
 #include <random>
 #include <sstream>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "frontend/lexer.h"
 
 namespace lr {

@@ -7,7 +7,7 @@
 #include <random>
 #include <set>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "reports/location.h"
 
 namespace lr {

@@ -12,7 +12,7 @@
 #include "analysis/markov_chain.h"
 #include "analysis/probability.h"
 #include "analysis/statechart.h"
-#include "cli/driver.h"
+#include "pipeline/check.h"
 
 namespace lr {
 namespace {

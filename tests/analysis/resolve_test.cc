@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 
 namespace lr {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/statechart.h"
-#include "cli/driver.h"
+#include "pipeline/check.h"
 
 namespace lr {
 namespace {

@@ -8,7 +8,7 @@
 #include <pugixml.hpp>
 #include <set>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "codegen/generator.h"
 #include "tests/missing_tool.h"
 

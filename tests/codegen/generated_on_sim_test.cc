@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "lightrocks_models.h"
 #include "lightrocks_robot_api.h"
 #include "sim/scenario.h"

@@ -18,7 +18,7 @@
 #include <sstream>
 
 #include "analysis/statechart.h"
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "codegen/generator.h"
 #include "tests/missing_tool.h"
 

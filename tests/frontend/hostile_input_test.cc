@@ -5,8 +5,8 @@
 #include <fstream>
 #include <random>
 
-#include "cli/config.h"
-#include "cli/driver.h"
+#include "pipeline/config.h"
+#include "pipeline/check.h"
 #include "tests/frontend/test_util.h"
 
 namespace lr {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "frontend/loader.h"
 #include "frontend/symbol_table.h"
 

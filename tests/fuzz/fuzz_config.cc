@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "cli/config.h"
+#include "pipeline/config.h"
 #include "tests/fuzz/fuzz_invariants.h"
 
 namespace {

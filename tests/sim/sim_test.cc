@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "sim/simulated_robot.h"
 #include "sim/simulation.h"
 #include "sim/trace.h"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/driver.h"
+#include "pipeline/check.h"
 #include "verification/verify.h"
 
 namespace lr {

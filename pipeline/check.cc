@@ -1,11 +1,11 @@
-#include "cli/driver.h"
+#include "pipeline/check.h"
 
 #include <algorithm>
 #include <filesystem>
 
 #include "analysis/net_analysis.h"
 #include "analysis/resolve.h"
-#include "cli/srdf_poses.h"
+#include "pipeline/srdf_poses.h"
 #include "frontend/symbol_table.h"
 
 namespace lr {

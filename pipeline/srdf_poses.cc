@@ -1,4 +1,4 @@
-#include "cli/srdf_poses.h"
+#include "pipeline/srdf_poses.h"
 
 #include <filesystem>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "cli/config.h"
+#include "pipeline/config.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,0 +1,13 @@
+# The pipeline below the command line: options and (in-memory) sources in, one typed result
+# out. `lr_pipeline` is the check (frontend and analysis); `lr_pipeline_kinematic` adds the
+# workcell's verification and simulation, so that what only checks does not link OMPL and FCL.
+
+# pugixml: the names of an SRDF's group states, taught poses for LR109 (srdf_poses.h).
+find_package(pugixml REQUIRED)
+add_library(lr_pipeline check.cc config.cc srdf_poses.cc)
+target_include_directories(lr_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lr_pipeline PUBLIC lr_analysis lr_frontend
+                      PRIVATE tomlplusplus::tomlplusplus pugixml::pugixml)
+
+add_library(lr_pipeline_kinematic kinematic.cc)
+target_link_libraries(lr_pipeline_kinematic PUBLIC lr_pipeline lr_verification lr_sim)
