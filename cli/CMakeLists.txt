@@ -25,7 +25,7 @@ target_compile_definitions(lr_driver PUBLIC LR_VERSION="${PROJECT_VERSION}")
 
 # `verify` links the verification libraries; it is its own library and executable so that
 # `lightrocks` itself starts fast.
-add_library(lr_verify_driver verify_command.cc report_command.cc report_findings.cc report_replay.cc
+add_library(lr_verify_driver verify_command.cc report_command.cc
             robot_command.cc)
 target_link_libraries(lr_verify_driver PUBLIC lr_driver lr_pipeline_kinematic lr_html_report
                       PRIVATE nlohmann_json::nlohmann_json)

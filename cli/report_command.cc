@@ -14,7 +14,7 @@
 #include <set>
 
 #include "cli/commands.h"
-#include "cli/report_gather.h"
+#include "pipeline/report_gather.h"
 #include "reports/html/html_report.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"

@@ -9,5 +9,6 @@ target_include_directories(lr_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lr_pipeline PUBLIC lr_analysis lr_frontend
                       PRIVATE tomlplusplus::tomlplusplus pugixml::pugixml)
 
-add_library(lr_pipeline_kinematic kinematic.cc)
-target_link_libraries(lr_pipeline_kinematic PUBLIC lr_pipeline lr_verification lr_sim)
+# report_*.cc: what `report` gathers from the phases' results into the page's data.
+add_library(lr_pipeline_kinematic kinematic.cc report_findings.cc report_replay.cc)
+target_link_libraries(lr_pipeline_kinematic PUBLIC lr_pipeline lr_verification lr_sim lr_html_report)

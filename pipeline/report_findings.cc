@@ -1,4 +1,4 @@
-// Gathering for `lightrocks report` (cli/report_gather.h): the nets to draw, their graphs, and
+// Gathering for `lightrocks report` (pipeline/report_gather.h): the nets to draw, their graphs, and
 // the findings with their source excerpts, attached to the nodes and edges they are about.
 #include <algorithm>
 #include <filesystem>
@@ -6,7 +6,7 @@
 #include <set>
 #include <tuple>
 
-#include "cli/report_gather.h"
+#include "pipeline/report_gather.h"
 #include "reports/location.h"
 
 namespace lr::report {

@@ -1,11 +1,11 @@
-// Replay for `lightrocks report` (cli/report_gather.h): a simulated run turned into the steps
+// Replay for `lightrocks report` (pipeline/report_gather.h): a simulated run turned into the steps
 // of the execution view, and the clearance along each motion of the table.
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
 
-#include "cli/report_gather.h"
+#include "pipeline/report_gather.h"
 
 namespace lr::report {
 namespace {

@@ -1,7 +1,8 @@
 #pragma once
 // What `lightrocks report` gathers from the phases' results into the page's data
-// (reports/html/report_data.h): internal to the command, split by job into report_findings.cc
-// (nets and findings) and report_replay.cc (the replayed run and clearance profiles).
+// (reports/html/report_data.h); the language server's net diagram uses it too. Split by job
+// into report_findings.cc (nets and findings) and report_replay.cc (the replayed run and
+// clearance profiles).
 
 #include <map>
 #include <string>
