@@ -25,12 +25,13 @@ target_compile_definitions(lr_driver PUBLIC LR_VERSION="${PROJECT_VERSION}")
 
 # `verify` links the verification libraries; it is its own library and executable so that
 # `lightrocks` itself starts fast.
-add_library(lr_verify_driver verify_command.cc report_command.cc
+add_library(lr_verify_driver verify_command.cc report_command.cc lsp_command.cc
             robot_command.cc)
-target_link_libraries(lr_verify_driver PUBLIC lr_driver lr_pipeline_kinematic lr_html_report
+target_link_libraries(lr_verify_driver PUBLIC lr_driver lr_pipeline_kinematic lr_html_report lr_lsp
                       PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(lightrocks-verify verify_main.cc)
+target_compile_definitions(lr_verify_driver PRIVATE LR_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 target_link_libraries(lightrocks-verify PRIVATE lr_verify_driver CLI11::CLI11)
 
 add_executable(lightrocks main.cc)
@@ -43,3 +44,5 @@ add_dependencies(lightrocks lightrocks-verify)
 include(GNUInstallDirs)
 install(TARGETS lightrocks lightrocks-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/lightrocks DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The diagnostics reference, which the language server's codes link to (lsp_command.cc).
+install(FILES ${PROJECT_SOURCE_DIR}/docs/diagnostics.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

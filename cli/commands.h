@@ -160,4 +160,8 @@ bool ParseCountOption(std::string_view flag, std::string_view text, std::uint64_
 /// `code` empty with `all` set: every explanation as one Markdown document (docs/diagnostics.md).
 int RunExplainCommand(const std::string& code, bool all, std::ostream& out, std::ostream& err);
 
+/// `lightrocks lsp` (lightrocks-verify): the language server on stdin and stdout until `exit`.
+/// `argv0` finds the diagnostics reference the codes link to.
+int RunLspCommand(int debounce_ms, const char* argv0);
+
 }  // namespace lr

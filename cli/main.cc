@@ -49,7 +49,8 @@ int ExecVerify(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && (std::string_view(argv[1]) == "verify" || std::string_view(argv[1]) == "simulate" ||
-                   std::string_view(argv[1]) == "report" || std::string_view(argv[1]) == "robot")) {
+                   std::string_view(argv[1]) == "report" || std::string_view(argv[1]) == "robot" ||
+                   std::string_view(argv[1]) == "lsp")) {
     return ExecVerify(argc, argv);
   }
   // `analyze --workcell` takes its durations from the simulation, in the kinematic executable.
@@ -114,6 +115,10 @@ int main(int argc, char** argv) {
   app.add_subcommand("report",
                      "check, analyze and (with --workcell) verify and simulate, as one "
                      "self-contained HTML page; `lightrocks report --help`");
+
+  app.add_subcommand("lsp",
+                     "the language server for editors (LSP over stdin and stdout); "
+                     "`lightrocks lsp --help`");
 
   lr::StatechartCommandOptions statechart;
   CLI::App* statechart_cmd =

@@ -159,12 +159,28 @@ int main(int argc, char** argv) {
   std::string acm_color = "auto";
   lr::AddColorOption(*acm_cmd, acm_color);
 
+  // `lsp`: the language server over stdin and stdout (editors/, docs/editors.md).
+  std::string lsp_debounce = "20";
+  CLI::App* lsp_cmd = app.add_subcommand(
+      "lsp", "the language server (Language Server Protocol 3.17) over stdin and stdout, for "
+             "editors; the workspace folder's lightrocks.toml gives the model roots");
+  bool lsp_stdio = true;  // what editors pass; stdio is the only transport
+  lsp_cmd->add_flag("--stdio", lsp_stdio, "talk over stdin and stdout (the default and only transport)");
+  lsp_cmd->add_option("--debounce-ms", lsp_debounce,
+                      "wait this long after an edit for the next before checking (default 20)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return lr::ReportUsageError(app, argc, argv, e, std::cerr);
+  }
+  if (lsp_cmd->parsed()) {
+    std::uint64_t debounce = 0;
+    if (!lr::ParseCountOption("--debounce-ms", lsp_debounce, 0, debounce, std::cerr)) return 2;
+    return lr::RunLspCommand(static_cast<int>(std::min<std::uint64_t>(debounce, 60'000)),
+                             argv[0]);
   }
   if (acm_cmd->parsed()) {
     std::uint64_t samples = 0;

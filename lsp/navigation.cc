@@ -1,0 +1,8 @@
+// Go to definition, find references, rename and hover (being written).
+#include "lsp/features.h"
+
+namespace lr::lsp {
+
+void RegisterNavigation(FeatureTable&) {}
+
+}  // namespace lr::lsp

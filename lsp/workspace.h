@@ -1,0 +1,82 @@
+#pragma once
+/// The server's view of the user's files: the workspace folder and its `lightrocks.toml`, the
+/// open documents (whose text stands in for their files), and snapshots — one finished check of
+/// all of it that the requests answer from.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "frontend/overlays.h"
+#include "lsp/text.h"
+#include "pipeline/check.h"
+#include "pipeline/config.h"
+
+namespace lr::lsp {
+
+/// One open document, as the client last sent it.
+struct Document {
+  std::string path;  // SourceOverlays::Key form
+  std::string uri;
+  std::string language_id;
+  std::int64_t version = 0;
+  std::string text;
+};
+
+/// A finished check of the workspace with the documents as they were when it started.
+struct Snapshot {
+  std::uint64_t generation = 0;
+  SourceOverlays overlays;                 // the open documents' texts the check read
+  std::map<std::string, std::int64_t> versions;  // path key → document version checked
+  std::unique_ptr<CheckRun> run;
+  std::map<std::string, std::size_t, std::less<>> file_of_path;  // path key → run->models.files
+
+  /// The loaded model file at `path` (any form), or null.
+  const LoadedFile* FileAt(std::string_view path) const;
+  /// The path key of source file `id`.
+  std::string PathOf(FileId id) const;
+  /// Line starts of source file `id` (built on first use).
+  const LineIndex& Lines(FileId id) const;
+
+ private:
+  mutable std::mutex lines_mutex_;
+  mutable std::map<FileId, std::unique_ptr<LineIndex>> lines_;
+};
+
+struct WorkspaceSettings {
+  std::string folder;    // the workspace folder (absolute); empty: none
+  std::string workcell;  // initializationOptions.workcell, relative to the folder or absolute
+};
+
+class Workspace {
+ public:
+  /// Reads `lightrocks.toml` in the folder (or none); `error` is set when it is invalid, and
+  /// the folder is then its own root.
+  void Configure(const WorkspaceSettings& settings, std::string& error);
+
+  const WorkspaceSettings& settings() const { return settings_; }
+  const Config& config() const { return config_; }
+  /// The model roots: the configuration's, else the folder.
+  const std::vector<std::string>& roots() const { return roots_; }
+  /// The workcell's absolute path, empty when none is configured.
+  const std::string& workcell() const { return workcell_; }
+  /// True when `path` lies under one of the roots (or is the workcell).
+  bool InRoots(std::string_view path) const;
+
+  /// Checks the roots and every document in `documents` (those outside the roots as files of
+  /// their own) with the documents' texts.
+  std::unique_ptr<Snapshot> Check(const std::map<std::string, Document>& documents,
+                                  std::uint64_t generation) const;
+
+ private:
+  WorkspaceSettings settings_;
+  Config config_;
+  std::vector<std::string> roots_;
+  std::string workcell_;
+};
+
+}  // namespace lr::lsp
