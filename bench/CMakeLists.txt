@@ -29,3 +29,7 @@ target_link_libraries(lr_bench_codegen PRIVATE lr_driver lr_codegen)
 add_executable(lr_bench_real_robots bench_real_robots.cc)
 target_link_libraries(lr_bench_real_robots PRIVATE lr_verify_driver lr_verification Eigen3::Eigen
                       nlohmann_json::nlohmann_json)
+
+# The language server on a synthetic library (issue 15's editing-loop goals).
+add_executable(lr_bench_lsp bench_lsp.cc)
+target_link_libraries(lr_bench_lsp PRIVATE nlohmann_json::nlohmann_json)

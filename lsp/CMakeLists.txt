@@ -9,6 +9,7 @@ add_library(lr_lsp
   server.cc
   diagnostics.cc
   navigation.cc
+  index.cc
   editing.cc
   completion.cc
   structure.cc

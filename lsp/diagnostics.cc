@@ -29,17 +29,27 @@ constexpr std::size_t kMaxWitnessSteps = 20;
 
 std::map<std::string, Json> DiagnosticsByFile(const Snapshot& snapshot, PositionEncoding encoding,
                                               const std::string& docs_url) {
+  if (snapshot.run == nullptr) return {};
+  return DiagnosticsByFile(snapshot.run->diagnostics, snapshot.run->models.sources, encoding, docs_url);
+}
+
+std::map<std::string, Json> DiagnosticsByFile(const std::vector<Diagnostic>& diagnostics,
+                                              const SourceManager& sources,
+                                              PositionEncoding encoding, const std::string& docs_url) {
   std::map<std::string, Json> by_file;
-  if (snapshot.run == nullptr) return by_file;
+  std::map<FileId, LineIndex> lines;
+  const auto path_of = [&](FileId id) { return SourceOverlays::Key(sources.file(id).path()); };
   const auto range_of = [&](Span span) {
-    return snapshot.Lines(span.file).Range(span.begin, span.end, encoding);
+    auto it = lines.find(span.file);
+    if (it == lines.end()) it = lines.emplace(span.file, LineIndex(sources.file(span.file).text())).first;
+    return it->second.Range(span.begin, span.end, encoding);
   };
   const auto location_of = [&](Span span) {
-    return Json{{"uri", UriFromPath(snapshot.PathOf(span.file))}, {"range", range_of(span)}};
+    return Json{{"uri", UriFromPath(path_of(span.file))}, {"range", range_of(span)}};
   };
-  for (const Diagnostic& d : snapshot.run->diagnostics) {
+  for (const Diagnostic& d : diagnostics) {
     if (!d.span.valid()) continue;
-    const std::string path = snapshot.PathOf(d.span.file);
+    const std::string path = path_of(d.span.file);
     Json& file = by_file[path];
     if (file.is_null()) file = {{"uri", UriFromPath(path)}, {"diagnostics", Json::array()}};
     const std::string_view code = Info(d.code).name;
@@ -72,7 +82,7 @@ std::map<std::string, Json> DiagnosticsByFile(const Snapshot& snapshot, Position
                                     : "change to `" + d.fix->replacement + "`";
       diagnostic["data"] = {
           {"fixes", Json::array({{{"title", title},
-                                  {"edits", Json::array({{{"uri", UriFromPath(snapshot.PathOf(d.fix->span.file))},
+                                  {"edits", Json::array({{{"uri", UriFromPath(path_of(d.fix->span.file))},
                                                           {"range", range_of(d.fix->span)},
                                                           {"newText", d.fix->replacement}}})}}})}};
     }

@@ -60,6 +60,10 @@ struct FeatureTable {
 /// Diagnostics of a snapshot as `textDocument/publishDiagnostics` params, per file path key.
 std::map<std::string, Json> DiagnosticsByFile(const Snapshot& snapshot, PositionEncoding encoding,
                                               const std::string& docs_url);
+/// The same for any findings over `sources` (a verification's run).
+std::map<std::string, Json> DiagnosticsByFile(const std::vector<Diagnostic>& diagnostics,
+                                              const SourceManager& sources,
+                                              PositionEncoding encoding, const std::string& docs_url);
 
 // One per feature file.
 void RegisterNavigation(FeatureTable& table);   // definition, references, rename, hover

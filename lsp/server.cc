@@ -284,6 +284,8 @@ void Server::HandleNotification(const std::string& method, const Json& params) {
       const auto it = documents_.find(path);
       if (it == documents_.end()) return;
       ApplyChanges(it->second, params["contentChanges"]);
+      std::lock_guard<std::mutex> verified_lock(publish_mutex_);
+      verified_.erase(path);  // its kinematic findings point into the old text
       const Json& doc = params["textDocument"];
       if (doc.contains("version") && doc["version"].is_number_integer()) {
         it->second.version = doc["version"].get<std::int64_t>();
@@ -366,6 +368,7 @@ void Server::CheckLoop() {
       generation = generation_;
     }
     std::shared_ptr<const Snapshot> snapshot;
+    const auto started = std::chrono::steady_clock::now();
     try {
       snapshot = workspace.Check(documents, generation);
     } catch (const std::exception& e) {
@@ -382,11 +385,49 @@ void Server::CheckLoop() {
     // Findings of a text that has changed since would point at the wrong places; the check of
     // the newer text follows.
     if (current) Publish(*snapshot);
+    // For clients and benchmarks that want to know when a check is done, findings or none.
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    Notify("lightrocks/checkFinished", {{"generation", generation},
+                                        {"current", current},
+                                        {"files", snapshot->run->models.files.size()},
+                                        {"findings", snapshot->run->diagnostics.size()},
+                                        {"milliseconds", ms}});
   }
+}
+
+void Server::PublishVerification(std::map<std::string, Json> by_file) {
+  {
+    std::lock_guard<std::mutex> lock(publish_mutex_);
+    verified_.clear();
+    for (auto& [path, params] : by_file) {
+      Json kinematic = Json::array();
+      for (Json& d : params["diagnostics"]) {
+        if (d.value("code", "").rfind("LR6", 0) != 0) continue;
+        if (!options_.docs_url.empty()) {
+          d["codeDescription"] = {{"href", options_.docs_url + "#" + d["code"].get<std::string>()}};
+        }
+        kinematic.push_back(std::move(d));
+      }
+      if (!kinematic.empty()) verified_[path] = std::move(kinematic);
+    }
+  }
+  if (const std::shared_ptr<const Snapshot> snapshot = LatestSnapshot()) Publish(*snapshot);
 }
 
 void Server::Publish(const Snapshot& snapshot) {
   std::map<std::string, Json> by_file = DiagnosticsByFile(snapshot, encoding_, options_.docs_url);
+  std::lock_guard<std::mutex> lock(publish_mutex_);
+  // Every open document gets its list, empty or not: the editor knows its text was checked.
+  for (const auto& [path, version] : snapshot.versions) {
+    if (by_file.count(path) == 0) {
+      by_file[path] = {{"uri", UriFromPath(path)}, {"diagnostics", Json::array()}};
+    }
+  }
+  for (const auto& [path, kinematic] : verified_) {
+    Json& params = by_file[path];
+    if (params.is_null()) params = {{"uri", UriFromPath(path)}, {"diagnostics", Json::array()}};
+    for (const Json& d : kinematic) params["diagnostics"].push_back(d);
+  }
   for (const std::string& path : published_) {
     if (by_file.count(path) == 0) {
       by_file[path] = {{"uri", UriFromPath(path)}, {"diagnostics", Json::array()}};

@@ -53,6 +53,10 @@ class Server {
   void Notify(const std::string& method, Json params);
   /// The snapshot of the last finished check (null before the first).
   std::shared_ptr<const Snapshot> LatestSnapshot() const;
+  /// Keeps the kinematic findings (LR6xx) of a verification, per file path key as
+  /// DiagnosticsByFile gives them, and publishes them with the check's until that file changes
+  /// or the next verification.
+  void PublishVerification(std::map<std::string, Json> by_file);
 
  private:
   void Serve();  // the answering thread
@@ -90,7 +94,9 @@ class Server {
   std::chrono::steady_clock::time_point check_at_;
   bool stopping_ = false;
   std::shared_ptr<const Snapshot> latest_;
-  std::set<std::string> published_;  // files with diagnostics on the client (checker only)
+  std::mutex publish_mutex_;          // Publish runs on the checker's and on job threads
+  std::set<std::string> published_;  // files with diagnostics on the client
+  std::map<std::string, Json> verified_;  // path key → LR6xx diagnostics of the last verify
 
   bool initialized_ = false;
   bool shutdown_ = false;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "lsp/features.h"
+#include "lsp/server.h"
 #include "pipeline/kinematic.h"
 #include "pipeline/report_gather.h"
 #include "reports/html/net_diagram.h"
@@ -175,8 +176,11 @@ Json ExecuteCommand(RequestContext& context, const Json& params) {
   const std::string path = context.PathOf(Json{{"uri", arguments[0]}});
   auto request = std::make_shared<KinematicRequest>(KinematicRequestFor(context, path));
   request->options.check.overlays = &request->overlays;
-  context.AnswerLater([request]() -> Json {
+  Server* server = context.server;
+  context.AnswerLater([request, server]() -> Json {
     KinematicResult k = RunVerification(request->options);
+    server->PublishVerification(
+        DiagnosticsByFile(k.run->diagnostics, k.run->models.sources, request->encoding, ""));
     if (!k.ok() && k.problem != KinematicProblem::kWorkcellBroken) {
       throw RequestError(error_code::kInvalidRequest, k.problem_message);
     }

@@ -18,6 +18,8 @@
 
 namespace lr::lsp {
 
+class SymbolIndex;  // lsp/index.h
+
 /// One open document, as the client last sent it.
 struct Document {
   std::string path;  // SourceOverlays::Key form
@@ -41,6 +43,13 @@ struct Snapshot {
   std::string PathOf(FileId id) const;
   /// Line starts of source file `id` (built on first use).
   const LineIndex& Lines(FileId id) const;
+
+  /// What the features derive from the snapshot once, on first use (lsp/index.h).
+  struct Derived {
+    std::mutex mutex;
+    std::shared_ptr<const SymbolIndex> index;
+  };
+  mutable Derived derived;
 
  private:
   mutable std::mutex lines_mutex_;

@@ -171,3 +171,43 @@ target_compile_definitions(lr_report_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOUR
                            LR_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/report-artifacts")
 add_dependencies(lr_report_tests lightrocks lightrocks-verify)
 gtest_discover_tests(lr_report_tests PROPERTIES LABELS report DISCOVERY_TIMEOUT 60)
+
+# `lightrocks lsp` over real pipes (tests/lsp_stdio): the server as an editor starts it.
+add_executable(lr_lsp_stdio_tests lsp_stdio/stdio_test.cc)
+target_link_libraries(lr_lsp_stdio_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(lr_lsp_stdio_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LR_BINARY="$<TARGET_FILE:lightrocks>")
+add_dependencies(lr_lsp_stdio_tests lightrocks lightrocks-verify)
+gtest_discover_tests(lr_lsp_stdio_tests PROPERTIES LABELS lsp DISCOVERY_TIMEOUT 60)
+
+# Editor support (editors/, docs/editors.md), with Node.js, npm and Neovim. 77: a tool is
+# missing (a skip; under CI=true the scripts fail instead). The npm packages of the tests are
+# installed once per lock file into the build folder, never into the source tree.
+set(LR_EDITORS_NPM ${CMAKE_CURRENT_BINARY_DIR}/editors-npm)
+add_test(NAME Editors.grammar
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/editors/grammar_test.sh ${LR_EDITORS_NPM})
+add_test(NAME Editors.manifest
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/editors/node_test.sh manifest_test.js)
+add_test(NAME Editors.client
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/editors/node_test.sh client_test.js)
+add_test(NAME Editors.package
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/editors/package_test.sh)
+add_test(NAME Editors.client_contract
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/editors/client_contract_test.sh
+                 $<TARGET_FILE:lightrocks> ${LR_EDITORS_NPM})
+add_test(NAME Editors.nvim_roundtrip
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/editors/nvim_roundtrip.sh $<TARGET_FILE:lightrocks>)
+set_tests_properties(Editors.grammar Editors.manifest Editors.client Editors.package
+                     Editors.client_contract Editors.nvim_roundtrip
+                     PROPERTIES LABELS editors SKIP_RETURN_CODE 77)
+set_tests_properties(Editors.grammar Editors.package Editors.client_contract PROPERTIES TIMEOUT 900)
+set_tests_properties(Editors.nvim_roundtrip PROPERTIES TIMEOUT 400)
+
+# The language server in-process over pipes (tests/lsp/lsp_test_client.h): one executable for
+# every tests/lsp/*_test.cc.
+file(GLOB LR_LSP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lsp/*_test.cc)
+add_executable(lr_lsp_tests ${LR_LSP_TEST_SOURCES})
+target_link_libraries(lr_lsp_tests PRIVATE lr_lsp GTest::gtest_main)
+target_include_directories(lr_lsp_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/lsp/lsp_test_client.h
+target_compile_definitions(lr_lsp_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_lsp_tests PROPERTIES LABELS lsp DISCOVERY_TIMEOUT 60)

@@ -12,11 +12,11 @@ TMPDIR=$(mktemp -d "${TMPDIR:-/tmp}/lightrocks-tests.XXXXXX")
 export TMPDIR
 trap 'rm -rf "$TMPDIR"' EXIT
 
-echo "== frontend, analysis and simulation tests under AddressSanitizer and UBSan"
+echo "== frontend, analysis, simulation and language-server tests under AddressSanitizer and UBSan"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLR_SANITIZE=ON -DLR_WERROR=ON
-cmake --build build-asan --target lr_frontend_tests lr_analysis_tests lr_sim_tests
+cmake --build build-asan --target lr_frontend_tests lr_analysis_tests lr_sim_tests lr_lsp_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --test-dir build-asan -L '^(sanitize|sim)$' --no-tests=error --output-on-failure -j 2
+  ctest --test-dir build-asan -L '^(sanitize|sim|lsp)$' --no-tests=error --output-on-failure -j 2
 
 echo "== fuzzing: one 60 s budget shared by every target (docs/fuzzing.md)"
 # Builds all targets in build-fuzz, prints each one's inputs and exec/s, fails on a crash.
