@@ -7,6 +7,8 @@
 #include <set>
 #include <unordered_map>
 
+#include "analysis/internal/fix_edits.h"
+
 namespace lr {
 namespace {
 
@@ -68,6 +70,7 @@ class NetAnalyzer {
     return kNone;
   }
   std::string NodeName(int node) const { return net_.nodes[node].name.name; }
+  std::string_view Text() const { return program_.models().sources.file(model_.file->file).text(); }
   std::string Where() const {
     return std::string(Spelling(model_.kind)) + " `" + model_.name + "`";
   }
@@ -176,7 +179,35 @@ bool NetAnalyzer::BuildEdges() {
     Diagnostic& d = sink_.Report(Code::LR406, net_.name.span,
                                  Where() + " has no `start` transition");
     if (!net_.nodes.empty()) {
-      d.help = "add `start -> " + net_.nodes[0].name.name + ";`";
+      // The first node, when a transition without assignments can start it (LR303 otherwise).
+      const std::string& first = net_.nodes[0].name.name;
+      std::vector<std::string> needed;
+      if (const ModelSymbol* node_model = info_.node_models[0]) {
+        for (const ParamInfo& param : program_.info(node_model).params) {
+          if (param.type.is_robot_api() || param.type.is_error() || param.decl->default_value ||
+              info_.FindParam(param.decl->name.name) != nullptr) {
+            continue;
+          }
+          needed.push_back("`" + param.decl->name.name + "`");
+        }
+      }
+      if (needed.empty()) {
+        const std::string line = "start -> " + first + ";";
+        d.help = "add `" + line + "`";
+        d.fix = net_.transitions.empty()
+                    ? internal::InsertLineAfter(
+                          net_.name.span.file, Text(), net_.nodes.back().span.end,
+                          net_.nodes.back().span.begin, line, "add `" + line + "`")
+                    : internal::InsertLineBefore(net_.name.span.file, Text(),
+                                                 net_.transitions.front().span.begin, line,
+                                                 "add `" + line + "`");
+      } else {
+        std::string list;
+        for (std::size_t i = 0; i < needed.size(); ++i) {
+          list += (i == 0 ? "" : i + 1 == needed.size() ? " and " : ", ") + needed[i];
+        }
+        d.help = "add a `start` transition to `" + first + "` that assigns " + list;
+      }
     }
     return false;
   }
@@ -317,12 +348,18 @@ void NetAnalyzer::ReportFindings() {
         }
         d.notes.push_back({"`" + node_model->name + "` can finish with " + list,
                            node_model->file->model_name()->span});
-        std::string fallback = info_.outcomes.empty() ? "…" : info_.outcomes.back();
-        for (const std::string& o : info_.outcomes) {
-          if (o.find("fail") != std::string::npos) fallback = o;
+        const std::string source = NodeName(u) + ":" + declared[k];
+        if (const std::optional<std::string> target =
+                internal::HandlingOutcome(declared[k], k == 0, info_.outcomes)) {
+          const std::string line = source + " -> " + *target + ";";
+          d.help = "add a transition such as `" + line + "`";
+          const ast::Transition& last = net_.transitions.back();
+          d.fix = internal::InsertLineAfter(last.span.file, Text(), last.span.end, last.span.begin,
+                                            line, "add the transition `" + line + "`");
+        } else {
+          d.help = "add a transition for `" + source +
+                   "`: to a node that recovers, or to a new outcome of " + Where();
         }
-        d.help = "add a transition such as `" + NodeName(u) + ":" + declared[k] + " -> " +
-                 fallback + ";`";
         d.witness = PathTo(u);
         d.witness.push_back({NodeName(u) + ":" + declared[k], net_.nodes[u].span});
       }

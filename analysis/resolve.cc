@@ -128,7 +128,10 @@ auto Resolve(const ModelSet& models, const SymbolTable& symbols, const ResolveOp
   for (std::size_t i = 0; i < models.files.size(); ++i) {
     const ModelSymbol* self = symbols.ModelOfFile(i);
     if (self == nullptr) continue;
-    context.scopes[i] = std::make_unique<FileScope>(symbols, models.files[i].ast, self, sink);
+    const FileId id = models.files[i].id;
+    const std::string_view text =
+        id == kNoFile ? std::string_view() : models.sources.file(id).text();
+    context.scopes[i] = std::make_unique<FileScope>(symbols, models.files[i].ast, self, sink, text);
   }
   auto each = [&](auto&& pass, std::initializer_list<ast::ModelKind> kinds) {
     for (const ModelSymbol& model : symbols.models()) {

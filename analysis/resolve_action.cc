@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "analysis/internal/fix_edits.h"
 #include "analysis/internal/resolve_context.h"
 
 namespace lr::internal {
@@ -34,8 +35,29 @@ void ResolveActionInterface(ResolveContext& context, const ModelSymbol& model) {
           break;
         }
       }
-      d.help = "exits are tried in order, so the second rule for `" + exit.outcome.name +
-               "` only adds a case; join the conditions with `||`";
+      const ast::ExitRule* before = i > 0 ? &action.exits[i - 1] : nullptr;
+      if (before != nullptr && before->outcome.name == exit.outcome.name && before->condition &&
+          exit.condition && !before->likelihood && !exit.likelihood) {
+        // Right after the first: joining the conditions keeps what the rules mean.
+        d.help = "exits are tried in order, so the second rule for `" + exit.outcome.name +
+                 "` only adds a case; join the conditions with `||`";
+        const std::string_view text =
+            context.program.models().sources.file(model.file->file).text();
+        const Span second = exit.condition->span;
+        const std::string condition(text.substr(second.begin, second.end - second.begin));
+        const Fix removal = RemoveItem(text, exit.span, "");
+        const Span first = before->condition->span;
+        if (first.end <= removal.span.begin) {
+          d.fix = Fix{Span{first.file, first.end, removal.span.end},
+                      " || " + condition +
+                          std::string(text.substr(first.end, removal.span.begin - first.end)),
+                      "join the conditions: `… || " + condition + "`"};
+        }
+      } else {
+        d.help = "exits are tried in order, so the second rule for `" + exit.outcome.name +
+                 "` only adds a case after the rules before it; join the conditions with `||` "
+                 "where the outcome is to be tried";
+      }
       continue;
     }
     info.outcomes.push_back(exit.outcome.name);

@@ -1,9 +1,12 @@
 // Skills, tasks and processes: nodes and their layers (LR201–LR203), transitions (LR104,
 // LR408), assignments (LR206, LR304, LR307, types) and parameter propagation (LR303, LR309),
 // unused parameters (LR308).
+#include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "analysis/internal/closest_name.h"
+#include "analysis/internal/fix_edits.h"
 #include "analysis/internal/resolve_context.h"
 
 namespace lr::internal {
@@ -55,6 +58,105 @@ std::string ExampleValue(const Type& type) {
   }
 }
 
+// Removes assignment `i` of `transition`: with a comma beside it, or with its parentheses when
+// it is the only one. Nothing when the text around it is not as expected.
+std::optional<Fix> RemoveAssignment(std::string_view text, const ast::Transition& transition,
+                                    std::size_t i, std::string title) {
+  const auto& assignments = transition.assignments;
+  if (assignments.size() > 1) {
+    std::vector<Span> spans;
+    for (const ast::Assignment& a : assignments) spans.push_back(a.span);
+    return RemoveListItem(spans, i, std::move(title));
+  }
+  std::uint32_t close = assignments[i].span.end;
+  while (close < text.size() && std::isspace(static_cast<unsigned char>(text[close]))) ++close;
+  if (close >= text.size() || text[close] != ')') return std::nullopt;
+  return Fix{Span{assignments[i].span.file, transition.target.span.end, close + 1}, "",
+             std::move(title)};
+}
+
+// "did you mean" for the misspelt node or outcome of a transition's source, which would then be
+// `node:outcome`: the rename, unless another transition takes `node:outcome` already (LR405
+// after the rename), which the help then says instead.
+void HelpWithNearSource(Diagnostic& d, const ast::Net& net, const ast::TransitionSource& source,
+                        const std::string& node, const std::string& outcome, Span misspelt,
+                        const std::string& old_name) {
+  const std::string& best = misspelt == source.node.span ? node : outcome;
+  d.help = "did you mean `" + best + "`?";
+  for (const ast::Transition& t : net.transitions) {
+    for (const ast::TransitionSource& s : t.sources) {
+      if (&s != &source && s.node.name == node && !outcome.empty() && s.outcome &&
+          s.outcome->name == outcome) {
+        d.help =
+            "did you mean `" + best + "`? `" + node + ":" + outcome + "` has a transition already";
+        return;
+      }
+    }
+  }
+  d.fix = RenameFix(misspelt, old_name, best);
+}
+
+// LR408's help and fix: the source names the outcome no other transition takes (then every
+// outcome has one transition); when several are left, the first is written here and each of
+// the others gets a transition of its own, to the outcome of the net that LR404 would propose.
+void HelpWithOmittedOutcome(Diagnostic& d, std::string_view text, const ast::Net& net,
+                            const ast::Transition& transition, std::size_t source_index,
+                            const std::vector<std::string>& outcomes,
+                            const std::vector<std::string>& net_outcomes) {
+  const ast::TransitionSource& source = transition.sources[source_index];
+  const std::string& node = source.node.name;
+  std::set<std::string> handled;
+  for (const ast::Transition& t : net.transitions) {
+    for (const ast::TransitionSource& s : t.sources) {
+      if (&s != &source && s.outcome && s.node.name == node) handled.insert(s.outcome->name);
+    }
+  }
+  std::vector<std::string> remaining;
+  for (const std::string& o : outcomes) {
+    if (!handled.contains(o)) remaining.push_back(o);
+  }
+  if (remaining.empty()) {
+    if (transition.sources.size() == 1) {
+      d.help = "every outcome of `" + node + "` has a transition of its own; remove this one";
+      d.fix = RemoveItem(text, transition.span, "remove the transition");
+    } else {
+      d.help = "every outcome of `" + node + "` has a transition of its own; remove `" + node +
+               "` from this one";
+      std::vector<Span> spans;
+      for (const ast::TransitionSource& s : transition.sources) spans.push_back(s.span);
+      d.fix = RemoveListItem(spans, source_index, "remove `" + node + "`");
+    }
+    return;
+  }
+  const std::string first = node + ":" + remaining[0];
+  if (remaining.size() == 1) {
+    d.help = "write `" + first + "` (one transition per outcome)";
+    d.fix = ReplaceFix(source.span, first, "write `" + first + "`");
+    return;
+  }
+  std::vector<std::string> lines;
+  for (std::size_t i = 1; i < remaining.size(); ++i) {
+    const std::optional<std::string> target =
+        HandlingOutcome(remaining[i], remaining[i] == outcomes[0], net_outcomes);
+    if (!target) {
+      d.help = "write `" + first + "` and give the other outcomes of `" + node +
+               "` transitions of their own (one transition per outcome)";
+      return;
+    }
+    lines.push_back(node + ":" + remaining[i] + " -> " + *target + ";");
+  }
+  const std::string title = "write `" + first + "` and add " + JoinQuoted(lines);
+  d.help = title + " (one transition per outcome)";
+  // One edit from the source to where the new lines go, the text between kept.
+  const Fix insert = InsertLinesAfter(source.span.file, text, transition.span.end,
+                                      transition.span.begin, lines, "");
+  d.fix =
+      Fix{Span{source.span.file, source.span.begin, insert.span.begin},
+          first + std::string(text.substr(source.span.end, insert.span.begin - source.span.end)) +
+              insert.replacement,
+          title};
+}
+
 }  // namespace
 
 void ResolveNetInterface(ResolveContext& context, const ModelSymbol& model) {
@@ -84,6 +186,7 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
   FileScope& scope = *context.scopes[model.file_index];
   const ast::Net& net = NetOf(model);
   ModelInfo& info = context.program.info(&model);
+  const std::string_view text = context.program.models().sources.file(model.file->file).text();
   const LayerRule rule = RuleFor(model.kind);
   std::set<std::string> used;
 
@@ -146,14 +249,16 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
 
   for (const ast::Transition& transition : net.transitions) {
     // Sources.
-    for (const ast::TransitionSource& source : transition.sources) {
+    for (std::size_t s = 0; s < transition.sources.size(); ++s) {
+      const ast::TransitionSource& source = transition.sources[s];
       const ast::NetNode* node = find_node(source.node.name);
       if (node == nullptr) {
         Diagnostic& d = context.sink.Report(Code::LR104, source.node.span,
                                             "transition from unknown node `" + source.node.name +
                                                 "` in " + Where(model));
-        if (std::string help = DidYouMean(source.node.name, node_names); !help.empty()) {
-          d.help = help;
+        if (std::string best = ClosestName(source.node.name, node_names); !best.empty()) {
+          HelpWithNearSource(d, net, source, best, source.outcome ? source.outcome->name : "",
+                             source.node.span, source.node.name);
         }
         if (info.HasOutcome(source.node.name)) {
           d.notes.push_back({"`" + source.node.name +
@@ -176,9 +281,10 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
             d.notes.push_back({"its outcomes are " + JoinQuoted(node_info.outcomes),
                                node_model->file->model_name()->span});
           }
-          if (std::string help = DidYouMean(source.outcome->name, node_info.outcomes);
-              !help.empty()) {
-            d.help = help;
+          if (std::string best = ClosestName(source.outcome->name, node_info.outcomes);
+              !best.empty()) {
+            HelpWithNearSource(d, net, source, source.node.name, best, source.outcome->span,
+                               source.outcome->name);
           }
         }
       } else if (node_info.outcomes.size() > 1) {
@@ -188,8 +294,7 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
                 std::string(Spelling(node_model->kind)) + " `" + node_model->name + "` has " +
                 std::to_string(node_info.outcomes.size()) + ": " +
                 JoinQuoted(node_info.outcomes));
-        d.help = "write `" + source.node.name + ":" + node_info.outcomes[0] + "` (one transition "
-                 "per outcome)";
+        HelpWithOmittedOutcome(d, text, net, transition, s, node_info.outcomes, info.outcomes);
       }
     }
     // Target.
@@ -203,10 +308,14 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
       if (!info.outcomes.empty()) {
         d.notes.push_back({"the outcomes are " + JoinQuoted(info.outcomes), net.outcomes_span});
       }
+      // A start transition, or one with assignments, leads to a node.
       std::vector<std::string> targets = node_names;
-      targets.insert(targets.end(), info.outcomes.begin(), info.outcomes.end());
-      if (std::string help = DidYouMean(transition.target.name, targets); !help.empty()) {
-        d.help = help;
+      if (!transition.from_start && transition.assignments.empty()) {
+        targets.insert(targets.end(), info.outcomes.begin(), info.outcomes.end());
+      }
+      if (std::string best = ClosestName(transition.target.name, targets); !best.empty()) {
+        d.help = "did you mean `" + best + "`?";
+        d.fix = RenameFix(transition.target.span, transition.target.name, best);
       }
     } else if (transition.from_start && target_is_outcome) {
       context.sink.Report(Code::LR104, transition.target.span,
@@ -218,7 +327,8 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
 
     // Assignments.
     std::map<std::string, const ast::Assignment*> assigned;
-    for (const ast::Assignment& assignment : transition.assignments) {
+    for (std::size_t a = 0; a < transition.assignments.size(); ++a) {
+      const ast::Assignment& assignment = transition.assignments[a];
       const std::size_t first_call = calls.size();
       const Type value = context.checker.Check(*assignment.value, env);
       for (std::size_t c = first_call; c < calls.size(); ++c) {
@@ -235,13 +345,20 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
                                             "parameter `" + assignment.parameter.name +
                                                 "` is assigned twice on this transition");
         d.notes.push_back({"first assigned here", it->second->parameter.span});
+        d.help = "remove the second assignment";
+        d.fix =
+            RemoveAssignment(text, transition, a,
+                             "remove the second assignment to `" + assignment.parameter.name + "`");
         continue;
       }
       if (target_is_outcome) {
-        context.sink.Report(Code::LR304, assignment.parameter.span,
-                            "assignment to `" + assignment.parameter.name +
-                                "` on a transition to the outcome `" + transition.target.name +
-                                "`; outcomes have no parameters");
+        Diagnostic& d = context.sink.Report(
+            Code::LR304, assignment.parameter.span,
+            "assignment to `" + assignment.parameter.name + "` on a transition to the outcome `" +
+                transition.target.name + "`; outcomes have no parameters");
+        d.help = "remove the assignment";
+        d.fix = RemoveAssignment(text, transition, a,
+                                 "remove the assignment to `" + assignment.parameter.name + "`");
         continue;
       }
       if (target_info == nullptr) continue;
@@ -258,8 +375,23 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
           d.notes.push_back({"its parameters are " + JoinQuoted(names),
                              target_model->file->model_name()->span});
         }
-        if (std::string help = DidYouMean(assignment.parameter.name, names); !help.empty()) {
-          d.help = help;
+        // A near name the transition does not assign yet and may assign, else the assignment
+        // goes.
+        std::vector<std::string> assignable;
+        for (const ParamInfo& p : target_info->params) {
+          const std::string& name = p.decl->name.name;
+          const bool assigned_here = std::any_of(
+              transition.assignments.begin(), transition.assignments.end(),
+              [&](const ast::Assignment& other) { return other.parameter.name == name; });
+          if (!p.type.is_robot_api() && !assigned_here) assignable.push_back(name);
+        }
+        if (std::string best = ClosestName(assignment.parameter.name, assignable); !best.empty()) {
+          d.help = "did you mean `" + best + "`?";
+          d.fix = RenameFix(assignment.parameter.span, assignment.parameter.name, best);
+        } else {
+          d.help = "remove the assignment";
+          d.fix = RemoveAssignment(text, transition, a,
+                                   "remove the assignment to `" + assignment.parameter.name + "`");
         }
         continue;
       }

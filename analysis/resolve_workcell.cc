@@ -3,6 +3,7 @@
 #include <map>
 
 #include "analysis/internal/closest_name.h"
+#include "analysis/internal/fix_edits.h"
 #include "analysis/internal/resolve_context.h"
 
 namespace lr::internal {
@@ -117,7 +118,10 @@ void CheckWorkcell(ResolveContext& context, const ModelSymbol& model) {
                   "` (robot, tool, obstacle or object)");
           std::vector<std::string> names;
           for (const auto& [body, identifier] : bodies) names.push_back(body);
-          if (std::string help = DidYouMean(name->name, names); !help.empty()) d.help = help;
+          if (std::string best = ClosestName(name->name, names); !best.empty()) {
+            d.help = "did you mean `" + best + "`?";
+            d.fix = RenameFix(name->span, name->name, best);
+          }
         }
       }
     } else if (const auto* bind = std::get_if<ast::BindItem>(&item.item)) {
@@ -138,7 +142,10 @@ void CheckWorkcell(ResolveContext& context, const ModelSymbol& model) {
           names.push_back("`" + name + "`");
           plain.push_back(name);
         }
-        if (std::string help = DidYouMean(bind->device.name, plain); !help.empty()) d.help = help;
+        if (std::string best = ClosestName(bind->device.name, plain); !best.empty()) {
+          d.help = "did you mean `" + best + "`?";
+          d.fix = RenameFix(bind->device.span, bind->device.name, best);
+        }
         if (!names.empty()) {
           std::string list;
           for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;

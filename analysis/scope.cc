@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <set>
 
+#include "analysis/internal/fix_edits.h"
 #include "frontend/lexer.h"
 
 namespace lr {
 
 FileScope::FileScope(const SymbolTable& symbols, const ast::ModelFile& file,
-                     const ModelSymbol* self, DiagnosticSink& sink)
-    : symbols_(symbols), sink_(sink), self_(self) {
+                     const ModelSymbol* self, DiagnosticSink& sink, std::string_view text)
+    : symbols_(symbols), sink_(sink), self_(self), file_(file), text_(text) {
   // The package the model is known by (its folder's, when the declaration contradicts it).
   package_ = self != nullptr ? self->package
                              : (file.package ? file.package->ToString() : std::string());
@@ -25,6 +26,8 @@ FileScope::FileScope(const SymbolTable& symbols, const ast::ModelFile& file,
                                     "package `" + name + "` has no models on the model path");
         if (symbols.FindModel(name) != nullptr) {
           d.help = "`" + name + "` is a model; import it with `import " + name + ";`";
+          d.fix = internal::ReplaceFix(import.span, "import " + name + ";",
+                                       "write `import " + name + ";`");
         }
       } else if (symbols.ModelsInPackage(name).empty()) {
         // A package of packages: nothing to import, but it exists. Treat as a missing model
@@ -41,21 +44,31 @@ FileScope::FileScope(const SymbolTable& symbols, const ast::ModelFile& file,
         std::string message = "import of `" + name + "`, which is not a model on the model path";
         Diagnostic& d = sink.Report(Code::LR107, import.name.span, message);
         // `lbr.LBR.Arm`: an interface; its class diagram is what is imported.
-        if (import.name.parts.size() >= 2) {
-          std::string owner;
-          for (std::size_t i = 0; i + 1 < import.name.parts.size(); ++i) {
-            if (!owner.empty()) owner += '.';
-            owner += import.name.parts[i].name;
-          }
-          if (symbols.FindInterface(name) != nullptr) {
-            d.help = "`" + name + "` is an interface; import its class diagram with `import " +
-                     owner + ";`";
-          } else if (symbols.PackageExists(name)) {
+        const bool qualified = import.name.parts.size() >= 2;
+        std::string owner;
+        for (std::size_t i = 0; i + 1 < import.name.parts.size(); ++i) {
+          if (!owner.empty()) owner += '.';
+          owner += import.name.parts[i].name;
+        }
+        if (qualified && symbols.FindInterface(name) != nullptr) {
+          d.help = "`" + name + "` is an interface; import its class diagram with `import " +
+                   owner + ";`";
+          d.fix = internal::ReplaceFix(import.span, "import " + owner + ";",
+                                       "write `import " + owner + ";`");
+        } else if (symbols.PackageExists(name)) {
+          if (!symbols.ModelsInPackage(name).empty()) {
             d.help = "`" + name + "` is a package; import its models with `import " + name +
                      ".*;`";
-          } else if (std::string suggestion = Suggest(name); !suggestion.empty()) {
-            d.help = "did you mean `" + suggestion + "`?";
+            d.fix = internal::ReplaceFix(import.span, "import " + name + ".*;",
+                                         "write `import " + name + ".*;`");
+          } else {
+            d.help = "`" + name + "` is a package of packages; import the models of its " +
+                     "sub-packages";
           }
+        } else if (std::string suggestion = qualified ? Suggest(name) : std::string();
+                   !suggestion.empty()) {
+          d.help = "did you mean `" + suggestion + "`?";
+          d.fix = internal::RenameFix(import.name.span, name, suggestion);
         }
       } else {
         for (const ast::Import* other : singles_by_name) {
@@ -132,6 +145,7 @@ const ModelSymbol* FileScope::ResolveModel(const ast::QualifiedName& name, std::
                                      "` on the model path");
     if (std::string suggestion = Suggest(text); !suggestion.empty()) {
       d.help = "did you mean `" + suggestion + "`?";
+      d.fix = internal::RenameFix(name.span, text, suggestion);
     }
     return nullptr;
   }
@@ -163,8 +177,17 @@ const ModelSymbol* FileScope::ResolveModel(const ast::QualifiedName& name, std::
     const std::string package = dot == std::string::npos ? "" : suggestion.substr(0, dot);
     if (dot != std::string::npos && suggestion.substr(dot + 1) == text) {
       d.help = "`" + suggestion + "` exists; add `import " + suggestion + ";`";
+      d.fix = AddImportFix(suggestion);
     } else {
+      // The simple name when it names that model here, else the qualified one (which needs no
+      // import).
+      const std::string simple = dot == std::string::npos ? suggestion : suggestion.substr(dot + 1);
+      const std::vector<Candidate> visible = ModelCandidates(simple);
+      if (visible.size() == 1 && visible[0].model->qualified_name == suggestion) {
+        suggestion = simple;
+      }
       d.help = "did you mean `" + suggestion + "`?";
+      d.fix = internal::RenameFix(name.span, text, suggestion);
     }
   }
   return nullptr;
@@ -258,26 +281,44 @@ const InterfaceSymbol* FileScope::ResolveInterface(const ast::QualifiedName& nam
   if (!FirstUnresolved(name.ToString())) return nullptr;
   Diagnostic& d = sink_.Report(Code::LR101, name.span,
                                "cannot find type `" + name.ToString() + "`");
-  // Suggest an interface of that name elsewhere, with the import to add.
-  for (const ModelSymbol& model : symbols_.models()) {
-    if (model.kind != ast::ModelKind::kClassDiagram) continue;
-    if (symbols_.FindInterface(model.qualified_name + "." + name.parts.back().name)) {
-      d.help = "interface `" + name.parts.back().name + "` is declared in class diagram `" +
-               model.qualified_name + "`; add `import " + model.qualified_name + ";`";
-      break;
-    }
+  // Suggest an interface of that name elsewhere, with the import to add (the fix only when one
+  // class diagram declares it and the name is simple, so that the import is what it lacks).
+  std::vector<const InterfaceSymbol*> elsewhere = InterfacesNamed(name.parts.back().name);
+  if (!elsewhere.empty()) {
+    const std::string& diagram = elsewhere[0]->diagram->qualified_name;
+    d.help = "interface `" + name.parts.back().name + "` is declared in class diagram `" + diagram +
+             "`; add `import " + diagram + ";`";
+    if (elsewhere.size() == 1 && name.parts.size() == 1) d.fix = AddImportFix(diagram);
   }
   if (!d.help) {
     for (const QuantityType& q : AllQuantityTypes()) {
       if (EditDistance(q.name, name.ToString()) <= 2) {
         d.help = "did you mean the quantity type `" + std::string(q.name) + "`?";
+        d.fix = internal::RenameFix(name.span, name.ToString(), std::string(q.name));
         break;
       }
     }
   }
   if (!d.help) {
     if (std::string suggestion = SuggestInterface(name.ToString()); !suggestion.empty()) {
-      d.help = "did you mean `" + suggestion + "`?";
+      // A simple name that does not name the interface here is written qualified, which needs no
+      // import; when several diagrams declare it, the help says so and proposes no edit.
+      bool concrete = true;
+      if (suggestion.find('.') == std::string::npos && !VisibleInterface(suggestion)) {
+        const std::vector<const InterfaceSymbol*> named = InterfacesNamed(suggestion);
+        if (named.size() == 1) {
+          suggestion = named[0]->qualified_name;
+        } else {
+          concrete = false;
+        }
+      }
+      if (concrete) {
+        d.help = "did you mean `" + suggestion + "`?";
+        d.fix = internal::RenameFix(name.span, name.ToString(), suggestion);
+      } else {
+        d.help = "did you mean `" + suggestion + "`? Several class diagrams declare it; " +
+                 "import the one you mean";
+      }
     }
   }
   return nullptr;
@@ -312,8 +353,59 @@ void FileScope::ReportUnusedImports() {
         "import `" + state.import->name.ToString() + (state.import->wildcard ? ".*" : "") +
             "` is never used");
     d.help = "remove the import";
-    d.fix = Fix{state.import->span, ""};
+    if (!text_.empty()) {
+      d.fix = internal::RemoveItem(text_, state.import->span,
+                                   "remove the import of `" + state.import->name.ToString() +
+                                       (state.import->wildcard ? ".*" : "") + "`");
+    }
   }
+}
+
+std::vector<const InterfaceSymbol*> FileScope::InterfacesNamed(std::string_view simple) const {
+  std::vector<const InterfaceSymbol*> result;
+  for (const ModelSymbol& model : symbols_.models()) {
+    if (model.kind != ast::ModelKind::kClassDiagram) continue;
+    if (const InterfaceSymbol* found =
+            symbols_.FindInterface(model.qualified_name + "." + std::string(simple))) {
+      result.push_back(found);
+    }
+  }
+  return result;
+}
+
+bool FileScope::VisibleInterface(std::string_view simple) {
+  // A look-up, not a use: the imports it goes through stay as they were (LR108).
+  std::vector<bool> used;
+  for (const ImportState& state : imports_) used.push_back(state.used);
+  std::vector<ImportState*> via;
+  const bool visible = InterfaceCandidates(simple, via).size() == 1;
+  for (std::size_t i = 0; i < imports_.size(); ++i) imports_[i].used = used[i];
+  return visible;
+}
+
+std::optional<Fix> FileScope::AddImportFix(const std::string& name) const {
+  if (text_.empty()) return std::nullopt;
+  const std::string line = "import " + name + ";";
+  const std::string title = "add `" + line + "`";
+  const FileId file = file_.file;
+  if (!file_.imports.empty()) {
+    const Span last = file_.imports.back().span;
+    return internal::InsertLineAfter(file, text_, last.end, last.begin, line, title);
+  }
+  if (file_.package) {
+    // After the package line, separated from it as the model is (by a blank line, usually).
+    const Span package = file_.package_span;
+    Fix fix = internal::InsertLineAfter(file, text_, package.end, package.begin, line, title);
+    const std::uint32_t next = internal::edit_detail::PastNewline(text_, fix.span.begin);
+    if (fix.replacement.front() != ' ' && internal::edit_detail::BlankLine(text_, next)) {
+      fix.replacement.insert(0, internal::edit_detail::Newline(text_));
+    }
+    return fix;
+  }
+  return Fix{Span{file, 0, 0},
+             line + std::string(internal::edit_detail::Newline(text_)) +
+                 std::string(internal::edit_detail::Newline(text_)),
+             title};
 }
 
 }  // namespace lr

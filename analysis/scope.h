@@ -5,8 +5,10 @@
 /// which shadows wildcard imports; two wildcard imports providing one name make it ambiguous
 /// (LR103). Tracks which imports are used, for LR108.
 
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "frontend/ast.h"
@@ -18,9 +20,9 @@ namespace lr {
 class FileScope {
  public:
   /// Resolves the imports of `file` (LR107 for missing ones, LR103 for two single imports of one
-  /// simple name).
+  /// simple name). `text` is the file's source, for the edits of fixes (none when empty).
   FileScope(const SymbolTable& symbols, const ast::ModelFile& file, const ModelSymbol* self,
-            DiagnosticSink& sink);
+            DiagnosticSink& sink, std::string_view text = {});
 
   /// A model by simple or qualified name. Reports LR101 (unresolved, with a suggestion) or
   /// LR103 (ambiguous) at `name` and returns nullptr then.
@@ -53,6 +55,12 @@ class FileScope {
   std::string Suggest(std::string_view name) const;
   /// The closest interface name to `name` (simple or qualified), or "".
   std::string SuggestInterface(std::string_view name) const;
+  /// The fix adding `import NAME;` as a line after the imports (or the package line).
+  std::optional<Fix> AddImportFix(const std::string& name) const;
+  /// The interfaces of that simple name in all class diagrams.
+  std::vector<const InterfaceSymbol*> InterfacesNamed(std::string_view simple) const;
+  /// True when `simple` names exactly one interface here (marks no import used).
+  bool VisibleInterface(std::string_view simple);
   /// False when `name` was already reported unresolved in this file: one finding per name.
   bool FirstUnresolved(const std::string& name) { return unresolved_.insert(name).second; }
 
@@ -60,6 +68,8 @@ class FileScope {
   DiagnosticSink& sink_;
   std::string package_;
   const ModelSymbol* self_ = nullptr;
+  const ast::ModelFile& file_;
+  std::string_view text_;
   std::vector<ImportState> imports_;
   std::set<std::string> unresolved_;  // names already reported LR101 in this file
 };

@@ -40,10 +40,15 @@ struct DiagnosticNote {
   Span span;  // may be invalid: a note without a location
 };
 
-/// A suggested edit: replace `span` by `replacement`.
+/// The edit a finding's `help` proposes, machine-applicable: replace the bytes of `span` by
+/// `replacement` (an empty span inserts, an empty replacement deletes). Applied alone, it
+/// removes the finding and adds no error. `title` names it for an editor's code action
+/// ("replace `Nmm` with `Nm`", "add `import common.Grip;`"). docs/decisions.md, Fixes, lists the
+/// codes that carry one.
 struct Fix {
   Span span;
   std::string replacement;
+  std::string title;
 };
 
 /// One step of a witness path (`node:outcome`), with the span of the transition or node.

@@ -265,7 +265,9 @@ void Lexer::ReadUnit(Token& token) {
                                  "unknown unit `" + std::string(spelling) + "`");
     if (const Unit* best = SuggestUnit(spelling)) {
       d.help = "did you mean `" + std::string(best->spelling) + "`?";
-      d.fix = Fix{Span{id_, cursor, unit_end}, std::string(best->spelling)};
+      d.fix =
+          Fix{Span{id_, cursor, unit_end}, std::string(best->spelling),
+              "replace `" + std::string(spelling) + "` with `" + std::string(best->spelling) + "`"};
     } else {
       std::string list;
       for (const Unit& unit : AllUnits()) {
@@ -351,7 +353,8 @@ Token Lexer::LexPunctuation() {
         Diagnostic& d = sink_.Report(Code::LR001, Span{id_, begin, pos_},
                                      "unexpected character `" + std::string(1, c) + "`");
         d.help = std::string("the logical operator is written `") + c + c + "`";
-        d.fix = Fix{Span{id_, begin, pos_}, std::string(2, c)};
+        d.fix =
+            Fix{Span{id_, begin, pos_}, std::string(2, c), std::string("write `") + c + c + "`"};
         return Make(c == '&' ? TokenKind::kAndAnd : TokenKind::kOrOr, begin);
       }
     default: break;

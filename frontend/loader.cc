@@ -321,10 +321,12 @@ void CheckFileLayout(LoadedFile& loaded, DiagnosticSink& sink) {
                as_folder(declared) + "` under the root";
     } else if (file.package) {
       d.help = "write `package " + loaded.folder_package + ";`";
-      d.fix = Fix{file.package->span, loaded.folder_package};
+      d.fix = Fix{file.package->span, loaded.folder_package,
+                  "write `package " + loaded.folder_package + ";`"};
     } else {
       d.help = "add `package " + loaded.folder_package + ";` as the first line";
-      d.fix = Fix{Span{loaded.id, 0, 0}, "package " + loaded.folder_package + ";\n"};
+      d.fix = Fix{Span{loaded.id, 0, 0}, "package " + loaded.folder_package + ";\n",
+                  "add `package " + loaded.folder_package + ";`"};
     }
   }
   // LR005: model name and kind against the file name.
@@ -339,8 +341,16 @@ void CheckFileLayout(LoadedFile& loaded, DiagnosticSink& sink) {
         Code::LR005, name.span,
         std::string(Spelling(kind)) + " `" + name.name + "` is in file `" +
             path.filename().string() + "`; a model's file is named after the model");
-    d.help = "rename the file to `" + name.name + std::string(FileExtension(kind)) +
-             "` or the model to `" + stem + "`";
+    // The models that use it know it by its file's name (docs/decisions.md), so renaming the
+    // model is the edit that agrees with them: the help proposes it first, and the fix makes it.
+    if (IsIdentifier(stem) && KeywordKind(stem) == TokenKind::kIdentifier) {
+      d.help = "rename the model to `" + stem + "` (the models that use it know it by its " +
+               "file's name), or the file to `" + name.name + std::string(FileExtension(kind)) +
+               "`";
+      d.fix = Fix{name.span, stem, "rename the model to `" + stem + "`"};
+    } else {
+      d.help = "rename the file to `" + name.name + std::string(FileExtension(kind)) + "`";
+    }
   } else if (extension != FileExtension(kind)) {
     Diagnostic& d = sink.Report(Code::LR005, name.span,
                                 "file `" + path.filename().string() + "` holds " +

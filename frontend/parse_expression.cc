@@ -88,7 +88,16 @@ ast::ExprPtr Parser::ParseComparison() {
       Diagnostic& d = sink_.Report(Code::LR003, current_.span,
                                    "expected `;` or `)`, found a second comparison `" +
                                        std::string(current_.text) + "`");
-      d.help = "comparisons do not chain; combine two comparisons with `&&`";
+      // `a < b < c` means `a < b && b < c`: the middle operand is compared twice.
+      const Span middle = std::get<ast::BinaryExpr>(lhs->node).rhs->span;
+      if (middle.valid() && middle.begin < middle.end && middle.end <= file_.text().size()) {
+        const std::string operand(file_.text().substr(middle.begin, middle.end - middle.begin));
+        d.help = "comparisons do not chain; compare `" + operand + "` twice, joined with `&&`";
+        d.fix = Fix{Span{middle.file, middle.end, middle.end}, " && " + operand,
+                    "insert `&& " + operand + "`"};
+      } else {
+        d.help = "comparisons do not chain; combine two comparisons with `&&`";
+      }
     }
   }
   return lhs;

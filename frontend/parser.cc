@@ -95,8 +95,21 @@ bool Parser::Expect(TokenKind kind, std::string_view context) {
       file_.text().substr(previous_end_, current_.span.begin - previous_end_).find('\n') !=
           std::string_view::npos;
   if (kind == TokenKind::kSemicolon && line_break_follows && !panic_) {
-    ErrorExpected(Quote(Describe(kind)), context, true);
-    panic_ = false;
+    if (previous_end_ == 0) {
+      ErrorExpected(Quote(Describe(kind)), context, true);
+      panic_ = false;
+      return true;
+    }
+    // As ErrorExpected reports it, at the end of the line, with the `;` to insert there.
+    if (!sink_.Saturated(id_)) {
+      std::string message = "expected " + Quote(Describe(kind));
+      if (!context.empty()) message += " " + std::string(context);
+      message += ", found " + DescribeFound(current_);
+      const Span end_of_line{id_, previous_end_, previous_end_};
+      Diagnostic& d = sink_.Report(Code::LR003, end_of_line, std::move(message));
+      d.help = "add `;` at the end of the line";
+      d.fix = Fix{end_of_line, ";", "add `;`"};
+    }
     return true;
   }
   ErrorExpected(Quote(Describe(kind)), context, kind == TokenKind::kSemicolon);

@@ -31,6 +31,24 @@ Json PhysicalLocation(const SourceManager& sources, Span span) {
   return Json{{"artifactLocation", {{"uri", ArtifactUri(location.path)}}}, {"region", region}};
 }
 
+// A region exactly as the span (an empty one is an insertion point), with its bytes.
+Json ExactRegion(const Location& location, Span span) {
+  return Json{{"startLine", location.start.line}, {"startColumn", location.start.column},
+              {"endLine", location.end.line},     {"endColumn", location.end.column},
+              {"byteOffset", span.begin},         {"byteLength", span.end - span.begin}};
+}
+
+// SARIF `fixes`: the finding's fix as one replacement in one artifact.
+Json Fixes(const SourceManager& sources, const Fix& fix) {
+  const Location location = Locate(sources, fix.span);
+  Json replacement{{"deletedRegion", ExactRegion(location, fix.span)},
+                   {"insertedContent", {{"text", fix.replacement}}}};
+  Json change{{"artifactLocation", {{"uri", ArtifactUri(location.path)}}},
+              {"replacements", Json::array({std::move(replacement)})}};
+  return Json::array({Json{{"description", {{"text", fix.title}}},
+                           {"artifactChanges", Json::array({std::move(change)})}}});
+}
+
 // The first paragraph after the title: the rule's full description.
 std::string FirstParagraph(std::string_view markdown) {
   const auto title_end = markdown.find('\n');
@@ -93,6 +111,7 @@ std::string RenderSarif(const std::vector<Diagnostic>& diagnostics, const Source
           {Json{{"message", {{"text", "witness: the path from `start` that shows the finding"}}},
                 {"threadFlows", Json::array({Json{{"locations", std::move(steps)}}})}}});
     }
+    if (d.fix && d.fix->span.valid()) result["fixes"] = Fixes(sources, *d.fix);
     result["partialFingerprints"] = Json{{"lightrocks/v1", Fingerprint(d, sources)}};
     if (!d.joints.empty()) result["properties"] = Json{{"joints", d.joints}};
     results.push_back(std::move(result));

@@ -20,9 +20,4 @@ std::string ClosestName(std::string_view name, const std::vector<std::string>& c
   return best;
 }
 
-std::string DidYouMean(std::string_view name, const std::vector<std::string>& candidates) {
-  const std::string best = ClosestName(name, candidates);
-  return best.empty() ? std::string() : "did you mean `" + best + "`?";
-}
-
 }  // namespace lr::internal

@@ -1,5 +1,6 @@
 #pragma once
-// "did you mean": the candidate nearest a misspelt name. Not for use outside analysis/.
+// "did you mean": the candidate nearest a misspelt name; a help that proposes it carries the
+// rename as its fix (fix_edits.h). Not for use outside analysis/.
 
 #include <string>
 #include <string_view>
@@ -10,8 +11,5 @@ namespace lr::internal {
 /// The candidate within a third of the name's length in edits (at least one edit) nearest to
 /// `name`, or "" when none is that close.
 std::string ClosestName(std::string_view name, const std::vector<std::string>& candidates);
-
-/// "did you mean `x`?" for the closest candidate, or "" when none is close.
-std::string DidYouMean(std::string_view name, const std::vector<std::string>& candidates);
 
 }  // namespace lr::internal

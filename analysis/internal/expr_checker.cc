@@ -1,6 +1,7 @@
 #include "analysis/internal/expr_checker.h"
 
 #include "analysis/internal/closest_name.h"
+#include "analysis/internal/fix_edits.h"
 #include "frontend/lexer.h"
 
 namespace lr::internal {
@@ -38,6 +39,7 @@ Type ExprChecker::Check(const ast::Expr& expr, const ExprEnv& env) {
             for (const auto& [name, span] : *program_.poses) names.push_back(name);
             if (std::string best = ClosestName(node.name.name, names); !best.empty()) {
               d.help = "did you mean `@" + best + "`?";
+              d.fix = RenameFix(expr.span, "@" + node.name.name, "@" + best);
               d.notes.push_back({"pose `" + best + "` is taught here", program_.poses->at(best)});
             }
           }
@@ -62,6 +64,7 @@ Type ExprChecker::Check(const ast::Expr& expr, const ExprEnv& env) {
           for (const ParamInfo& param : env.params) names.push_back(param.decl->name.name);
           if (std::string best = ClosestName(node.name.name, names); !best.empty()) {
             d.help = "did you mean `" + best + "`?";
+            d.fix = RenameFix(expr.span, node.name.name, best);
           } else if (names.empty()) {
             d.notes.push_back({env.where + " has no parameters", Span{}});
           }
@@ -96,9 +99,25 @@ Type ExprChecker::CheckMember(const ast::Expr& expr, const ast::MemberExpr& memb
     Diagnostic& d = sink_.Report(Code::LR106, member.member.span,
                                  "interface `" + TypeName(base) + "` has no method `" +
                                      member.member.name + "`");
-    if (std::string best = ClosestName(member.member.name, program_.MethodNames(base.interface));
-        !best.empty()) {
+    // Among the methods a call with these arguments can call, when one is near; else the
+    // nearest, whose argument count the help then names (no drop-in edit).
+    const std::vector<std::string> all = program_.MethodNames(base.interface);
+    std::vector<std::string> fitting;
+    for (const std::string& name : all) {
+      const Program::MethodLookup method = program_.FindMethod(base.interface, name);
+      const bool fits = member.is_call ? method.method->params.size() == member.arguments.size()
+                                       : method.method->params.empty();
+      if (fits) fitting.push_back(name);
+    }
+    if (std::string best = ClosestName(member.member.name, fitting); !best.empty()) {
+      // Interfaces have no fields: a name without arguments is a call without them.
+      if (!member.is_call) best += "()";
       d.help = "did you mean `" + best + "`?";
+      d.fix = RenameFix(member.member.span, member.member.name, best);
+    } else if (std::string near = ClosestName(member.member.name, all); !near.empty()) {
+      const std::size_t count = program_.FindMethod(base.interface, near).method->params.size();
+      d.help = "did you mean `" + near + "`? It takes " + std::to_string(count) + " argument" +
+               (count == 1 ? "" : "s");
     }
     d.notes.push_back({"interface `" + TypeName(base) + "` is declared here",
                        base.interface->decl->name.span});
@@ -109,7 +128,14 @@ Type ExprChecker::CheckMember(const ast::Expr& expr, const ast::MemberExpr& memb
     Diagnostic& d = sink_.Report(Code::LR106, member.member.span,
                                  "`" + member.member.name + "` is a method of `" +
                                      TypeName(base) + "`, not a field");
-    d.help = "call it: `" + member.member.name + "(…)`";
+    if (found.method->params.empty()) {
+      d.help = "call it: `" + member.member.name + "()`";
+      d.fix =
+          ReplaceFix(Span{member.member.span.file, member.member.span.end, member.member.span.end},
+                     "()", "call it: `" + member.member.name + "()`");
+    } else {
+      d.help = "call it: `" + member.member.name + "(…)`";
+    }
     return Type::Error();
   }
   if (env.calls) {
