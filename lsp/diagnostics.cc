@@ -77,9 +77,9 @@ std::map<std::string, Json> DiagnosticsByFile(const std::vector<Diagnostic>& dia
     if (!related.empty()) diagnostic["relatedInformation"] = std::move(related);
     if (IsUnnecessary(d.code)) diagnostic["tags"] = Json::array({1});
     if (d.fix && d.fix->span.valid()) {
-      const std::string title = d.fix->replacement.empty()
-                                    ? "remove it"
-                                    : "change to `" + d.fix->replacement + "`";
+      const std::string title = !d.fix->title.empty()        ? d.fix->title
+                                : d.fix->replacement.empty() ? "remove it"
+                                                             : "change to `" + d.fix->replacement + "`";
       diagnostic["data"] = {
           {"fixes", Json::array({{{"title", title},
                                   {"edits", Json::array({{{"uri", UriFromPath(path_of(d.fix->span.file))},
