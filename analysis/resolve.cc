@@ -131,7 +131,7 @@ auto Resolve(const ModelSet& models, const SymbolTable& symbols, const ResolveOp
     const FileId id = models.files[i].id;
     const std::string_view text =
         id == kNoFile ? std::string_view() : models.sources.file(id).text();
-    context.scopes[i] = std::make_unique<FileScope>(symbols, models.files[i].ast, self, sink, text);
+    context.scopes[i] = std::make_unique<FileScope>(symbols, *models.files[i].ast, self, sink, text);
   }
   auto each = [&](auto&& pass, std::initializer_list<ast::ModelKind> kinds) {
     for (const ModelSymbol& model : symbols.models()) {

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "../tests/lsp_stdio/stdio_client.h"
 
@@ -60,14 +61,19 @@ int main(int argc, char** argv) {
   }
   const std::string library = fs::absolute(argv[2]).lexically_normal().generic_string();
   const int edits = argc > 3 ? std::atoi(argv[3]) : 100;
-  // A skill with a quantity to break: the first `.skill` under the library with ` s;` or `= `.
-  std::string skill_path, skill_text;
+  // The first skill in path order that has a transition on an outcome of its first node.
+  std::vector<fs::path> skills;
   for (const auto& entry : fs::recursive_directory_iterator(library)) {
-    if (entry.path().extension() != ".skill") continue;
-    std::ifstream in(entry.path());
+    if (entry.path().extension() == ".skill") skills.push_back(entry.path());
+  }
+  std::sort(skills.begin(), skills.end());
+  std::string skill_path, skill_text;
+  for (const fs::path& path : skills) {
+    std::ifstream in(path);
     std::stringstream text;
     text << in.rdbuf();
-    skill_path = entry.path().generic_string();
+    if (text.str().find(" n0;") == std::string::npos || text.str().find("n0:") == std::string::npos) continue;
+    skill_path = path.generic_string();
     skill_text = text.str();
     break;
   }
@@ -112,6 +118,36 @@ int main(int argc, char** argv) {
     latencies.push_back(Ms(Clock::now() - sent));
     client.seen.clear();
   }
+  // Back to the text on disk, so that positions in it are the document's.
+  client.Notify("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", edits + 2}}},
+                                           {"contentChanges", Json::array({{{"text", skill_text}}})}});
+  client.WaitFor([&](const Json& m) { return checked(m) && m["params"]["current"] == true; },
+                 std::chrono::seconds(120));
+  // Hover on the first node's type and completion after the first `n0:`, each 100 times.
+  const auto position_of = [&](std::size_t offset) {
+    const std::size_t line_start = skill_text.rfind('\n', offset == 0 ? 0 : offset - 1);
+    const std::size_t begin = line_start == std::string::npos ? 0 : line_start + 1;
+    return Json{{"line", std::count(skill_text.begin(), skill_text.begin() + static_cast<long>(begin), '\n')},
+                {"character", offset - begin}};
+  };
+  const std::size_t node = skill_text.find(" n0;");
+  const std::size_t type = skill_text.rfind(' ', node - 1) + 1;
+  const std::size_t after = skill_text.find("n0:") + 3;
+  std::vector<double> hovers, completions;
+  int answered = 0;  // answers with content: a hover text, completion items
+  for (int i = 0; i < 100; ++i) {
+    for (auto [method, offset, times] : {std::tuple{"textDocument/hover", type, &hovers},
+                                         std::tuple{"textDocument/completion", after, &completions}}) {
+      const auto sent = Clock::now();
+      const int request = client.Request(method, {{"textDocument", {{"uri", uri}}}, {"position", position_of(offset)}});
+      const std::optional<Json> response = client.Response(request);
+      if (!response) return 1;
+      const Json& result = (*response)["result"];
+      answered += result.is_object() && (result.contains("contents") || !result.value("items", Json::array()).empty());
+      times->push_back(Ms(Clock::now() - sent));
+    }
+    client.seen.clear();
+  }
   const double peak = PeakMb(ServerPid());
   const int id = client.Request("shutdown", nullptr);
   client.Response(id);
@@ -125,6 +161,14 @@ int main(int argc, char** argv) {
               Percentile(latencies, 0.5));
   std::printf("| edit of one skill to its check finished, p95 | %.0f ms | 50 ms |\n",
               Percentile(latencies, 0.95));
+  if (!hovers.empty()) {
+    std::printf("| hover on a node type, p95 of 100 (the first builds the symbol index) | %.1f ms | 20 ms |\n",
+                Percentile(hovers, 0.95));
+    std::printf("| hover, first | %.1f ms | |\n", hovers.front());
+    std::printf("| completion after `node:`, p95 of 100 | %.1f ms | 20 ms |\n", Percentile(completions, 0.95));
+    std::printf("| hovers and completions that answered with content | %d of %zu | |\n", answered,
+                hovers.size() + completions.size());
+  }
   std::printf("| peak resident memory of the server | %.0f MB | 500 MB |\n", peak);
   return 0;
 }

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     const double nets = Seconds(start);
     std::size_t nodes = 0, transitions = 0;
     for (const lr::LoadedFile& file : models.files) {
-      if (const auto* net = std::get_if<lr::ast::Net>(&file.ast.model)) {
+      if (const auto* net = std::get_if<lr::ast::Net>(&file.ast->model)) {
         nodes += net->nodes.size();
         for (const auto& t : net->transitions) transitions += t.from_start ? 1 : t.sources.size();
       }

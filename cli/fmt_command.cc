@@ -40,7 +40,7 @@ int RunFmtCommand(const FmtCommandOptions& options, std::ostream& out, std::ostr
   for (const LoadedFile& file : models.files) {
     if (!file.requested || broken[file.id]) continue;
     const SourceFile& source = models.sources.file(file.id);
-    const std::string formatted = PrintModelFile(file.ast, source);
+    const std::string formatted = PrintModelFile(*file.ast, source);
     const bool differs = formatted != source.text();
     if (options.check) {
       // The change `--write` would make, as a patch: `patch -p0` applies it.

@@ -280,7 +280,7 @@ fs::path InferRoot(const fs::path& file, const ast::ModelFile& parsed) {
 }
 
 void CheckFileLayout(LoadedFile& loaded, DiagnosticSink& sink) {
-  const ast::ModelFile& file = loaded.ast;
+  const ast::ModelFile& file = *loaded.ast;
   const fs::path path(loaded.display_path);
   // LR006: package against folder.
   const std::string declared = file.package ? file.package->ToString() : std::string();
@@ -506,7 +506,7 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
   struct Parsed {
     bool ok = false;
     std::string error;
-    ast::ModelFile ast;
+    std::shared_ptr<const ast::ModelFile> ast;
     std::vector<Diagnostic> diagnostics;
   };
   std::vector<Parsed> parsed(unique.size());
@@ -522,9 +522,27 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
         set.sources.Fill(id, DisplayString(unique[i].display),
                          result.ok ? std::move(text) : std::string());
         if (!result.ok) continue;
+        const std::string key = SourceOverlays::Key(set.sources.file(id).path());
+        ParseCache* cache = options.parse_cache;
+        if (cache != nullptr) {
+          if (auto entry = cache->Find(key, id, set.sources.file(id).text(), sink.error_limit())) {
+            result.ast = entry->ast;
+            result.diagnostics = entry->diagnostics;
+            continue;
+          }
+        }
         DiagnosticSink file_sink(sink.error_limit());
-        result.ast = Parse(set.sources.file(id), id, file_sink);
+        result.ast = std::make_shared<const ast::ModelFile>(Parse(set.sources.file(id), id, file_sink));
         result.diagnostics = file_sink.Take();
+        if (cache != nullptr) {
+          auto entry = std::make_shared<ParseCache::Entry>();
+          entry->id = id;
+          entry->error_limit = sink.error_limit();
+          entry->text = std::string(set.sources.file(id).text());
+          entry->ast = result.ast;
+          entry->diagnostics = result.diagnostics;
+          cache->Store(key, std::move(entry));
+        }
       }
     };
     // Starting a thread costs about as much as parsing a small file: a few files (an editor's
@@ -556,7 +574,9 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
       } else {
         set.io_problems.push_back({"`" + loaded.display_path + "` " + error, true});
       }
-      loaded.ast.file = loaded.id;
+      auto empty = std::make_shared<ast::ModelFile>();
+      empty->file = loaded.id;
+      loaded.ast = std::move(empty);
       set.files.push_back(std::move(loaded));
       continue;
     }
@@ -579,7 +599,7 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
       root_display = best->display;
       root_absolute = best->absolute;
     } else {
-      const fs::path inferred = InferRoot(file.absolute, loaded.ast);
+      const fs::path inferred = InferRoot(file.absolute, *loaded.ast);
       root_absolute = inferred;
       root_display = inferred.lexically_relative(AbsoluteNormal(".")) ;
       if (root_display.empty() || root_display.begin()->string() == "..") root_display = inferred;
@@ -600,7 +620,41 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
     set.files.push_back(std::move(loaded));
   }
   for (const Root& root : roots) set.roots.push_back(DisplayString(root.display));
+  if (options.parse_cache != nullptr) {
+    std::vector<std::string> paths;
+    paths.reserve(set.files.size());
+    for (const LoadedFile& file : set.files) paths.push_back(SourceOverlays::Key(file.display_path));
+    options.parse_cache->Retain(paths);
+  }
   return set;
+}
+
+std::shared_ptr<const ParseCache::Entry> ParseCache::Find(const std::string& path, FileId id,
+                                                          std::string_view text,
+                                                          std::uint32_t error_limit) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = entries_.find(path);
+  if (it == entries_.end() || it->second->id != id || it->second->error_limit != error_limit ||
+      it->second->text != text) {
+    return nullptr;
+  }
+  return it->second;
+}
+
+void ParseCache::Store(const std::string& path, std::shared_ptr<const Entry> entry) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  entries_[path] = std::move(entry);
+}
+
+void ParseCache::Retain(const std::vector<std::string>& paths) {
+  const std::set<std::string, std::less<>> keep(paths.begin(), paths.end());
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::erase_if(entries_, [&](const auto& entry) { return keep.count(entry.first) == 0; });
+}
+
+std::size_t ParseCache::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return entries_.size();
 }
 
 }  // namespace lr

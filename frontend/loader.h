@@ -7,6 +7,9 @@
 /// file, and a library held in memory alone (`use_disk = false`) loads without touching the disk,
 /// as the fuzz targets of tests/fuzz/ do.
 
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -16,6 +19,34 @@
 #include "frontend/source.h"
 
 namespace lr {
+
+/// Parsed files kept from one load to the next (an editor's checks, a fuzzer's library): a file
+/// read with the same path, id and text as when it was stored is not parsed again; its tree and
+/// its syntax findings are reused. The trees are immutable and shared, so a load that reuses
+/// them and the load they came from may both live on. Safe to use from several threads.
+class ParseCache {
+ public:
+  struct Entry {
+    FileId id = kNoFile;
+    std::uint32_t error_limit = 0;  // of the sink the findings were made for
+    std::string text;
+    std::shared_ptr<const ast::ModelFile> ast;
+    std::vector<Diagnostic> diagnostics;  // of the lexer and the parser
+  };
+  /// The entry of `path` if it was parsed as `id` from exactly `text`, its findings limited to
+  /// `error_limit` errors.
+  std::shared_ptr<const Entry> Find(const std::string& path, FileId id, std::string_view text,
+                                    std::uint32_t error_limit) const;
+  void Store(const std::string& path, std::shared_ptr<const Entry> entry);
+  /// Forgets every path not in `paths` (the files of the last load), so that the cache holds
+  /// what one load holds.
+  void Retain(const std::vector<std::string>& paths);
+  std::size_t size() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const Entry>, std::less<>> entries_;
+};
 
 struct LoadOptions {
   /// Files or folders to check. Folders are searched recursively for model files.
@@ -40,6 +71,8 @@ struct LoadOptions {
   /// False: the disk is not looked at, only `overlays` exist. A library that is all in memory
   /// then loads without reading the disk (fuzzing, tests).
   bool use_disk = true;
+  /// Trees of an earlier load to reuse where the text is unchanged (not owned; null: none).
+  ParseCache* parse_cache = nullptr;
 };
 
 struct LoadedFile {
@@ -48,7 +81,8 @@ struct LoadedFile {
   std::string root;          // display form of the root it lies under
   std::string folder_package;  // the package its folder implies ("" at the root)
   bool requested = false;      // under one of the given paths: its findings are reported
-  ast::ModelFile ast;
+  /// The syntax tree, never null; shared with the parse cache and later loads that reuse it.
+  std::shared_ptr<const ast::ModelFile> ast;
 };
 
 /// A problem with the file system rather than with a model. `fatal` ones end the run with

@@ -41,7 +41,7 @@ SymbolTable SymbolTable::Build(const ModelSet& models, DiagnosticSink& sink) {
   table.models_.reserve(models.files.size());
   for (std::size_t i = 0; i < models.files.size(); ++i) {
     const LoadedFile& loaded = models.files[i];
-    const ast::ModelFile& file = loaded.ast;
+    const ast::ModelFile& file = *loaded.ast;
     if (!file.has_model()) continue;
     const ast::Identifier& name = *file.model_name();
     if (name.name.empty()) continue;
@@ -58,7 +58,8 @@ SymbolTable SymbolTable::Build(const ModelSet& models, DiagnosticSink& sink) {
         stem != name.name && IsQualifiedIdentifier(stem) && stem.find('.') == std::string::npos) {
       symbol.name = stem;
     }
-    symbol.qualified_name = symbol.package.empty() ? name.name : symbol.package + "." + name.name;
+    symbol.qualified_name =
+        symbol.package.empty() ? symbol.name : symbol.package + "." + symbol.name;
     symbol.kind = *file.kind();
     symbol.file_index = i;
     symbol.file = &file;

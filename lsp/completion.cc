@@ -479,7 +479,7 @@ class Completer {
     if (run_ == nullptr || context_.workspace.workcell().empty()) return;
     const LoadedFile* file = context_.snapshot->FileAt(context_.workspace.workcell());
     if (file == nullptr) return;
-    const auto* cell = std::get_if<ast::Workcell>(&file->ast.model);
+    const auto* cell = std::get_if<ast::Workcell>(&file->ast->model);
     if (cell == nullptr) return;
     std::set<std::string> seen;
     for (const ast::WorkcellItem& item : cell->items) {

@@ -1,5 +1,7 @@
 #include "lsp/index.h"
 
+#include <unordered_map>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -56,7 +58,7 @@ class IndexBuilder {
     for (const ModelSymbol& model : run_.symbols->models()) Declare(model);
     for (std::size_t i = 0; i < run_.models.files.size(); ++i) {
       const LoadedFile& file = run_.models.files[i];
-      for (const ast::Import& import : file.ast.imports) IndexImport(import);
+      for (const ast::Import& import : file.ast->imports) IndexImport(import);
       if (const ModelSymbol* model = run_.symbols->ModelOfFile(i)) Uses(*model);
     }
     for (auto& [file, occurrences] : index_.occurrences_) {
@@ -66,10 +68,22 @@ class IndexBuilder {
   }
 
  private:
-  using Key = std::tuple<SymbolKind, const void*, std::string>;
+  // The names are views into the snapshot's trees, which outlive the builder.
+  using Key = std::tuple<SymbolKind, const void*, std::string_view>;
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const {
+      const std::size_t a = std::hash<int>()(static_cast<int>(std::get<0>(key)));
+      const std::size_t b = std::hash<const void*>()(std::get<1>(key));
+      const std::size_t c = std::hash<std::string_view>()(std::get<2>(key));
+      return (a * 31 + b) * 1'000'003 ^ c;
+    }
+  };
 
-  Place PlaceOf(Span span) const {
-    return Place{snapshot_.PathOf(span.file), span.file, span.begin, span.end};
+  // Path keys are made once per file: SourceOverlays::Key normalises the path each time.
+  Place PlaceOf(Span span) {
+    auto it = paths_.find(span.file);
+    if (it == paths_.end()) it = paths_.emplace(span.file, snapshot_.PathOf(span.file)).first;
+    return Place{it->second, span.file, span.begin, span.end};
   }
 
   // Declares a symbol once (the first declaration wins); returns its index.
@@ -82,7 +96,7 @@ class IndexBuilder {
     return it->second;
   }
 
-  const std::size_t* Find(SymbolKind kind, const void* owner, const std::string& name) const {
+  const std::size_t* Find(SymbolKind kind, const void* owner, std::string_view name) const {
     const auto it = keys_.find(Key{kind, owner, name});
     return it == keys_.end() ? nullptr : &it->second;
   }
@@ -471,7 +485,8 @@ class IndexBuilder {
   SymbolIndex& index_;
   const Snapshot& snapshot_;
   const CheckRun& run_;
-  std::map<Key, std::size_t> keys_;
+  std::unordered_map<Key, std::size_t, KeyHash> keys_;
+  std::unordered_map<FileId, std::string> paths_;
 };
 
 SymbolIndex::SymbolIndex(const Snapshot& snapshot, std::string workcell) : workcell_path_(std::move(workcell)) {

@@ -2,6 +2,7 @@
 
 #include <istream>
 
+#include "lsp/index.h"
 #include "lsp/text.h"
 
 namespace lr::lsp {
@@ -47,6 +48,7 @@ Server::~Server() {
   }
   state_changed_.notify_all();
   if (checker_.joinable()) checker_.join();
+  if (indexer_.joinable()) indexer_.join();
   std::lock_guard<std::mutex> lock(jobs_mutex_);
   for (std::thread& job : jobs_) {
     if (job.joinable()) job.join();
@@ -392,6 +394,12 @@ void Server::CheckLoop() {
                                         {"files", snapshot->run->models.files.size()},
                                         {"findings", snapshot->run->diagnostics.size()},
                                         {"milliseconds", ms}});
+    // The symbol index of the new snapshot, built beside the next check rather than by the
+    // first hover or definition after the edit, which would wait for it.
+    if (current) {
+      if (indexer_.joinable()) indexer_.join();
+      indexer_ = std::thread([snapshot, workcell = workspace.workcell()] { SymbolIndex::Of(*snapshot, workcell); });
+    }
   }
 }
 

@@ -102,6 +102,7 @@ class Server {
   bool shutdown_ = false;
   std::atomic<bool> exit_requested_{false};
   std::thread checker_;
+  std::thread indexer_;  // builds the latest snapshot's symbol index (checker only)
   std::mutex jobs_mutex_;
   std::vector<std::thread> jobs_;
 };

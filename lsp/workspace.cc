@@ -79,6 +79,7 @@ std::unique_ptr<Snapshot> Workspace::Check(const std::map<std::string, Document>
   options.severity = config_.severity;
   options.workcell = workcell_;
   options.overlays = &snapshot->overlays;
+  options.parse_cache = parse_cache_.get();
   snapshot->run = RunCheck(options);
   const std::vector<LoadedFile>& files = snapshot->run->models.files;
   for (std::size_t i = 0; i < files.size(); ++i) {

@@ -84,6 +84,8 @@ class Workspace {
  private:
   WorkspaceSettings settings_;
   Config config_;
+  // Shared by the copies the checker takes: a check parses only the files that changed.
+  std::shared_ptr<ParseCache> parse_cache_ = std::make_shared<ParseCache>();
   std::vector<std::string> roots_;
   std::string workcell_;
 };

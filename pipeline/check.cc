@@ -38,6 +38,7 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   load.roots = options.roots;
   load.exclude = options.exclude;
   load.overlays = options.overlays;
+  load.parse_cache = options.parse_cache;
   if (!options.workcell.empty()) load.extra_files.push_back(options.workcell);
   run->models = LoadModels(load, sink);
   run->io_problems = run->models.io_problems;
@@ -49,7 +50,7 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   // The workcell given on the command line, however it was spelled and wherever it was found.
   if (const auto index = options.workcell.empty() ? std::nullopt
                                                   : FindLoadedFile(run->models, options.workcell)) {
-    if (const auto* cell = std::get_if<ast::Workcell>(&run->models.files[*index].ast.model)) {
+    if (const auto* cell = std::get_if<ast::Workcell>(&run->models.files[*index].ast->model)) {
       poses = TaughtPoses(*cell);
       // `verify` makes the SRDF's group states taught poses: they are no LR109 either.
       AddSrdfGroupStates(*cell, run->models.files[*index].display_path, options.overlays, poses);

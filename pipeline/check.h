@@ -25,6 +25,8 @@ struct CheckOptions {
   std::vector<std::string> exclude;  // glob patterns, see LoadOptions::exclude
   /// In-memory sources over the files (not owned; null: none), see LoadOptions::overlays.
   const SourceOverlays* overlays = nullptr;
+  /// Trees of earlier checks to reuse where a file is unchanged (an editor's), see ParseCache.
+  ParseCache* parse_cache = nullptr;
   /// Severity per code (lightrocks.toml `[severity]`); nullopt turns a code off.
   std::map<Code, std::optional<Severity>> severity;
 };

@@ -58,9 +58,9 @@ std::string RenderJunit(const std::vector<Diagnostic>& diagnostics, const ModelS
                   std::string(Info(d->code).name) + "]: " + d->message + "\n";
       }
     }
-    const ast::Identifier* name = file.ast.model_name();
+    const ast::Identifier* name = file.ast->model_name();
     const std::string model = name && !name->name.empty() ? name->name : file.display_path;
-    const std::string package = file.ast.package ? file.ast.package->ToString() : "";
+    const std::string package = file.ast->package ? file.ast->package->ToString() : "";
     ++tests;
     failures += file_failures ? 1 : 0;
     suites += "  <testsuite name=\"" + Escape(file.display_path) + "\" tests=\"1\" failures=\"" +

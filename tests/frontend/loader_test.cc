@@ -330,3 +330,93 @@ TEST(Loader, OverlayFileReplacesAFolderOfTheSameName) {
 
 }  // namespace
 }  // namespace lr
+
+// --- trees kept between loads (ParseCache) ---
+
+namespace parse_cache {
+
+lr::ModelSet LoadWith(lr::SourceOverlays& overlays, lr::ParseCache& cache, lr::DiagnosticSink& sink) {
+  lr::LoadOptions load;
+  load.paths = {"/cache-test/lib"};
+  load.overlays = &overlays;
+  load.use_disk = false;
+  load.parse_cache = &cache;
+  return lr::LoadModels(load, sink);
+}
+
+const lr::LoadedFile& FileNamed(const lr::ModelSet& models, std::string_view name) {
+  for (const lr::LoadedFile& file : models.files) {
+    if (file.display_path.ends_with(name)) return file;
+  }
+  throw std::runtime_error("no file " + std::string(name));
+}
+
+}  // namespace parse_cache
+
+TEST(ParseCache, UnchangedFilesKeepTheirTreeAndTheirFindings) {
+  using namespace parse_cache;
+  lr::SourceOverlays overlays;
+  overlays.Set("/cache-test/lib/a/Go.action", "package a;\naction Go { exit done: true; }\n");
+  overlays.Set("/cache-test/lib/a/Bad.action", "package a;\naction Bad { exit done: 2 Nmm > 1; }\n");
+  overlays.Set("/cache-test/lib/a/Run.skill", "package a;\nskill Run { outcomes done; Go go; start -> go; go:done -> done; }\n");
+  lr::ParseCache cache;
+  lr::DiagnosticSink first_sink;
+  const lr::ModelSet first = LoadWith(overlays, cache, first_sink);
+  EXPECT_EQ(cache.size(), 3u);
+
+  // Only `Run.skill` changes: the other two trees are the same objects, and the syntax finding
+  // of `Bad.action` (its unknown unit) is reported again.
+  overlays.Set("/cache-test/lib/a/Run.skill", "package a;\nskill Run { outcomes done; Go g; start -> g; g:done -> done; }\n");
+  lr::DiagnosticSink second_sink;
+  const lr::ModelSet second = LoadWith(overlays, cache, second_sink);
+  EXPECT_EQ(FileNamed(first, "Go.action").ast.get(), FileNamed(second, "Go.action").ast.get());
+  EXPECT_EQ(FileNamed(first, "Bad.action").ast.get(), FileNamed(second, "Bad.action").ast.get());
+  EXPECT_NE(FileNamed(first, "Run.skill").ast.get(), FileNamed(second, "Run.skill").ast.get());
+  ASSERT_EQ(first_sink.diagnostics().size(), second_sink.diagnostics().size());
+  for (std::size_t i = 0; i < first_sink.diagnostics().size(); ++i) {
+    EXPECT_EQ(first_sink.diagnostics()[i].code, second_sink.diagnostics()[i].code);
+    EXPECT_EQ(first_sink.diagnostics()[i].span, second_sink.diagnostics()[i].span);
+    EXPECT_EQ(first_sink.diagnostics()[i].message, second_sink.diagnostics()[i].message);
+  }
+  EXPECT_EQ(second_sink.diagnostics().front().code, lr::Code::LR004);
+  // The first load's trees are still whole: a snapshot an editor still reads from stays valid.
+  EXPECT_EQ(std::get<lr::ast::Net>(FileNamed(first, "Run.skill").ast->model).nodes[0].name.name, "go");
+}
+
+TEST(ParseCache, AFileWhoseIdMovesIsParsedAgainAndRemovedFilesAreForgotten) {
+  using namespace parse_cache;
+  lr::SourceOverlays overlays;
+  overlays.Set("/cache-test/lib/b/Zed.action", "package b;\naction Zed { exit done: true; }\n");
+  lr::ParseCache cache;
+  lr::DiagnosticSink sink;
+  const lr::ModelSet first = LoadWith(overlays, cache, sink);
+  // A file that sorts first shifts `Zed`'s id: its spans would point at the wrong file.
+  overlays.Set("/cache-test/lib/b/Alpha.action", "package b;\naction Alpha { exit done: true; }\n");
+  const lr::ModelSet second = LoadWith(overlays, cache, sink);
+  const lr::LoadedFile& zed = FileNamed(second, "Zed.action");
+  EXPECT_NE(FileNamed(first, "Zed.action").id, zed.id);
+  EXPECT_EQ(zed.ast->file, zed.id);
+  EXPECT_EQ(std::get<lr::ast::Action>(zed.ast->model).name.span.file, zed.id);
+  overlays.Erase("/cache-test/lib/b/Alpha.action");
+  LoadWith(overlays, cache, sink);
+  EXPECT_EQ(cache.size(), 1u);
+}
+
+TEST(ParseCache, ACheckWithTheCacheFindsWhatOneWithoutFinds) {
+  const std::string models = std::string(LR_SOURCE_DIR) + "/models";
+  lr::ParseCache cache;
+  lr::CheckOptions options = lr::CheckOptionsFor({models + "/assembly", models + "/examples/faulty"}, {models});
+  const auto plain = lr::RunCheck(options);
+  options.parse_cache = &cache;
+  const auto cold = lr::RunCheck(options);
+  const auto warm = lr::RunCheck(options);
+  ASSERT_GT(plain->diagnostics.size(), 10u);
+  for (const auto* run : {cold.get(), warm.get()}) {
+    ASSERT_EQ(run->diagnostics.size(), plain->diagnostics.size());
+    for (std::size_t i = 0; i < plain->diagnostics.size(); ++i) {
+      EXPECT_EQ(run->diagnostics[i].code, plain->diagnostics[i].code);
+      EXPECT_EQ(run->diagnostics[i].span, plain->diagnostics[i].span);
+      EXPECT_EQ(run->diagnostics[i].message, plain->diagnostics[i].message);
+    }
+  }
+}

@@ -148,6 +148,10 @@ void CheckModel(ast::ModelKind kind, const std::uint8_t* data, std::size_t size)
   load.paths = {std::string(kLibraryRoot)};
   load.overlays = &library.overlays;
   load.use_disk = false;
+  // The library's files are parsed once; only the input (and a file whose id the input's place
+  // shifted) is parsed per run.
+  static ParseCache parsed;
+  load.parse_cache = &parsed;
   const ModelSet models = LoadModels(load, sink);
   if (!models.io_problems.empty()) {
     std::fprintf(stderr, "fuzz: the in-memory library has an I/O problem: %s\n",
@@ -162,7 +166,7 @@ void CheckModel(ast::ModelKind kind, const std::uint8_t* data, std::size_t size)
     if (models.files[i].display_path != path) continue;
     input = symbols.ModelOfFile(i);
     // A workcell input is the `--workcell`: its taught poses are checked against the library.
-    if (const auto* cell = std::get_if<ast::Workcell>(&models.files[i].ast.model)) {
+    if (const auto* cell = std::get_if<ast::Workcell>(&models.files[i].ast->model)) {
       poses = TaughtPoses(*cell);
       resolve.poses = &poses;
     }
