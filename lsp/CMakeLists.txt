@@ -10,6 +10,7 @@ add_library(lr_lsp
   diagnostics.cc
   navigation.cc
   index.cc
+  pose_verdict.cc
   editing.cc
   completion.cc
   structure.cc

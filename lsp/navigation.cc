@@ -13,6 +13,7 @@
 #include "analysis/types.h"
 #include "lsp/features.h"
 #include "lsp/index.h"
+#include "lsp/pose_verdict.h"
 
 namespace lr::lsp {
 namespace {
@@ -342,6 +343,11 @@ std::string SymbolHover(const Snapshot& snapshot, const SymbolIndex& index, cons
       std::string out = "**" + std::string(Spelling(symbol.kind)) + "** `" + symbol.name + "` of workcell `" +
                         symbol.model->qualified_name + "`";
       if (symbol.item != nullptr) out += "\n\n```\n" + SourceText(run, symbol.item->span) + "\n```";
+      if (symbol.kind == SymbolKind::kPose) {
+        const std::string verdict =
+            PoseVerdict(snapshot, symbol.model->file_index, symbol.name, context.workspace.roots());
+        if (!verdict.empty()) out += "\n\n" + verdict;
+      }
       return out;
     }
     case SymbolKind::kLink: {

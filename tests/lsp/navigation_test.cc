@@ -297,6 +297,18 @@ TEST_F(NavigationTest, HoverOnATaughtPoseShowsItsLine) {
   ASSERT_TRUE(hover.is_object()) << hover;
   const std::string text = hover["contents"]["value"];
   EXPECT_NE(text.find("pose home joints (0 deg, 30 deg"), std::string::npos) << text;
+  // With the workcell configured, the kinematic cell's verdict: a joint pose is reached as taught.
+  EXPECT_NE(text.find("IK: reachable, collision-free"), std::string::npos) << text;
+  EXPECT_NE(text.find("Joints: (0.0, 30.0, 0.0, -60.0, 0.0, 90.0, 0.0) deg"), std::string::npos) << text;
+}
+
+TEST_F(NavigationTest, HoverOnACartesianPoseInTheWorkcellGivesItsIkSolution) {
+  const Json hover = client_->Request("textDocument/hover",
+                                      At(kScrewCell, PositionIn(kScrewCell, "aboveScrew", 0, 2)));
+  ASSERT_TRUE(hover.is_object()) << hover;
+  const std::string text = hover["contents"]["value"];
+  EXPECT_NE(text.find("IK: reachable, collision-free (solved from `home`)"), std::string::npos) << text;
+  EXPECT_NE(text.find("Joints: ("), std::string::npos) << text;
 }
 
 }  // namespace
