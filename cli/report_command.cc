@@ -1,7 +1,7 @@
 // `lightrocks report`: runs check and analyze and, with a workcell, verify and simulate, gathers
 // what they found into a ReportData and writes the HTML page (reports/html). The page is a pure
 // function of that data; where the data comes from is here and in report_findings.cc and
-// report_replay.cc (cli/report_gather.h).
+// report_replay.cc (pipeline/report_gather.h).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -674,14 +674,9 @@ class Completer {
 Json Completion(RequestContext& context, const Json& params) {
   const Json text_document = params.value("textDocument", Json::object());
   const std::string path = context.PathOf(text_document);
-  std::string text;
-  if (const Document* document = context.DocumentOf(text_document)) {
-    text = document->text;
-  } else if (const LoadedFile* file = context.snapshot ? context.snapshot->FileAt(path) : nullptr) {
-    text = std::string(context.snapshot->run->models.sources.file(file->id).text());
-  } else {
-    return {{"isIncomplete", false}, {"items", Json::array()}};
-  }
+  std::optional<std::string> current = context.TextOf(text_document);
+  if (!current) return {{"isIncomplete", false}, {"items", Json::array()}};
+  std::string text = std::move(*current);
   const std::uint32_t cursor = std::min<std::uint32_t>(context.OffsetOf(params), static_cast<std::uint32_t>(text.size()));
   return Completer(context, path, text, cursor).Run();
 }

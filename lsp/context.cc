@@ -26,6 +26,16 @@ const Document* RequestContext::DocumentOf(const Json& text_document) const {
   return it == documents.end() ? nullptr : &it->second;
 }
 
+std::optional<std::string> RequestContext::TextOf(const Json& text_document) const {
+  if (const Document* document = DocumentOf(text_document)) return document->text;
+  if (snapshot != nullptr) {
+    if (const LoadedFile* file = snapshot->FileAt(PathOf(text_document))) {
+      return std::string(snapshot->run->models.sources.file(file->id).text());
+    }
+  }
+  return std::nullopt;
+}
+
 std::uint32_t RequestContext::OffsetOf(const Json& params) const {
   const Json text_document = params.value("textDocument", Json::object());
   const Json position = params.value("position", Json::object());

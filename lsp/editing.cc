@@ -85,14 +85,9 @@ Json CodeActions(RequestContext& context, const Json& params) {
 Json Formatting(RequestContext& context, const Json& params) {
   const Json text_document = params.value("textDocument", Json::object());
   const std::string path = context.PathOf(text_document);
-  std::string text;
-  if (const Document* document = context.DocumentOf(text_document)) {
-    text = document->text;
-  } else if (const LoadedFile* file = context.snapshot ? context.snapshot->FileAt(path) : nullptr) {
-    text = std::string(context.snapshot->run->models.sources.file(file->id).text());
-  } else {
-    return nullptr;
-  }
+  const std::optional<std::string> current = context.TextOf(text_document);
+  if (!current) return nullptr;
+  const std::string& text = *current;
   SourceManager sources;
   const FileId id = sources.Add(path, text);
   DiagnosticSink sink;

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,9 @@ struct RequestContext {
   /// The path key of `{"uri": …}`; throws RequestError(kInvalidParams) for a missing or non-file
   /// URI.
   std::string PathOf(const Json& text_document) const;
+  /// The current text of the document `{"uri": …}` names: the open buffer's, else the file's as
+  /// the snapshot read it; nullopt when the server knows neither.
+  std::optional<std::string> TextOf(const Json& text_document) const;
   /// The byte offset of params.position in the document params.textDocument names (the open
   /// buffer's current text, else the snapshot's).
   std::uint32_t OffsetOf(const Json& params) const;

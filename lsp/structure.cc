@@ -41,17 +41,10 @@ namespace {
 bool CurrentText(const RequestContext& context, const Json& params, std::string& path, std::string& text) {
   const Json text_document = params.value("textDocument", Json::object());
   path = context.PathOf(text_document);
-  if (const Document* document = context.DocumentOf(text_document)) {
-    text = document->text;
-    return true;
-  }
-  if (context.snapshot != nullptr) {
-    if (const LoadedFile* file = context.snapshot->FileAt(path)) {
-      text = std::string(context.snapshot->run->models.sources.file(file->id).text());
-      return true;
-    }
-  }
-  return false;
+  std::optional<std::string> current = context.TextOf(text_document);
+  if (!current) return false;
+  text = std::move(*current);
+  return true;
 }
 
 // One parsed copy of a text.

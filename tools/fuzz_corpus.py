@@ -19,7 +19,7 @@ target's language really has, so that mutations start from deep inside the gramm
       the instance paths of the shipped processes, tasks and skills with their actions'
       outcomes, as scenario lines and as CSV lines with counts
   config
-      the repository's lightrocks.toml and configurations using every key of cli/config.h
+      the repository's lightrocks.toml and configurations using every key of pipeline/config.h
 
 Seeds are named after their content's SHA-1, as libFuzzer names the inputs it adds, so a seed
 that is already in a corpus is not added twice. Standard library only.

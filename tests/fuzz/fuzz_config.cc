@@ -1,4 +1,4 @@
-// libFuzzer target: any bytes as `lightrocks.toml` (cli/config.h), read from memory. A
+// libFuzzer target: any bytes as `lightrocks.toml` (pipeline/config.h), read from memory. A
 // configuration that is accepted holds what the header promises.
 #include <cmath>
 #include <cstddef>

@@ -7,18 +7,14 @@
 #include <sstream>
 
 #include "lsp/completion.h"
+#include "tests/lsp/lsp_test_client.h"
 
 namespace lr::lsp {
 namespace {
 
 const std::string kRoot = LR_SOURCE_DIR;
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadText;
 
 class CompletionTest : public ::testing::Test {
  protected:
@@ -60,7 +56,7 @@ class CompletionTest : public ::testing::Test {
 
   // Screwing.skill with `replace` put in for `original`.
   static std::string Screwing(const std::string& original, const std::string& replace) {
-    std::string text = ReadFile(kRoot + "/models/assembly/screwing/Screwing.skill");
+    std::string text = ReadText(kRoot + "/models/assembly/screwing/Screwing.skill");
     const std::size_t at = text.find(original);
     EXPECT_NE(at, std::string::npos) << original;
     return text.replace(at, original.size(), replace);
@@ -184,7 +180,7 @@ TEST_F(CompletionTest, TaughtPosesOfTheConfiguredWorkcellAfterAt) {
 }
 
 TEST_F(CompletionTest, MethodsOfARobotApiParameter) {
-  std::string text = ReadFile(kRoot + "/models/assembly/screwing/RotateBack.action");
+  std::string text = ReadText(kRoot + "/models/assembly/screwing/RotateBack.action");
   const std::string call = "arm.rotateTool(-angle, turnSpeed);";
   text.replace(text.find(call), call.size(), "arm.|");
   const std::set<std::string> labels = Labels(Complete("models/assembly/screwing/RotateBack.action", text));
@@ -195,7 +191,7 @@ TEST_F(CompletionTest, MethodsOfARobotApiParameter) {
 TEST_F(CompletionTest, EveryPositionOfTheShippedModelsAnswers) {
   for (const char* relative : {"models/assembly/screwing/Screwing.skill", "models/assembly/screwing/RotateBack.action",
                                "models/cells/ScrewCell.workcell", "models/lbr/LBR.cd"}) {
-    const std::string text = ReadFile(kRoot + "/" + relative);
+    const std::string text = ReadText(kRoot + "/" + relative);
     const std::string path = SourceOverlays::Key(kRoot + "/" + relative);
     documents_.clear();
     documents_[path] = Document{path, UriFromPath(path), "lightrocks", 1, text};
@@ -218,7 +214,6 @@ TEST_F(CompletionTest, NothingInsideAComment) {
 }  // namespace
 }  // namespace lr::lsp
 
-#include "tests/lsp/lsp_test_client.h"
 
 namespace lr::lsp {
 namespace {
@@ -229,7 +224,7 @@ TEST(CompletionThroughTheServer, CapabilityAndOutcomesAfterTheFirstCheck) {
   const Json& provider = init["capabilities"]["completionProvider"];
   EXPECT_EQ(provider["triggerCharacters"], (Json::array({":", "@", "(", ","})));
   const std::string path = kRoot + "/models/assembly/screwing/Screwing.skill";
-  const std::string text = ReadFile(path);
+  const std::string text = ReadText(path);
   client.Notify("textDocument/didOpen", {{"textDocument",
                                           {{"uri", UriFromPath(path)}, {"languageId", "lightrocks"},
                                            {"version", 1}, {"text", text}}}});

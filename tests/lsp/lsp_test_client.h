@@ -8,6 +8,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <fstream>
+#include <sstream>
 #include <ext/stdio_filebuf.h>
 #include <functional>
 #include <istream>
@@ -24,6 +26,14 @@
 #include "lsp/text.h"
 
 namespace lr::lsp::testing {
+
+/// The bytes of a file (a shipped model the tests open).
+inline std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 class LspTestClient {
  public:

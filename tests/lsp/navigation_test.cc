@@ -23,12 +23,7 @@ const std::string kMoveHome = kModels + "/assembly/common/MoveHome.skill";
 const std::string kScrewCell = kModels + "/cells/ScrewCell.workcell";
 const std::string kIiwa = kModels + "/robots/iiwa14.urdf";
 
-std::string Read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::ReadText;
 
 // The byte offset of the `nth` occurrence of `needle` in `text`, plus `delta`.
 std::uint32_t OffsetOf(const std::string& text, const std::string& needle, int nth = 0, int delta = 0) {
@@ -39,12 +34,12 @@ std::uint32_t OffsetOf(const std::string& text, const std::string& needle, int n
 }
 
 Json PositionIn(const std::string& path, const std::string& needle, int nth = 0, int delta = 0) {
-  const std::string text = Read(path);
+  const std::string text = ReadText(path);
   return LineIndex(text).Position(OffsetOf(text, needle, nth, delta), PositionEncoding::kUtf16);
 }
 
 Json RangeIn(const std::string& path, const std::string& needle, std::size_t length, int nth = 0, int delta = 0) {
-  const std::string text = Read(path);
+  const std::string text = ReadText(path);
   const std::uint32_t begin = OffsetOf(text, needle, nth, delta);
   return LineIndex(text).Range(begin, begin + static_cast<std::uint32_t>(length), PositionEncoding::kUtf16);
 }
@@ -189,7 +184,7 @@ TEST_F(NavigationTest, RenameANodeEditsEveryUse) {
   EXPECT_EQ(change["textDocument"]["uri"], UriFromPath(kScrewing));
   // The declaration and six uses: `start -> spin`, four sources and `regrasp:closed -> spin`.
   ASSERT_EQ(change["edits"].size(), 7u) << change.dump(1);
-  std::string text = Read(kScrewing);
+  std::string text = ReadText(kScrewing);
   const LineIndex lines(text);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> spans;
   for (const Json& e : change["edits"]) {

@@ -5,18 +5,14 @@
 #include <sstream>
 
 #include "lsp/structure.h"
+#include "tests/lsp/lsp_test_client.h"
 
 namespace lr::lsp {
 namespace {
 
 const std::string kRoot = LR_SOURCE_DIR;
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadText;
 
 class StructureTest : public ::testing::Test {
  protected:
@@ -73,7 +69,7 @@ const Json* Child(const Json& symbol, const std::string& name) {
 }
 
 TEST_F(StructureTest, OutlineOfScrewing) {
-  const std::string text = ReadFile(kRoot + "/models/assembly/screwing/Screwing.skill");
+  const std::string text = ReadText(kRoot + "/models/assembly/screwing/Screwing.skill");
   const Json symbols = Ask(DocumentSymbols, "models/assembly/screwing/Screwing.skill", text);
   ASSERT_EQ(symbols.size(), 1u);
   const Json& skill = symbols[0];
@@ -108,7 +104,7 @@ TEST_F(StructureTest, OutlineFollowsTypingThroughSyntaxErrors) {
 }
 
 TEST_F(StructureTest, OutlineOfAClassDiagramActionAndWorkcell) {
-  const Json diagram = Ask(DocumentSymbols, "models/lbr/LBR.cd", ReadFile(kRoot + "/models/lbr/LBR.cd"));
+  const Json diagram = Ask(DocumentSymbols, "models/lbr/LBR.cd", ReadText(kRoot + "/models/lbr/LBR.cd"));
   ASSERT_EQ(diagram.size(), 1u);
   EXPECT_EQ(diagram[0]["kind"], 2);
   const Json* arm = Child(diagram[0], "Arm");
@@ -118,7 +114,7 @@ TEST_F(StructureTest, OutlineOfAClassDiagramActionAndWorkcell) {
   EXPECT_EQ((*Child(*arm, "rotateTool"))["detail"], "void (Angle angle, AngularVelocity speed)");
 
   const Json action = Ask(DocumentSymbols, "models/assembly/screwing/RotateBack.action",
-                          ReadFile(kRoot + "/models/assembly/screwing/RotateBack.action"));
+                          ReadText(kRoot + "/models/assembly/screwing/RotateBack.action"));
   ASSERT_EQ(action.size(), 1u);
   EXPECT_EQ(action[0]["kind"], 12);
   EXPECT_NE(Child(action[0], "angle"), nullptr);
@@ -126,7 +122,7 @@ TEST_F(StructureTest, OutlineOfAClassDiagramActionAndWorkcell) {
   EXPECT_EQ((*Child(action[0], "done"))["detail"], "exit");
 
   const Json cell = Ask(DocumentSymbols, "models/cells/ScrewCell.workcell",
-                        ReadFile(kRoot + "/models/cells/ScrewCell.workcell"));
+                        ReadText(kRoot + "/models/cells/ScrewCell.workcell"));
   ASSERT_EQ(cell.size(), 1u);
   ASSERT_NE(Child(cell[0], "home"), nullptr);
   EXPECT_EQ((*Child(cell[0], "home"))["kind"], 14);
@@ -236,7 +232,7 @@ TEST_F(StructureTest, EveryPrefixOfAModelAnswers) {
   // What an editor sends while the file is typed from the top: nothing throws, tokens decode.
   for (const char* relative : {"models/assembly/screwing/Screwing.skill", "models/cells/ScrewCell.workcell",
                                "models/lbr/LBR.cd", "models/assembly/screwing/RotateBack.action"}) {
-    const std::string text = ReadFile(kRoot + "/" + relative);
+    const std::string text = ReadText(kRoot + "/" + relative);
     for (std::size_t size = 0; size <= text.size(); size += 7) {
       const std::string prefix = text.substr(0, size);
       ASSERT_TRUE(Ask(DocumentSymbols, relative, prefix).is_array());
@@ -262,7 +258,6 @@ TEST(StructureCapabilities, LegendIsDeclared) {
 }  // namespace
 }  // namespace lr::lsp
 
-#include "tests/lsp/lsp_test_client.h"
 
 namespace lr::lsp {
 namespace {
