@@ -279,7 +279,20 @@ SimulationReport Simulate(const Program& program, const ModelSymbol& root, Kinem
                                 "the exploration of `" + root.name + "` stopped after " +
                                     std::to_string(report.states) +
                                     " states; paths beyond were not verified");
-    d.help = "lower `--max-cycles`, or verify the tasks of this process one by one";
+    // What to split depends on what was simulated: a process into its tasks, a task into its
+    // skills; a skill's retries end with each run of it, so there only K is left to lower.
+    switch (root.kind) {
+      case ast::ModelKind::kProcess:
+        d.help = "lower `--max-cycles`, or verify the tasks of this process one by one";
+        break;
+      case ast::ModelKind::kTask:
+        d.help = "lower `--max-cycles`, verify the skills of this task one by one, or move a retry "
+                 "loop into the skill that retries (its counters end with each run of the skill)";
+        break;
+      default:
+        d.help = "lower `--max-cycles`";
+        break;
+    }
   }
   return report;
 }

@@ -41,6 +41,15 @@ Type ExprChecker::Check(const ast::Expr& expr, const ExprEnv& env) {
               d.help = "did you mean `@" + best + "`?";
               d.fix = RenameFix(expr.span, "@" + node.name.name, "@" + best);
               d.notes.push_back({"pose `" + best + "` is taught here", program_.poses->at(best)});
+            } else if (!names.empty()) {
+              // No near name: what the workcell does teach (the first few, in name order).
+              constexpr std::size_t kListed = 8;
+              std::string listed;
+              for (std::size_t i = 0; i < names.size() && i < kListed; ++i) {
+                listed += (i == 0 ? "`@" : ", `@") + names[i] + "`";
+              }
+              if (names.size() > kListed) listed += " and " + std::to_string(names.size() - kListed) + " more";
+              d.notes.push_back({"the workcell teaches " + listed, Span{}});
             }
           }
           return Type::Of(K::kPose);
