@@ -68,13 +68,13 @@ class IndexBuilder {
   }
 
  private:
-  // The names are views into the snapshot's trees, which outlive the builder.
-  using Key = std::tuple<SymbolKind, const void*, std::string_view>;
+  // The key owns its name: some names are made while indexing (a workcell's link names).
+  using Key = std::tuple<SymbolKind, const void*, std::string>;
   struct KeyHash {
     std::size_t operator()(const Key& key) const {
       const std::size_t a = std::hash<int>()(static_cast<int>(std::get<0>(key)));
       const std::size_t b = std::hash<const void*>()(std::get<1>(key));
-      const std::size_t c = std::hash<std::string_view>()(std::get<2>(key));
+      const std::size_t c = std::hash<std::string>()(std::get<2>(key));
       return (a * 31 + b) * 1'000'003 ^ c;
     }
   };
@@ -97,7 +97,7 @@ class IndexBuilder {
   }
 
   const std::size_t* Find(SymbolKind kind, const void* owner, std::string_view name) const {
-    const auto it = keys_.find(Key{kind, owner, name});
+    const auto it = keys_.find(Key{kind, owner, std::string(name)});
     return it == keys_.end() ? nullptr : &it->second;
   }
 
