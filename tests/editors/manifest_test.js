@@ -62,10 +62,12 @@ check(typeof manifest.displayName === 'string' && manifest.displayName !== '', '
 check(typeof manifest.description === 'string' && manifest.description !== '', 'description is missing');
 check(typeof manifest.license === 'string' && manifest.license !== '', 'license is missing');
 check(exists('LICENSE'), 'editors/vscode/LICENSE is missing (vsce asks for it)');
-check(
-  manifest.repository && typeof (manifest.repository.url || manifest.repository) === 'string',
-  'repository is missing (vsce asks for it)',
-);
+// The project has no public repository: no invented URL; the packaging script tells vsce so.
+check(manifest.repository === undefined || typeof (manifest.repository.url || manifest.repository) === 'string',
+      'repository is neither absent nor a URL');
+check(/--allow-missing-repository/.test(fs.readFileSync(path.join(extensionDir, 'scripts', 'package.sh'), 'utf8')) ||
+        manifest.repository !== undefined,
+      'without a repository, scripts/package.sh must pass --allow-missing-repository to vsce');
 const vscodeRange = manifest.engines && manifest.engines.vscode;
 const engine = /^\^(\d+)\.(\d+)\.(\d+)$/.exec(vscodeRange || '');
 check(engine, `engines.vscode ${JSON.stringify(vscodeRange)} is not of the form ^1.x.y`);

@@ -21,5 +21,6 @@ vsix="$out/$name-$version.vsix"
 rm -f "$vsix"
 # No --no-dependencies: the client is not bundled, so vsce must add node_modules' production
 # dependencies. stdin from /dev/null: vsce must not wait for an answer to a question.
-node_modules/.bin/vsce package --out "$vsix" </dev/null
+# The project has no public repository to name in package.json; vsce would ask for one.
+node_modules/.bin/vsce package --allow-missing-repository --out "$vsix" </dev/null
 echo "$vsix"
