@@ -37,7 +37,8 @@ inline std::string ReadText(const std::string& path) {
 
 class LspTestClient {
  public:
-  LspTestClient() {
+  /// `debounce`: how long the server's checker waits after a change (short, so tests run fast).
+  explicit LspTestClient(std::chrono::milliseconds debounce = std::chrono::milliseconds(5)) {
     int to_server[2];
     int from_server[2];
     if (::pipe(to_server) != 0 || ::pipe(from_server) != 0) throw std::runtime_error("pipe() failed");
@@ -50,7 +51,7 @@ class LspTestClient {
     client_out_ = std::make_unique<std::ostream>(client_out_buf_.get());
     client_in_ = std::make_unique<std::istream>(client_in_buf_.get());
     ServerOptions options;
-    options.debounce = std::chrono::milliseconds(5);
+    options.debounce = debounce;
     options.version = "test";
     server_ = std::make_unique<Server>(*server_out_, options);
     server_thread_ = std::thread([this] {

@@ -306,5 +306,29 @@ TEST_F(NavigationTest, HoverOnACartesianPoseInTheWorkcellGivesItsIkSolution) {
   EXPECT_NE(text.find("Joints: ("), std::string::npos) << text;
 }
 
+// An edit the checker has not caught up with: a rename computed from the last check would edit
+// the wrong places, so it is refused as ContentModified, and definition answers nothing. The
+// checker waits 2 s after a change here, so the requests certainly come before it.
+TEST(NavigationWhileTheTextChanges, RenameOfAStaleTextIsContentModified) {
+  testing::LspTestClient client(std::chrono::milliseconds(2000));
+  client.Initialize(kSource);
+  const std::string text = ReadText(kScrewing);
+  client.OpenAndWait(kScrewing, text);
+  client.Notify("textDocument/didChange",
+                {{"textDocument", {{"uri", UriFromPath(kScrewing)}, {"version", 2}}},
+                 {"contentChanges", Json::array({{{"text", "\n" + text}}})}});
+  Json params = At(kScrewing, PositionIn(kScrewing, "Spin spin;", 0, 6));
+  params["newName"] = "turn";
+  const Json answer = client.RequestMessage("textDocument/rename", params);
+  ASSERT_TRUE(answer.contains("error")) << answer;
+  EXPECT_EQ(answer["error"]["code"], error_code::kContentModified);
+  EXPECT_TRUE(client.Request("textDocument/definition", params).is_null());
+  // Once the check has seen the new text, the rename goes through (one line further down).
+  client.AwaitCurrent(kScrewing);
+  params["position"]["line"] = params["position"]["line"].get<int>() + 1;
+  const Json edit = client.Request("textDocument/rename", params);
+  EXPECT_TRUE(edit.contains("documentChanges")) << edit;
+}
+
 }  // namespace
 }  // namespace lr::lsp
