@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "stdio_client.h"
@@ -282,6 +283,35 @@ TEST(LspStdio, EditsWhileCheckingAndA50MegabyteBufferNeverBlockTheServer) {
   ASSERT_TRUE(message.has_value());
   EXPECT_TRUE(HasCode((*message)["params"]["diagnostics"], "LR004"));
   s.client.Notify("textDocument/didClose", {{"textDocument", {{"uri", Uri(big_path)}}}});
+  EXPECT_EQ(s.Shutdown(), 0);
+}
+
+TEST(LspStdio, VerifyThisProcessAnswersAndPublishesTheKinematicFindings) {
+  const std::string sweep = kRoot + "/models/examples/faulty/motions/Sweep.skill";
+  Session s;
+  s.Initialize({{"workcell", "models/examples/faulty/cells/FaultyCell.workcell"}});
+  s.Open(sweep, Read(sweep));
+  ASSERT_TRUE(s.Diagnostics(sweep, [](const Json&) { return true; }).has_value());
+  const int id = s.client.Request("workspace/executeCommand",
+                                  {{"command", "lightrocks.verify"}, {"arguments", Json::array({Uri(sweep)})}});
+  // The editor sees the findings where the file is open, beside the check's (published just
+  // before the answer).
+  EXPECT_TRUE(s.Diagnostics(sweep, [](const Json& d) { return HasCode(d, "LR603") && HasCode(d, "LR601"); })
+                  .has_value());
+  const std::optional<Json> response = s.client.Response(id, std::chrono::seconds(120));
+  ASSERT_TRUE(response.has_value());
+  const Json& result = (*response)["result"];
+  ASSERT_TRUE(result.contains("summary")) << response->dump();
+  std::set<std::string> codes;
+  for (const Json& finding : result["findings"]) {
+    if (finding.value("uri", "") == Uri(sweep)) codes.insert(finding["code"].get<std::string>());
+  }
+  for (const char* code : {"LR601", "LR602", "LR603", "LR605", "LR607", "LR608"}) {
+    EXPECT_EQ(codes.count(code), 1u) << code << " in " << result.dump();
+  }
+  // An edit of the file takes its kinematic findings away: they pointed into the old text.
+  s.ChangeAll(sweep, Read(sweep) + "\n", 2);
+  EXPECT_TRUE(s.Diagnostics(sweep, [](const Json& d) { return !HasCode(d, "LR603"); }).has_value());
   EXPECT_EQ(s.Shutdown(), 0);
 }
 
