@@ -186,14 +186,9 @@ void Server::Handle(const Json& message) {
       return;
     }
     const std::shared_ptr<const Snapshot> snapshot = LatestSnapshot();
-    std::map<std::string, Document> documents;
-    Workspace workspace;
-    {
-      std::lock_guard<std::mutex> lock(state_mutex_);
-      documents = documents_;  // the handler may run while the checker reads them
-      workspace = workspace_;
-    }
-    RequestContext context{snapshot.get(), documents, workspace, encoding_, this, id, false};
+    // Read without a copy: only this thread changes the documents and the workspace (the
+    // checker copies them under the lock), so nothing changes them while the handler runs.
+    RequestContext context{snapshot.get(), documents_, workspace_, encoding_, this, id, false};
     Json result = handler->second(context, params);
     if (context.answered_later) return;
     writer_.Send(ResultMessage(id, std::move(result)));

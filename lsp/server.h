@@ -83,7 +83,8 @@ class Server {
   std::mutex cancel_mutex_;
   std::set<std::string> cancelled_;  // ids (dumped) of cancelled requests not yet answered
 
-  // What the checker reads: the documents and the workspace, under `state_mutex_`.
+  // What the checker reads: the documents and the workspace. Only the answering thread changes
+  // them, under `state_mutex_`; the checker copies them under it.
   mutable std::mutex state_mutex_;
   std::condition_variable state_changed_;
   std::map<std::string, Document> documents_;
