@@ -556,9 +556,9 @@ bool BreaksStructure(Code code) {
   }
 }
 
-}  // namespace
-
-auto AnalyzeNets(const Program& program, DiagnosticSink& sink) -> NetAnalysis {
+// Analyses the nets `redo` marks (all when null), keeping the others' summaries of `previous`.
+auto AnalyzeSome(const Program& program, DiagnosticSink& sink, const NetAnalysis* previous,
+                 const std::vector<bool>* redo) -> NetAnalysis {
   std::set<FileId> broken;
   for (const Diagnostic& d : sink.diagnostics()) {
     if (d.severity == Severity::kError && d.span.valid() && BreaksStructure(d.code)) {
@@ -577,12 +577,27 @@ auto AnalyzeNets(const Program& program, DiagnosticSink& sink) -> NetAnalysis {
                               ast::ModelKind::kProcess}) {
     for (std::size_t i = 0; i < models.size(); ++i) {
       if (models[i].kind != kind) continue;
+      if (redo != nullptr && !(*redo)[i]) {
+        analysis.summaries[i] = previous->summaries[i];
+        continue;
+      }
       analysis.summaries[i] =
           NetAnalyzer(program, models[i], analysis, sink, broken.contains(models[i].file->file))
               .Run();
     }
   }
   return analysis;
+}
+
+}  // namespace
+
+auto AnalyzeNets(const Program& program, DiagnosticSink& sink) -> NetAnalysis {
+  return AnalyzeSome(program, sink, nullptr, nullptr);
+}
+
+auto AnalyzeNets(const Program& program, DiagnosticSink& sink, const NetAnalysis& previous,
+                 const std::vector<bool>& redo) -> NetAnalysis {
+  return AnalyzeSome(program, sink, &previous, &redo);
 }
 
 }  // namespace lr

@@ -26,4 +26,10 @@ struct NetAnalysis {
 
 auto AnalyzeNets(const Program& program, DiagnosticSink& sink) -> NetAnalysis;
 
+/// A re-check's analyses: the nets whose `redo` entry (parallel to Program::infos()) is true
+/// are analysed and report; the others keep their summaries of `previous`, which must be the
+/// analysis of a program with the same declarations.
+auto AnalyzeNets(const Program& program, DiagnosticSink& sink, const NetAnalysis& previous,
+                 const std::vector<bool>& redo) -> NetAnalysis;
+
 }  // namespace lr

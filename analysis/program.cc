@@ -17,8 +17,56 @@ bool ModelInfo::HasOutcome(std::string_view name) const {
 }
 
 Program::Program(const ModelSet& models, const SymbolTable& symbols)
-    : models_(models), symbols_(symbols), infos_(symbols.models().size()) {
+    : models_(models), symbols_(symbols), infos_(symbols.models().size()),
+      uses_(symbols.models().size()) {
   for (std::size_t i = 0; i < infos_.size(); ++i) infos_[i].symbol = &symbols.models()[i];
+}
+
+void Program::AdoptResolved(const Program& previous, const std::vector<bool>& redo) {
+  const ModelSymbol* old_models = previous.symbols_.models().data();
+  const InterfaceSymbol* old_interfaces = previous.symbols_.interfaces().data();
+  auto model = [&](const ModelSymbol* old) -> const ModelSymbol* {
+    return old == nullptr ? nullptr : &symbols_.models()[static_cast<std::size_t>(old - old_models)];
+  };
+  auto interface = [&](const InterfaceSymbol* old) -> const InterfaceSymbol* {
+    return old == nullptr
+               ? nullptr
+               : &symbols_.interfaces()[static_cast<std::size_t>(old - old_interfaces)];
+  };
+  auto type = [&](Type t) {
+    t.interface = interface(t.interface);
+    return t;
+  };
+  for (std::size_t i = 0; i < infos_.size(); ++i) {
+    if (redo[i]) continue;
+    ModelInfo info = previous.infos_[i];
+    info.symbol = &symbols_.models()[i];
+    for (ParamInfo& param : info.params) param.type = type(param.type);
+    for (const ModelSymbol*& node : info.node_models) node = model(node);
+    for (std::vector<CallSite>* calls : {&info.execution_calls, &info.rule_calls}) {
+      for (CallSite& call : *calls) call.interface = interface(call.interface);
+    }
+    infos_[i] = std::move(info);
+    uses_[i] = previous.uses_[i];
+  }
+  // Bases and signatures belong to the diagram that declares the interface or method.
+  for (const auto& [derived, bases] : previous.bases_) {
+    if (redo[static_cast<std::size_t>(derived->diagram - old_models)]) continue;
+    std::vector<const InterfaceSymbol*>& moved = bases_[interface(derived)];
+    moved.clear();
+    for (const InterfaceSymbol* base : bases) moved.push_back(interface(base));
+  }
+  for (const InterfaceSymbol& old : previous.symbols_.interfaces()) {
+    if (redo[static_cast<std::size_t>(old.diagram - old_models)]) continue;
+    for (const ast::Method& method : old.decl->methods) {
+      auto it = previous.signatures_.find(&method);
+      if (it == previous.signatures_.end()) continue;
+      MethodSignature signature;
+      for (const Type& param : it->second.params) signature.params.push_back(type(param));
+      signature.result = type(it->second.result);
+      signatures_[&method] = std::move(signature);
+    }
+  }
 }
 
 const MethodSignature* Program::FindSignature(const ast::Method* method) const {

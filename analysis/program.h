@@ -3,6 +3,7 @@
 /// bound to models and every method call bound to the interface method it calls. Produced once
 /// by Resolve (resolve.h) and shared by every later analysis.
 
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -81,8 +82,21 @@ class Program {
   std::vector<std::string> MethodNames(const InterfaceSymbol* interface) const;
   bool Extends(const InterfaceSymbol* derived, const InterfaceSymbol* base) const;
 
+  /// The models each model's file resolved a name to (symbol indices, sorted, unique), parallel
+  /// to infos(): what a model's findings may depend on besides its own file.
+  std::vector<std::vector<std::uint32_t>>& uses() { return uses_; }
+  const std::vector<std::vector<std::uint32_t>>& uses() const { return uses_; }
+
+  /// Takes over from `previous` what Resolve found for every model whose `redo` entry is false:
+  /// its info and uses and, for a class diagram, its interfaces' bases and its methods'
+  /// signatures, with the symbols moved to this program's. `previous` must have a symbol table
+  /// with the same declarations (SymbolTable::SameDeclarations), and a model that is not redone
+  /// must have the same syntax tree in both and use no model whose tree changed.
+  void AdoptResolved(const Program& previous, const std::vector<bool>& redo);
+
   /// Taught poses of the workcell given with `--workcell`, for LR109; null without one.
   const std::map<std::string, Span>* poses = nullptr;
+
 
  private:
   std::size_t IndexOf(const ModelSymbol* symbol) const {
@@ -91,6 +105,7 @@ class Program {
   const ModelSet& models_;
   const SymbolTable& symbols_;
   std::vector<ModelInfo> infos_;
+  std::vector<std::vector<std::uint32_t>> uses_;
   std::map<const InterfaceSymbol*, std::vector<const InterfaceSymbol*>> bases_;
   std::map<const ast::Method*, MethodSignature> signatures_;
 };

@@ -2,6 +2,8 @@
 // pass sees finished results of the ones before (interfaces before signatures before bodies).
 #include "analysis/resolve.h"
 
+#include <algorithm>
+
 #include "analysis/internal/resolve_context.h"
 
 namespace lr {
@@ -123,11 +125,16 @@ auto Resolve(const ModelSet& models, const SymbolTable& symbols, const ResolveOp
              DiagnosticSink& sink) -> Program {
   Program program(models, symbols);
   program.poses = options.poses;
+  const bool partial = options.previous != nullptr && options.redo != nullptr;
+  if (partial) program.AdoptResolved(*options.previous, *options.redo);
+  auto redone = [&](const ModelSymbol& model) {
+    return !partial || (*options.redo)[static_cast<std::size_t>(&model - symbols.models().data())];
+  };
   internal::ResolveContext context{program, sink, internal::ExprChecker(program, sink), {}, {}};
   context.scopes.resize(models.files.size());
   for (std::size_t i = 0; i < models.files.size(); ++i) {
     const ModelSymbol* self = symbols.ModelOfFile(i);
-    if (self == nullptr) continue;
+    if (self == nullptr || !redone(*self)) continue;
     const FileId id = models.files[i].id;
     const std::string_view text =
         id == kNoFile ? std::string_view() : models.sources.file(id).text();
@@ -136,7 +143,7 @@ auto Resolve(const ModelSet& models, const SymbolTable& symbols, const ResolveOp
   auto each = [&](auto&& pass, std::initializer_list<ast::ModelKind> kinds) {
     for (const ModelSymbol& model : symbols.models()) {
       for (ast::ModelKind kind : kinds) {
-        if (model.kind == kind) pass(context, model);
+        if (model.kind == kind && redone(model)) pass(context, model);
       }
     }
   };
@@ -149,8 +156,15 @@ auto Resolve(const ModelSet& models, const SymbolTable& symbols, const ResolveOp
   each(internal::CheckNetBody, {MK::kSkill, MK::kTask, MK::kProcess});
   each(internal::CheckWorkcell, {MK::kWorkcell});
   context.ReportDeferred();
-  for (auto& scope : context.scopes) {
-    if (scope) scope->ReportUnusedImports();
+  for (std::size_t i = 0; i < context.scopes.size(); ++i) {
+    const std::unique_ptr<FileScope>& scope = context.scopes[i];
+    if (!scope) continue;
+    scope->ReportUnusedImports();
+    std::vector<std::uint32_t> uses = scope->used_models();
+    std::sort(uses.begin(), uses.end());
+    uses.erase(std::unique(uses.begin(), uses.end()), uses.end());
+    const ModelSymbol* self = symbols.ModelOfFile(i);
+    program.uses()[static_cast<std::size_t>(self - symbols.models().data())] = std::move(uses);
   }
   return program;
 }

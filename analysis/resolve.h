@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "analysis/program.h"
 #include "frontend/diagnostic.h"
@@ -17,6 +18,12 @@ namespace lr {
 struct ResolveOptions {
   /// Taught poses of the `--workcell` (name → span of its `pose` item); null: not checked.
   const std::map<std::string, Span>* poses = nullptr;
+  /// A re-check: the program of an earlier check whose symbol table has the same declarations,
+  /// and the models (parallel to the symbol table) to resolve again. The others are taken over
+  /// from `previous` (Program::AdoptResolved) and report nothing; their findings are the
+  /// earlier check's. Null: resolve everything.
+  const Program* previous = nullptr;
+  const std::vector<bool>* redo = nullptr;
 };
 
 auto Resolve(const ModelSet& models, const SymbolTable& symbols, const ResolveOptions& options,

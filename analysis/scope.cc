@@ -133,7 +133,32 @@ std::vector<FileScope::Candidate> FileScope::ModelCandidates(std::string_view si
   return result;
 }
 
+void FileScope::Record(const ModelSymbol* model) {
+  if (model != nullptr) {
+    used_models_.push_back(static_cast<std::uint32_t>(model - symbols_.models().data()));
+  }
+}
+
 const ModelSymbol* FileScope::ResolveModel(const ast::QualifiedName& name, std::string_view what) {
+  const ModelSymbol* model = ResolveModelUnrecorded(name, what);
+  Record(model);
+  return model;
+}
+
+const InterfaceSymbol* FileScope::FindInterface(const ast::QualifiedName& name) {
+  const InterfaceSymbol* interface = FindInterfaceUnrecorded(name);
+  if (interface != nullptr) Record(interface->diagram);
+  return interface;
+}
+
+const InterfaceSymbol* FileScope::ResolveInterface(const ast::QualifiedName& name) {
+  const InterfaceSymbol* interface = ResolveInterfaceUnrecorded(name);
+  if (interface != nullptr) Record(interface->diagram);
+  return interface;
+}
+
+const ModelSymbol* FileScope::ResolveModelUnrecorded(const ast::QualifiedName& name,
+                                                     std::string_view what) {
   if (name.parts.empty()) return nullptr;
   const std::string text = name.ToString();
   if (name.parts.size() > 1) {
@@ -229,7 +254,7 @@ std::vector<const InterfaceSymbol*> FileScope::InterfaceCandidates(
   return result;
 }
 
-const InterfaceSymbol* FileScope::FindInterface(const ast::QualifiedName& name) {
+const InterfaceSymbol* FileScope::FindInterfaceUnrecorded(const ast::QualifiedName& name) {
   if (name.parts.empty()) return nullptr;
   if (name.parts.size() == 1) {
     std::vector<ImportState*> via;
@@ -252,7 +277,7 @@ const InterfaceSymbol* FileScope::FindInterface(const ast::QualifiedName& name) 
   return nullptr;
 }
 
-const InterfaceSymbol* FileScope::ResolveInterface(const ast::QualifiedName& name) {
+const InterfaceSymbol* FileScope::ResolveInterfaceUnrecorded(const ast::QualifiedName& name) {
   if (name.parts.empty()) return nullptr;
   if (name.parts.size() == 1) {
     std::vector<ImportState*> via;

@@ -5,6 +5,7 @@
 /// which shadows wildcard imports; two wildcard imports providing one name make it ambiguous
 /// (LR103). Tracks which imports are used, for LR108.
 
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -36,6 +37,12 @@ class FileScope {
   /// LR108 for every import nothing resolved through.
   void ReportUnusedImports();
 
+  /// The models (by index in the symbol table) that a lookup of this file has resolved to, a
+  /// class diagram for each of its interfaces, in no particular order and possibly repeated:
+  /// what the file's findings can depend on besides its own text (a re-check after an edit
+  /// re-resolves the files that used the edited one).
+  const std::vector<std::uint32_t>& used_models() const { return used_models_; }
+
   const SymbolTable& symbols() const { return symbols_; }
 
  private:
@@ -49,6 +56,10 @@ class FileScope {
     const ModelSymbol* model;
     ImportState* via;  // nullptr: own package or qualified
   };
+  const ModelSymbol* ResolveModelUnrecorded(const ast::QualifiedName& name, std::string_view what);
+  const InterfaceSymbol* ResolveInterfaceUnrecorded(const ast::QualifiedName& name);
+  const InterfaceSymbol* FindInterfaceUnrecorded(const ast::QualifiedName& name);
+  void Record(const ModelSymbol* model);
   std::vector<Candidate> ModelCandidates(std::string_view simple_name);
   std::vector<const InterfaceSymbol*> InterfaceCandidates(std::string_view simple_name,
                                                           std::vector<ImportState*>& via);
@@ -72,6 +83,7 @@ class FileScope {
   std::string_view text_;
   std::vector<ImportState> imports_;
   std::set<std::string> unresolved_;  // names already reported LR101 in this file
+  std::vector<std::uint32_t> used_models_;
 };
 
 }  // namespace lr

@@ -100,9 +100,11 @@ int main(int argc, char** argv) {
   client.Notify("textDocument/didOpen", {{"textDocument", {{"uri", uri}, {"languageId", "lightrocks-skill"},
                                                            {"version", 1}, {"text", skill_text}}}});
   client.WaitFor(checked, std::chrono::seconds(120));
-  // The edit: a comment line at the top whose text changes, and every other edit an unknown
-  // unit (`1 bogus`) in it, so the diagnostics alternate and each edit publishes.
+  // The edit: a comment line at the top of the skill whose text changes with every edit. The
+  // skill's models are re-checked each time (a comment moves every span after it).
   std::vector<double> latencies;
+  std::vector<double> rechecked;  // models re-checked per edit
+  int incremental = 0;
   for (int v = 2; v < edits + 2; ++v) {
     const std::string text = (v % 2 == 0 ? "// edit " + std::to_string(v) + "\n" : "// edit\n") + skill_text;
     const auto sent = Clock::now();
@@ -116,6 +118,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     latencies.push_back(Ms(Clock::now() - sent));
+    incremental += (*done)["params"].value("incremental", false) ? 1 : 0;
+    rechecked.push_back((*done)["params"].value("modelsChecked", 0.0));
     client.seen.clear();
   }
   // Back to the text on disk, so that positions in it are the document's.
@@ -161,6 +165,8 @@ int main(int argc, char** argv) {
               Percentile(latencies, 0.5));
   std::printf("| edit of one skill to its check finished, p95 | %.0f ms | 50 ms |\n",
               Percentile(latencies, 0.95));
+  std::printf("| edits re-checked incrementally | %d of %d | |\n", incremental, edits);
+  std::printf("| models re-checked per edit, median | %.0f | |\n", Percentile(rechecked, 0.5));
   if (!hovers.empty()) {
     std::printf("| hover on a node type, p95 of 100 (the first builds the symbol index) | %.1f ms | 20 ms |\n",
                 Percentile(hovers, 0.95));

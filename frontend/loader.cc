@@ -279,6 +279,33 @@ fs::path InferRoot(const fs::path& file, const ast::ModelFile& parsed) {
   return candidate;
 }
 
+// The tree of `source` (file `id`) and the parser's findings, from `cache` when it holds this
+// text, else parsed and stored there.
+void ParseThroughCache(const SourceFile& source, FileId id, std::uint32_t error_limit,
+                       ParseCache* cache, std::shared_ptr<const ast::ModelFile>& ast,
+                       std::vector<Diagnostic>& diagnostics) {
+  const std::string key = SourceOverlays::Key(source.path());
+  if (cache != nullptr) {
+    if (auto entry = cache->Find(key, id, source.text(), error_limit)) {
+      ast = entry->ast;
+      diagnostics = entry->diagnostics;
+      return;
+    }
+  }
+  DiagnosticSink file_sink(error_limit);
+  ast = std::make_shared<const ast::ModelFile>(Parse(source, id, file_sink));
+  diagnostics = file_sink.Take();
+  if (cache != nullptr) {
+    auto entry = std::make_shared<ParseCache::Entry>();
+    entry->id = id;
+    entry->error_limit = error_limit;
+    entry->text = std::string(source.text());
+    entry->ast = ast;
+    entry->diagnostics = diagnostics;
+    cache->Store(key, std::move(entry));
+  }
+}
+
 void CheckFileLayout(LoadedFile& loaded, DiagnosticSink& sink) {
   const ast::ModelFile& file = *loaded.ast;
   const fs::path path(loaded.display_path);
@@ -522,27 +549,8 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
         set.sources.Fill(id, DisplayString(unique[i].display),
                          result.ok ? std::move(text) : std::string());
         if (!result.ok) continue;
-        const std::string key = SourceOverlays::Key(set.sources.file(id).path());
-        ParseCache* cache = options.parse_cache;
-        if (cache != nullptr) {
-          if (auto entry = cache->Find(key, id, set.sources.file(id).text(), sink.error_limit())) {
-            result.ast = entry->ast;
-            result.diagnostics = entry->diagnostics;
-            continue;
-          }
-        }
-        DiagnosticSink file_sink(sink.error_limit());
-        result.ast = std::make_shared<const ast::ModelFile>(Parse(set.sources.file(id), id, file_sink));
-        result.diagnostics = file_sink.Take();
-        if (cache != nullptr) {
-          auto entry = std::make_shared<ParseCache::Entry>();
-          entry->id = id;
-          entry->error_limit = sink.error_limit();
-          entry->text = std::string(set.sources.file(id).text());
-          entry->ast = result.ast;
-          entry->diagnostics = result.diagnostics;
-          cache->Store(key, std::move(entry));
-        }
+        ParseThroughCache(set.sources.file(id), id, sink.error_limit(), options.parse_cache,
+                          result.ast, result.diagnostics);
       }
     };
     // Starting a thread costs about as much as parsing a small file: a few files (an editor's
@@ -625,6 +633,32 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
     paths.reserve(set.files.size());
     for (const LoadedFile& file : set.files) paths.push_back(SourceOverlays::Key(file.display_path));
     options.parse_cache->Retain(paths);
+  }
+  return set;
+}
+
+std::optional<ModelSet> ReloadFiles(const ModelSet& previous, const std::vector<ChangedText>& changed,
+                                    std::size_t max_file_bytes, ParseCache* parse_cache,
+                                    DiagnosticSink& sink) {
+  auto package_of = [](const ast::ModelFile& file) {
+    return file.package ? file.package->ToString() : std::string();
+  };
+  ModelSet set = previous;
+  for (const ChangedText& change : changed) {
+    if (change.file_index >= set.files.size() || change.text.size() > max_file_bytes) {
+      return std::nullopt;
+    }
+    LoadedFile& file = set.files[change.file_index];
+    if (file.id == kNoFile) return std::nullopt;
+    set.sources.Replace(file.id, change.text);
+    std::shared_ptr<const ast::ModelFile> tree;
+    std::vector<Diagnostic> diagnostics;
+    ParseThroughCache(set.sources.file(file.id), file.id, sink.error_limit(), parse_cache, tree,
+                      diagnostics);
+    if (package_of(*tree) != package_of(*file.ast)) return std::nullopt;
+    file.ast = std::move(tree);
+    sink.Adopt(std::move(diagnostics));
+    CheckFileLayout(file, sink);
   }
   return set;
 }

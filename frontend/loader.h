@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,21 @@ struct ModelSet {
 };
 
 auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet;
+
+/// A new text for one file of a load, by its index in `ModelSet::files`.
+struct ChangedText {
+  std::size_t file_index;
+  std::string text;
+};
+
+/// The load `previous` with the files of `changed` given their new texts: the other files, their
+/// trees and their sources are shared, not read again. Reports what a load reports about the
+/// changed files only (syntax, layout). Returns nullopt when a load of the folders would differ
+/// in more than those files' trees: a text over `max_file_bytes`, or a changed package
+/// declaration (which moves a file's root when it lies under none).
+std::optional<ModelSet> ReloadFiles(const ModelSet& previous, const std::vector<ChangedText>& changed,
+                                    std::size_t max_file_bytes, ParseCache* parse_cache,
+                                    DiagnosticSink& sink);
 
 /// Shell-style glob match over `/`-separated paths: `*` and `?` stay within one path part,
 /// `**` spans any number of parts.

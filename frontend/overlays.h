@@ -38,6 +38,8 @@ class SourceOverlays {
   /// name order.
   std::vector<Entry> List(std::string_view folder) const;
 
+  /// Every overlay: path key → text, in key order.
+  const std::map<std::string, std::string, std::less<>>& entries() const { return texts_; }
   bool empty() const { return texts_.empty(); }
   std::size_t size() const { return texts_.size(); }
 

@@ -44,11 +44,15 @@ FileId SourceManager::Reserve(std::size_t count) {
 }
 
 void SourceManager::Fill(FileId id, std::string path, std::string text) {
-  files_[id] = std::make_unique<SourceFile>(std::move(path), std::move(text));
+  files_[id] = std::make_shared<const SourceFile>(std::move(path), std::move(text));
+}
+
+void SourceManager::Replace(FileId id, std::string text) {
+  files_[id] = std::make_shared<const SourceFile>(files_[id]->path(), std::move(text));
 }
 
 FileId SourceManager::Add(std::string path, std::string text) {
-  files_.push_back(std::make_unique<SourceFile>(std::move(path), std::move(text)));
+  files_.push_back(std::make_shared<const SourceFile>(std::move(path), std::move(text)));
   return static_cast<FileId>(files_.size() - 1);
 }
 

@@ -52,7 +52,9 @@ class SourceFile {
   std::vector<std::uint32_t> line_starts_;
 };
 
-/// Owns every file of a run. Files are never removed, so references stay valid.
+/// Owns every file of a run. Files are never removed, so references stay valid. A copy shares
+/// the files (they are immutable), so that a re-check can start from the last one's sources and
+/// replace only what changed.
 class SourceManager {
  public:
   FileId Add(std::string path, std::string text);
@@ -60,11 +62,14 @@ class SourceManager {
   /// one thread per id), so that files can be read and parsed in parallel.
   FileId Reserve(std::size_t count);
   void Fill(FileId id, std::string path, std::string text);
+  /// Gives file `id` a new text (its path stays). References into this manager's old file stay
+  /// valid for whoever still holds it (an earlier manager sharing it).
+  void Replace(FileId id, std::string text);
   const SourceFile& file(FileId id) const { return *files_[id]; }
   std::size_t size() const { return files_.size(); }
 
  private:
-  std::vector<std::unique_ptr<SourceFile>> files_;
+  std::vector<std::shared_ptr<const SourceFile>> files_;
 };
 
 /// Number of code points in `text` (invalid bytes count one each).

@@ -124,6 +124,29 @@ SymbolTable SymbolTable::Build(const ModelSet& models, DiagnosticSink& sink) {
   return table;
 }
 
+bool SymbolTable::SameDeclarations(const SymbolTable& other) const {
+  if (models_.size() != other.models_.size() || interfaces_.size() != other.interfaces_.size() ||
+      model_of_file_ != other.model_of_file_) {
+    return false;
+  }
+  for (std::size_t i = 0; i < models_.size(); ++i) {
+    const ModelSymbol& a = models_[i];
+    const ModelSymbol& b = other.models_[i];
+    if (a.qualified_name != b.qualified_name || a.kind != b.kind || a.file_index != b.file_index) {
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
+    const InterfaceSymbol& a = interfaces_[i];
+    const InterfaceSymbol& b = other.interfaces_[i];
+    if (a.qualified_name != b.qualified_name || a.robot_api != b.robot_api ||
+        a.diagram - models_.data() != b.diagram - other.models_.data()) {
+      return false;
+    }
+  }
+  return true;
+}
+
 const ModelSymbol* SymbolTable::FindModel(std::string_view qualified_name) const {
   auto it = model_index_.find(qualified_name);
   return it == model_index_.end() ? nullptr : &models_[it->second];

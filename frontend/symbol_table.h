@@ -44,6 +44,11 @@ class SymbolTable {
   /// The interfaces of one class diagram, in declaration order.
   std::vector<const InterfaceSymbol*> InterfacesOf(const ModelSymbol& diagram) const;
   const std::vector<ModelSymbol>& models() const { return models_; }
+  const std::vector<InterfaceSymbol>& interfaces() const { return interfaces_; }
+  /// True when `other` declares the same models (names, kinds, files) and interfaces (names,
+  /// diagrams, robot API or not) in the same order, so that a symbol of one stands for the
+  /// symbol at the same index of the other; their syntax trees may differ.
+  bool SameDeclarations(const SymbolTable& other) const;
   /// The symbol of the model in `file_index`, if it has one.
   const ModelSymbol* ModelOfFile(std::size_t file_index) const;
   /// Qualified names of all models, for "did you mean" suggestions.

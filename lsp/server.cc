@@ -1,5 +1,8 @@
 #include "lsp/server.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <istream>
 
 #include "lsp/index.h"
@@ -48,6 +51,11 @@ Server::~Server() {
   }
   state_changed_.notify_all();
   if (checker_.joinable()) checker_.join();
+  {
+    std::lock_guard<std::mutex> lock(index_mutex_);
+    index_stopping_ = true;
+  }
+  index_wanted_.notify_all();
   if (indexer_.joinable()) indexer_.join();
   std::lock_guard<std::mutex> lock(jobs_mutex_);
   for (std::thread& job : jobs_) {
@@ -218,6 +226,17 @@ Json Server::Initialize(const Json& params) {
       }
     }
   }
+  // Files changed on disk by others (a `git pull`) reach the server only if the client watches
+  // them for it; otherwise a save checks the whole workspace again.
+  const Json* watch = nullptr;
+  if (const auto caps = params.find("capabilities"); caps != params.end() && caps->is_object() &&
+      caps->contains("workspace") && (*caps)["workspace"].is_object()) {
+    const Json& workspace = (*caps)["workspace"];
+    if (workspace.contains("didChangeWatchedFiles") && workspace["didChangeWatchedFiles"].is_object()) {
+      watch = &workspace["didChangeWatchedFiles"];
+    }
+  }
+  watching_files_ = watch != nullptr && watch->value("dynamicRegistration", false) == true;
   WorkspaceSettings settings;
   settings.folder = FolderOf(params);
   if (const auto init = params.find("initializationOptions"); init != params.end() && init->is_object()) {
@@ -239,7 +258,8 @@ Json Server::Initialize(const Json& params) {
   capabilities["textDocumentSync"] = {{"openClose", true}, {"change", 2}, {"save", {{"includeText", false}}}};
   capabilities["workspace"] = {{"workspaceFolders", {{"supported", true}, {"changeNotifications", false}}}};
   checker_ = std::thread([this] { CheckLoop(); });
-  ScheduleCheck();
+  indexer_ = std::thread([this] { IndexLoop(); });
+  ScheduleCheck(Change::kWhole);
   return {{"capabilities", capabilities},
           {"serverInfo", {{"name", "lightrocks"}, {"version", options_.version}}}};
 }
@@ -256,7 +276,23 @@ void Server::HandleNotification(const std::string& method, const Json& params) {
     if (!doc.contains("uri") || !doc["uri"].is_string()) return {};
     return PathFromUri(doc["uri"].get<std::string>());
   };
-  if (method == "textDocument/didOpen") {
+  if (method == "initialized") {
+    if (watching_files_) {
+      Json watchers = Json::array();
+      for (const char* glob : {"**/*.{cd,action,skill,task,process,workcell}", "**/*.{urdf,srdf}",
+                               "**/lightrocks.toml"}) {
+        watchers.push_back({{"globPattern", glob}});
+      }
+      writer_.Send({{"jsonrpc", "2.0"},
+                    {"id", "lightrocks/watch-files"},
+                    {"method", "client/registerCapability"},
+                    {"params",
+                     {{"registrations",
+                       {{{"id", "lightrocks/watched-files"},
+                         {"method", "workspace/didChangeWatchedFiles"},
+                         {"registerOptions", {{"watchers", watchers}}}}}}}}});
+    }
+  } else if (method == "textDocument/didOpen") {
     const std::string path = document_path();
     if (path.empty()) return;
     const Json& doc = params["textDocument"];
@@ -272,7 +308,7 @@ void Server::HandleNotification(const std::string& method, const Json& params) {
       std::lock_guard<std::mutex> lock(state_mutex_);
       documents_[path] = std::move(document);
     }
-    ScheduleCheck();
+    ScheduleCheck(Change::kWhole);
   } else if (method == "textDocument/didChange") {
     const std::string path = document_path();
     if (path.empty() || !params.contains("contentChanges")) return;
@@ -288,16 +324,20 @@ void Server::HandleNotification(const std::string& method, const Json& params) {
         it->second.version = doc["version"].get<std::int64_t>();
       }
     }
-    ScheduleCheck();
+    ScheduleCheck(Change::kEdit);
   } else if (method == "textDocument/didClose") {
     const std::string path = document_path();
     {
       std::lock_guard<std::mutex> lock(state_mutex_);
       documents_.erase(path);
     }
-    ScheduleCheck();
-  } else if (method == "textDocument/didSave" || method == "workspace/didChangeWatchedFiles") {
-    ScheduleCheck();
+    ScheduleCheck(Change::kWhole);
+  } else if (method == "textDocument/didSave") {
+    // A save changes no text the server has; without watched files it is the moment to see
+    // what changed on disk meanwhile.
+    if (!watching_files_) ScheduleCheck(Change::kWhole);
+  } else if (method == "workspace/didChangeWatchedFiles") {
+    ScheduleCheck(Change::kWhole);
   } else if (method == "workspace/didChangeConfiguration") {
     // `{"settings": {"lightrocks": {"workcell": …}}}`: a new workcell is checked from now on.
     if (params.contains("settings") && params["settings"].is_object() &&
@@ -311,7 +351,7 @@ void Server::HandleNotification(const std::string& method, const Json& params) {
         workspace_.Configure(changed, error);
       }
     }
-    ScheduleCheck();
+    ScheduleCheck(Change::kWhole);
   }
 }
 
@@ -333,11 +373,12 @@ void Server::ApplyChanges(Document& document, const Json& changes) {
   }
 }
 
-void Server::ScheduleCheck() {
+void Server::ScheduleCheck(Change change) {
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
     ++generation_;
     check_wanted_ = true;
+    if (change == Change::kWhole) whole_check_wanted_ = true;
     check_at_ = std::chrono::steady_clock::now() + options_.debounce;
   }
   state_changed_.notify_all();
@@ -348,6 +389,7 @@ void Server::CheckLoop() {
     std::map<std::string, Document> documents;
     Workspace workspace;
     std::uint64_t generation = 0;
+    std::shared_ptr<const Snapshot> previous;
     {
       std::unique_lock<std::mutex> lock(state_mutex_);
       while (!stopping_) {
@@ -360,6 +402,8 @@ void Server::CheckLoop() {
       }
       if (stopping_) return;
       check_wanted_ = false;
+      if (!whole_check_wanted_) previous = latest_;
+      whole_check_wanted_ = false;
       documents = documents_;
       workspace = workspace_;
       generation = generation_;
@@ -367,9 +411,11 @@ void Server::CheckLoop() {
     std::shared_ptr<const Snapshot> snapshot;
     const auto started = std::chrono::steady_clock::now();
     try {
-      snapshot = workspace.Check(documents, generation);
+      snapshot = workspace.Check(documents, generation, previous.get());
     } catch (const std::exception& e) {
       Notify("window/logMessage", {{"type", 1}, {"message", std::string("lightrocks lsp: check failed: ") + e.what()}});
+      std::lock_guard<std::mutex> lock(state_mutex_);
+      whole_check_wanted_ = true;
       continue;
     }
     bool current = false;
@@ -388,13 +434,40 @@ void Server::CheckLoop() {
                                         {"current", current},
                                         {"files", snapshot->run->models.files.size()},
                                         {"findings", snapshot->run->diagnostics.size()},
+                                        {"incremental", snapshot->run->incremental},
+                                        {"modelsChecked", snapshot->run->incremental
+                                                              ? snapshot->run->models_rechecked
+                                                              : snapshot->run->program->infos().size()},
                                         {"milliseconds", ms}});
     // The symbol index of the new snapshot, built beside the next check rather than by the
     // first hover or definition after the edit, which would wait for it.
     if (current) {
-      if (indexer_.joinable()) indexer_.join();
-      indexer_ = std::thread([snapshot, workcell = workspace.workcell()] { SymbolIndex::Of(*snapshot, workcell); });
+      {
+        std::lock_guard<std::mutex> lock(index_mutex_);
+        index_next_ = snapshot;
+        index_workcell_ = workspace.workcell();
+      }
+      index_wanted_.notify_one();
     }
+  }
+}
+
+void Server::IndexLoop() {
+  // Background work: on a busy machine the checks (what the user waits for after typing) come
+  // first. Lowering a thread's own priority needs no privilege.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+  while (true) {
+    std::shared_ptr<const Snapshot> snapshot;
+    std::string workcell;
+    {
+      std::unique_lock<std::mutex> lock(index_mutex_);
+      index_wanted_.wait(lock, [&] { return index_stopping_ || index_next_ != nullptr; });
+      if (index_stopping_) return;
+      snapshot = std::move(index_next_);
+      index_next_ = nullptr;
+      workcell = index_workcell_;
+    }
+    SymbolIndex::Of(*snapshot, workcell);
   }
 }
 

@@ -64,7 +64,11 @@ class Server {
   Json Initialize(const Json& params);
   void HandleNotification(const std::string& method, const Json& params);
   void ApplyChanges(Document& document, const Json& changes);
-  void ScheduleCheck();
+  /// What a change asks of the checker: an edit of open documents only (re-checks what depends
+  /// on them), or anything else — documents opened or closed, files changed on disk, a new
+  /// configuration — which checks the whole workspace again.
+  enum class Change { kEdit, kWhole };
+  void ScheduleCheck(Change change);
   void CheckLoop();  // the checking thread
   void Publish(const Snapshot& snapshot);
   bool TakeCancelled(const Json& id);
@@ -92,6 +96,8 @@ class Server {
   std::uint64_t generation_ = 0;  // bumped by every change
   std::uint64_t checked_generation_ = 0;
   bool check_wanted_ = false;
+  bool whole_check_wanted_ = true;  // the next check may not start from the last snapshot
+  bool watching_files_ = false;     // the client tells of files changed on disk
   std::chrono::steady_clock::time_point check_at_;
   bool stopping_ = false;
   std::shared_ptr<const Snapshot> latest_;
@@ -103,7 +109,16 @@ class Server {
   bool shutdown_ = false;
   std::atomic<bool> exit_requested_{false};
   std::thread checker_;
-  std::thread indexer_;  // builds the latest snapshot's symbol index (checker only)
+  // The indexer builds the symbol index of the latest checked snapshot beside the checks, so
+  // that neither a check nor the first hover after it waits for the last one's index; a
+  // snapshot that a newer one replaced before its turn is skipped.
+  void IndexLoop();
+  std::mutex index_mutex_;
+  std::condition_variable index_wanted_;
+  std::shared_ptr<const Snapshot> index_next_;
+  std::string index_workcell_;
+  bool index_stopping_ = false;
+  std::thread indexer_;
   std::mutex jobs_mutex_;
   std::vector<std::thread> jobs_;
 };

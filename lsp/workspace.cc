@@ -1,6 +1,9 @@
 #include "lsp/workspace.h"
 
 #include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
 
 namespace lr::lsp {
 namespace fs = std::filesystem;
@@ -58,8 +61,35 @@ bool Workspace::InRoots(std::string_view path) const {
   return false;
 }
 
+std::optional<std::vector<ChangedFile>> Workspace::EditsSince(const Snapshot& previous,
+                                                               const SourceOverlays& overlays) const {
+  std::vector<ChangedFile> edits;
+  for (const auto& [path, text] : overlays.entries()) {
+    const std::string* before = previous.overlays.Find(path);
+    if (before == nullptr) {
+      // Opened since: a file of the roots read from disk before, or a new file of its own.
+      if (!InRoots(path)) return std::nullopt;
+    } else if (*before == text) {
+      continue;
+    }
+    edits.push_back({path, text});
+  }
+  for (const auto& [path, text] : previous.overlays.entries()) {
+    if (overlays.Find(path) != nullptr) continue;
+    // Closed since: the file is what the disk has again.
+    if (!InRoots(path)) return std::nullopt;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream disk;
+    disk << in.rdbuf();
+    edits.push_back({path, disk.str()});
+  }
+  return edits;
+}
+
 std::unique_ptr<Snapshot> Workspace::Check(const std::map<std::string, Document>& documents,
-                                           std::uint64_t generation) const {
+                                           std::uint64_t generation,
+                                           const Snapshot* previous) const {
   auto snapshot = std::make_unique<Snapshot>();
   snapshot->generation = generation;
   CheckOptions options;
@@ -80,10 +110,21 @@ std::unique_ptr<Snapshot> Workspace::Check(const std::map<std::string, Document>
   options.workcell = workcell_;
   options.overlays = &snapshot->overlays;
   options.parse_cache = parse_cache_.get();
-  snapshot->run = RunCheck(options);
-  const std::vector<LoadedFile>& files = snapshot->run->models.files;
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    snapshot->file_of_path[snapshot->PathOf(files[i].id)] = i;
+  const std::optional<std::vector<ChangedFile>> edits =
+      previous == nullptr || previous->run == nullptr ? std::nullopt
+                                                      : EditsSince(*previous, snapshot->overlays);
+  if (edits) {
+    snapshot->run = Recheck(*previous->run, *edits, options);
+  } else {
+    snapshot->run = RunCheck(options);
+  }
+  if (snapshot->run->incremental) {
+    snapshot->file_of_path = previous->file_of_path;  // the same files
+  } else {
+    const std::vector<LoadedFile>& files = snapshot->run->models.files;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      snapshot->file_of_path[snapshot->PathOf(files[i].id)] = i;
+    }
   }
   return snapshot;
 }

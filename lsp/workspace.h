@@ -77,11 +77,19 @@ class Workspace {
   bool InRoots(std::string_view path) const;
 
   /// Checks the roots and every document in `documents` (those outside the roots as files of
-  /// their own) with the documents' texts.
+  /// their own) with the documents' texts. With `previous` (a snapshot of this workspace, its
+  /// files unchanged on disk since), re-checks only what the documents' edits since then reach
+  /// (Recheck), which falls back to a whole check when an edit changes what is declared.
   std::unique_ptr<Snapshot> Check(const std::map<std::string, Document>& documents,
-                                  std::uint64_t generation) const;
+                                  std::uint64_t generation, const Snapshot* previous = nullptr) const;
 
  private:
+  /// The documents' edits since `previous` as changed files (closed documents get their disk
+  /// text back); nullopt when the set of checked files may have changed (a document outside the
+  /// roots opened or closed, a closed file that cannot be read).
+  std::optional<std::vector<ChangedFile>> EditsSince(const Snapshot& previous,
+                                                     const SourceOverlays& overlays) const;
+
   WorkspaceSettings settings_;
   Config config_;
   // Shared by the copies the checker takes: a check parses only the files that changed.

@@ -5,7 +5,7 @@
 # pugixml: the names of an SRDF's group states, taught poses for LR109 (srdf_poses.h).
 find_package(pugixml REQUIRED)
 find_package(Threads REQUIRED)
-add_library(lr_pipeline check.cc config.cc srdf_poses.cc)
+add_library(lr_pipeline check.cc config.cc recheck.cc srdf_poses.cc)
 target_include_directories(lr_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lr_pipeline PUBLIC lr_analysis lr_frontend
                       PRIVATE tomlplusplus::tomlplusplus pugixml::pugixml)

@@ -42,36 +42,45 @@ std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   if (!options.workcell.empty()) load.extra_files.push_back(options.workcell);
   run->models = LoadModels(load, sink);
   run->io_problems = run->models.io_problems;
+  run->phases.load = sink.diagnostics();
 
   run->symbols = std::make_unique<SymbolTable>(SymbolTable::Build(run->models, sink));
-  const SymbolTable& symbols = *run->symbols;
-  std::map<std::string, Span> poses;
+  run->phases.symbols.assign(sink.diagnostics().begin() + static_cast<std::ptrdiff_t>(run->phases.load.size()),
+                             sink.diagnostics().end());
+  const std::size_t before_analysis = sink.diagnostics().size();
   ResolveOptions resolve;
   // The workcell given on the command line, however it was spelled and wherever it was found.
-  if (const auto index = options.workcell.empty() ? std::nullopt
-                                                  : FindLoadedFile(run->models, options.workcell)) {
-    if (const auto* cell = std::get_if<ast::Workcell>(&run->models.files[*index].ast->model)) {
-      poses = TaughtPoses(*cell);
+  run->workcell_file = options.workcell.empty() ? std::nullopt
+                                                : FindLoadedFile(run->models, options.workcell);
+  if (run->workcell_file) {
+    const LoadedFile& file = run->models.files[*run->workcell_file];
+    if (const auto* cell = std::get_if<ast::Workcell>(&file.ast->model)) {
+      run->poses = std::make_unique<std::map<std::string, Span>>(TaughtPoses(*cell));
       // `verify` makes the SRDF's group states taught poses: they are no LR109 either.
-      AddSrdfGroupStates(*cell, run->models.files[*index].display_path, options.overlays, poses);
-      resolve.poses = &poses;
+      AddSrdfGroupStates(*cell, file.display_path, options.overlays, *run->poses);
+      resolve.poses = run->poses.get();
     }
   }
-  run->program = std::make_unique<Program>(Resolve(run->models, symbols, resolve, sink));
-  run->program->poses = nullptr;  // `poses` lives only in this function
-  AnalyzeNets(*run->program, sink);
+  run->program = std::make_unique<Program>(Resolve(run->models, *run->symbols, resolve, sink));
+  run->nets = AnalyzeNets(*run->program, sink);
+  run->phases.analysis.assign(sink.diagnostics().begin() + static_cast<std::ptrdiff_t>(before_analysis),
+                              sink.diagnostics().end());
+  ReportRequested(*run, sink.Take(), options);
+  return run;
+}
 
-  std::vector<bool> requested(run->models.sources.size(), false);
-  for (const LoadedFile& file : run->models.files) {
+void ReportRequested(CheckRun& run, std::vector<Diagnostic> findings, const CheckOptions& options) {
+  std::vector<bool> requested(run.models.sources.size(), false);
+  run.requested_files = 0;
+  for (const LoadedFile& file : run.models.files) {
     if (file.requested) {
       requested[file.id] = true;
-      ++run->requested_files;
+      ++run.requested_files;
     }
   }
-  std::vector<Diagnostic> findings = sink.Take();
   std::erase_if(findings, [&](const Diagnostic& d) { return d.span.valid() && !requested[d.span.file]; });
-  AdoptFindings(*run, std::move(findings), options);
-  return run;
+  run.diagnostics.clear();
+  AdoptFindings(run, std::move(findings), options);
 }
 
 std::filesystem::path CanonicalPath(const std::filesystem::path& path) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "frontend/diagnostic.h"
+#include "analysis/net_analysis.h"
 #include "analysis/program.h"
 #include "frontend/loader.h"
 #include "frontend/symbol_table.h"
@@ -38,10 +39,28 @@ CheckOptions CheckOptionsFor(std::vector<std::string> paths, std::vector<std::st
 struct CheckRun {
   ModelSet models;
   std::unique_ptr<SymbolTable> symbols;
-  std::unique_ptr<Program> program;  // refers to `models` and `symbols`
+  std::unique_ptr<Program> program;  // refers to `models`, `symbols` and `poses`
+  NetAnalysis nets;                  // outcome summaries, parallel to program->infos()
   std::vector<Diagnostic> diagnostics;  // sorted, requested files only
   std::vector<IoProblem> io_problems;
   std::size_t requested_files = 0;
+  /// The taught poses of the `--workcell` (null without one) and its index in models.files.
+  std::unique_ptr<std::map<std::string, Span>> poses;
+  std::optional<std::size_t> workcell_file;
+
+  /// Every finding of the check in every loaded file, by the phase that made it, before the
+  /// configured severities and the restriction to the requested files: what a re-check takes
+  /// over for the files it does not check again (Recheck).
+  struct PhaseFindings {
+    std::vector<Diagnostic> load;      // syntax, file layout, unreadable files
+    std::vector<Diagnostic> symbols;   // the symbol table (models defined twice)
+    std::vector<Diagnostic> analysis;  // resolution, layers, types, net analyses
+  };
+  PhaseFindings phases;
+  /// How this run was made: by Recheck from an earlier run (false: a whole check), and how many
+  /// models it resolved and analysed again; for tests, benchmarks and the editor's log.
+  bool incremental = false;
+  std::size_t models_rechecked = 0;
 
   bool has_fatal_io_problem() const;
   std::size_t error_count() const;
@@ -51,8 +70,29 @@ struct CheckRun {
 /// severities (a code turned off is dropped), sorted with the rest.
 void AdoptFindings(CheckRun& run, std::vector<Diagnostic> findings, const CheckOptions& options);
 
+/// Makes `findings` (of every loaded file, every phase) the run's diagnostics: those of the
+/// requested files, with the configured severities, sorted.
+void ReportRequested(CheckRun& run, std::vector<Diagnostic> findings, const CheckOptions& options);
+
 /// Runs the check. Never throws on bad input; I/O problems are in `io_problems`.
 std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options);
+
+/// A new text for a file of a check, by path (any form of the loaded file's path).
+struct ChangedFile {
+  std::string path;
+  std::string text;
+};
+
+/// The check `options` describes when only the files of `changed` differ from what `previous`
+/// (a check with the same options) read: byte for byte what RunCheck gives, but only the
+/// changed files are parsed again, and only the models that use a changed one, directly or
+/// through others, are resolved and analysed again; the rest is taken over from `previous`.
+/// Falls back to RunCheck — which must then read the new texts, from `options.overlays` or the
+/// disk — when the change is more than texts of loaded files can express: a file that was not
+/// loaded, the workcell, a model or interface declared, renamed or removed, a package changed,
+/// or an I/O problem in `previous`. `previous` stays valid and unchanged.
+std::unique_ptr<CheckRun> Recheck(const CheckRun& previous, const std::vector<ChangedFile>& changed,
+                                  const CheckOptions& options);
 
 /// The one form in which a path given on the command line (`--workcell`, `simulate MODEL`) is
 /// compared with the loaded files: absolute, symbolic links resolved as far as the path exists,

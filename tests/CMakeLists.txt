@@ -21,6 +21,7 @@ add_executable(lr_analysis_tests
   analysis/statechart_test.cc
   analysis/probability_test.cc
   analysis/fix_test.cc
+  analysis/recheck_test.cc
 )
 target_link_libraries(lr_analysis_tests PRIVATE lr_driver lr_analysis lr_verification lr_sim GTest::gtest_main
                       tomlplusplus::tomlplusplus)  # golden.toml of the golden cases

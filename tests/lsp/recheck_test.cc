@@ -1,0 +1,71 @@
+// Through the server: an edit of an open document is re-checked incrementally and publishes what
+// a whole check finds; opening and closing documents check the whole workspace.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/lsp/lsp_test_client.h"
+
+namespace lr::lsp {
+namespace {
+
+const std::string kRoot = LR_SOURCE_DIR;
+
+bool IsCheckOfGeneration(const Json& params) { return params.value("current", false); }
+
+TEST(RecheckThroughTheServer, AnEditIsRecheckedIncrementallyAndOpeningIsWhole) {
+  testing::LspTestClient client;
+  client.Initialize(kRoot);
+  ASSERT_TRUE(client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration));
+  const std::string path = kRoot + "/models/assembly/screwing/Screwing.skill";
+  const std::string uri = UriFromPath(path);
+  const std::string text = testing::ReadText(path);
+  client.Notify("textDocument/didOpen",
+                {{"textDocument", {{"uri", uri}, {"languageId", "lightrocks"}, {"version", 1}, {"text", text}}}});
+  std::optional<Json> opened = client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration);
+  ASSERT_TRUE(opened);
+  EXPECT_FALSE((*opened)["params"]["incremental"].get<bool>());
+
+  // A transition from a node that does not exist: an error in this file, found by a re-check
+  // of the skill and the nets above it only.
+  std::string broken = text;
+  broken.insert(broken.rfind('}'), "  nowhere:done -> fixed;\n");
+  client.Notify("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", 2}}},
+                                           {"contentChanges", Json::array({{{"text", broken}}})}});
+  std::optional<Json> edited = client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration);
+  ASSERT_TRUE(edited);
+  EXPECT_TRUE((*edited)["params"]["incremental"].get<bool>());
+  EXPECT_GT((*edited)["params"]["modelsChecked"].get<int>(), 0);
+  EXPECT_LT((*edited)["params"]["modelsChecked"].get<int>(), 20);
+  std::optional<Json> published = client.AwaitNotification("textDocument/publishDiagnostics", [&](const Json& p) {
+    if (p.value("uri", "") != uri) return false;
+    for (const Json& d : p["diagnostics"]) {
+      if (d.value("message", "").find("nowhere") != std::string::npos) return true;
+    }
+    return false;
+  });
+  ASSERT_TRUE(published) << "the unknown node was not reported";
+
+  // Undone: the finding is gone again, still incrementally.
+  client.Notify("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", 3}}},
+                                           {"contentChanges", Json::array({{{"text", text}}})}});
+  std::optional<Json> undone = client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration);
+  ASSERT_TRUE(undone);
+  EXPECT_TRUE((*undone)["params"]["incremental"].get<bool>());
+  std::optional<Json> cleared = client.AwaitNotification("textDocument/publishDiagnostics", [&](const Json& p) {
+    if (p.value("uri", "") != uri) return false;
+    for (const Json& d : p["diagnostics"]) {
+      if (d.value("message", "").find("nowhere") != std::string::npos) return false;
+    }
+    return true;
+  });
+  EXPECT_TRUE(cleared);
+
+  client.Notify("textDocument/didClose", {{"textDocument", {{"uri", uri}}}});
+  std::optional<Json> closed = client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration);
+  ASSERT_TRUE(closed);
+  EXPECT_FALSE((*closed)["params"]["incremental"].get<bool>());
+}
+
+}  // namespace
+}  // namespace lr::lsp
