@@ -49,6 +49,9 @@ void Program::AdoptResolved(const Program& previous, const std::vector<bool>& re
     infos_[i] = std::move(info);
     uses_[i] = previous.uses_[i];
   }
+  for (const auto& [workcell, value] : previous.workcells) {
+    if (!redo[static_cast<std::size_t>(workcell - old_models)]) workcells.insert_or_assign(model(workcell), value);
+  }
   // Bases and signatures belong to the diagram that declares the interface or method.
   for (const auto& [derived, bases] : previous.bases_) {
     if (redo[static_cast<std::size_t>(derived->diagram - old_models)]) continue;

@@ -13,6 +13,7 @@
 #include "frontend/ast.h"
 #include "frontend/loader.h"
 #include "frontend/symbol_table.h"
+#include "frontend/workcell_value.h"
 
 namespace lr {
 
@@ -88,8 +89,8 @@ class Program {
   const std::vector<std::vector<std::uint32_t>>& uses() const { return uses_; }
 
   /// Takes over from `previous` what Resolve found for every model whose `redo` entry is false:
-  /// its info and uses and, for a class diagram, its interfaces' bases and its methods'
-  /// signatures, with the symbols moved to this program's. `previous` must have a symbol table
+  /// its info and uses, for a class diagram its interfaces' bases and its methods' signatures,
+  /// and for a workcell its resolved value, with the symbols moved to this program's. `previous` must have a symbol table
   /// with the same declarations (SymbolTable::SameDeclarations), and a model that is not redone
   /// must have the same syntax tree in both and use no model whose tree changed.
   void AdoptResolved(const Program& previous, const std::vector<bool>& redo);
@@ -97,6 +98,9 @@ class Program {
   /// Taught poses of the workcell given with `--workcell`, for LR109; null without one.
   const std::map<std::string, Span>* poses = nullptr;
 
+  /// Every loaded workcell resolved once into SI values and handles, by its model; what
+  /// verification, the simulation and the reports read instead of the workcell's syntax tree.
+  std::map<const ModelSymbol*, WorkcellValue> workcells;
 
  private:
   std::size_t IndexOf(const ModelSymbol* symbol) const {

@@ -10,6 +10,10 @@ if(orocos_kdl_FOUND)
   add_executable(lr_bench_verification bench_verification.cc)
   target_include_directories(lr_bench_verification PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(lr_bench_verification PRIVATE lr_verification Eigen3::Eigen ${orocos_kdl_LIBRARIES})
+  # IK on the iiwa, the shared Panda and the UR5-like arms, closed form and numerical, beside KDL.
+  add_executable(lr_bench_ik bench_ik.cc)
+  target_include_directories(lr_bench_ik PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(lr_bench_ik PRIVATE lr_verification Eigen3::Eigen ${orocos_kdl_LIBRARIES})
 endif()
 
 # Exhaustive verification of the shipped case studies (issue 5's 2 s goal).

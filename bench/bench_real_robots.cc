@@ -20,6 +20,7 @@
 
 #include "cli/commands.h"
 #include "pipeline/check.h"
+#include "sim/program_cell.h"
 #include "verification/internal/collision_world.h"
 #include "verification/internal/kinematics.h"
 #include "verification/internal/workcell_world.h"

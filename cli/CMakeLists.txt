@@ -16,18 +16,20 @@ add_library(lr_driver
   statechart_command.cc
   analyze_command.cc
   generate_command.cc
+  diff_command.cc
   "${LR_EXPLANATIONS_CC}"
 )
 target_include_directories(lr_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lr_driver PUBLIC lr_pipeline lr_analysis lr_codegen lr_reports lr_frontend
-                      CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(lr_driver PUBLIC lr_pipeline lr_pipeline_diff lr_analysis lr_codegen lr_reports
+                      lr_frontend CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(lr_driver PUBLIC LR_VERSION="${PROJECT_VERSION}")
 
 # `verify` links the verification libraries; it is its own library and executable so that
 # `lightrocks` itself starts fast.
 add_library(lr_verify_driver verify_command.cc report_command.cc lsp_command.cc
             robot_command.cc)
-target_link_libraries(lr_verify_driver PUBLIC lr_driver lr_pipeline_kinematic lr_html_report lr_lsp
+target_link_libraries(lr_verify_driver PUBLIC lr_driver lr_pipeline_kinematic
+                      lr_pipeline_diff_kinematic lr_html_report lr_lsp
                       PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(lightrocks-verify verify_main.cc)

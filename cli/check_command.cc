@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/explanations.h"
+#include "reports/codequality_report.h"
 #include "reports/fingerprint.h"
 #include "reports/json_report.h"
 #include "reports/junit_report.h"
@@ -106,6 +107,9 @@ int EmitRun(CheckRun& run_ref, const CheckCommandOptions& options, const std::st
     }
     case OutputFormat::kJunit:
       report << RenderJunit(run->diagnostics, run->models);
+      break;
+    case OutputFormat::kCodeQuality:
+      report << RenderCodeQuality(run->diagnostics, run->models.sources);
       break;
   }
   if (options.output.empty()) {

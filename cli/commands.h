@@ -16,10 +16,15 @@
 #include "analysis/probability.h"
 #include "pipeline/config.h"
 #include "pipeline/check.h"
+#include "pipeline/diff.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace lr {
 
-enum class OutputFormat { kText, kJson, kSarif, kJunit };
+enum class OutputFormat { kText, kJson, kSarif, kJunit, kCodeQuality };
 
 struct CheckCommandOptions {
   CheckOptions check;
@@ -151,6 +156,27 @@ struct RobotAcmCommandOptions {
 
 int RunRobotAcmCommand(const RobotAcmCommandOptions& options, std::ostream& out,
                        std::ostream& err);
+
+/// `lightrocks diff BASE HEAD [PATH…]` (docs/guide.md, docs/ci.md).
+struct DiffCommandOptions {
+  DiffOptions diff;
+  std::string format = "text";  // text | markdown | json | sarif | codequality
+  std::string output;           // write the report here instead of stdout
+  std::vector<std::string> also;  // FORMAT=FILE: more reports of the same diff
+  std::string color = "auto";   // `--color`, for the text format
+};
+
+/// The options of `diff` (both executables; `lightrocks-verify` adds the tolerances of
+/// `--workcell`).
+void AddDiffOptions(CLI::App& app, DiffCommandOptions& options);
+
+/// How a diff is made: RunDiff, or with a workcell RunKinematicDiff (lightrocks-verify).
+using DiffRunner = std::function<DiffResult(const DiffOptions& options)>;
+
+/// Exit 0 when the change passes, 1 when it adds a failing finding or crosses a `[diff]` gate,
+/// 2 when BASE, HEAD, a path or the configuration cannot be read.
+int RunDiffCommand(const DiffCommandOptions& options, std::ostream& out, std::ostream& err,
+                   const DiffRunner& runner = {});
 
 /// Reads `text`, the value of option `flag`, as a whole decimal number of at least `min`; false
 /// after a one-line error on `err`.

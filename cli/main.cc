@@ -53,8 +53,10 @@ int main(int argc, char** argv) {
                    std::string_view(argv[1]) == "lsp")) {
     return ExecVerify(argc, argv);
   }
-  // `analyze --workcell` takes its durations from the simulation, in the kinematic executable.
-  if (argc > 1 && std::string_view(argv[1]) == "analyze") {
+  // `analyze --workcell` takes its durations from the simulation, and `diff --workcell`
+  // verifies the poses and motions the change reaches: both in the kinematic executable.
+  if (argc > 1 &&
+      (std::string_view(argv[1]) == "analyze" || std::string_view(argv[1]) == "diff")) {
     for (int i = 2; i < argc; ++i) {
       const std::string_view arg = argv[i];
       if (arg == "--workcell" || arg.rfind("--workcell=", 0) == 0) return ExecVerify(argc, argv);
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
                         "model-path root (repeatable; default: the given folders)")
       ->allow_extra_args(false);
   check_cmd->add_option("--format", check_format, "output format")
-      ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
+      ->check(CLI::IsMember({"text", "json", "sarif", "junit", "codequality"}));
   check_cmd->add_option("-o,--output", check.output, "write the report to FILE");
   check_cmd->add_flag("--werror", check.werror, "warnings make the run fail (exit 1)");
   check_cmd->add_option("--baseline", check.baseline,
@@ -152,6 +154,12 @@ int main(int argc, char** argv) {
   std::string generate_color = "auto";
   lr::AddColorOption(*generate_cmd, generate_color);
 
+  lr::DiffCommandOptions diff;
+  CLI::App* diff_cmd = app.add_subcommand(
+      "diff", "what a change does between two folders or git revisions: findings new, fixed and "
+              "unchanged, semantic changes, and the nets it reaches (docs/ci.md)");
+  lr::AddDiffOptions(*diff_cmd, diff);
+
   std::string code;
   bool all = false;
   CLI::App* explain_cmd = app.add_subcommand("explain", "explain a diagnostic code");
@@ -174,11 +182,13 @@ int main(int argc, char** argv) {
   if (check_cmd->parsed()) {
     if (!lr::ApplyConfig(config_path, check.check)) return 2;
     if (check.check.paths.empty()) check.check.paths.push_back(".");
-    check.format = lr::FormatNamed(check_format);
+    check.format = check_format == "codequality" ? lr::OutputFormat::kCodeQuality
+                                                 : lr::FormatNamed(check_format);
     check.color = check.format == lr::OutputFormat::kText &&
                   lr::UseColor(color, check.output.empty() ? STDOUT_FILENO : -1);
     return lr::RunCheckCommand(check, std::cout, std::cerr);
   }
+  if (diff_cmd->parsed()) return lr::RunDiffCommand(diff, std::cout, std::cerr);
   if (fmt_cmd->parsed()) {
     if (fmt.check && fmt.write) {
       std::cerr << "lightrocks: error: `--check` and `--write` exclude each other\n";

@@ -116,7 +116,11 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
       return 2;
     }
     data.workcell = check.workcell;
-    if (workcell != nullptr) data.compliant_contacts = report::CompliantContacts(*workcell);
+    if (workcell != nullptr) {
+      if (auto value = run->program->workcells.find(workcell); value != run->program->workcells.end()) {
+        data.compliant_contacts = report::CompliantContacts(value->second);
+      }
+    }
     if (workcell != nullptr) {
       std::optional<VerifyOptions> converted = ToVerifyOptions(options.verify, err);
       if (!converted) return 2;
@@ -166,28 +170,9 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
           data.traces.push_back(report::TraceOf(run_trace, *cell, *roots[r], *run->program, net_index, mode,
                                         replayed, held_layouts));
         }
-        for (const PoseRow& row : report.poses) {
-          html::PoseRow out_row{row.pose,     row.verdict, row.joints,
-                                std::nullopt, row.closest, std::nullopt};
-          if (std::isfinite(row.clearance)) out_row.clearance = row.clearance;
-          // `Verify` measures the margins only at poses it reached without collision.
-          if ((row.verdict == "ok" || row.verdict == "warning") &&
-              std::isfinite(row.worst_margin)) {
-            out_row.worst_margin_deg = row.worst_margin * 180 / std::numbers::pi;
-          }
-          data.poses.push_back(std::move(out_row));
-        }
+        for (const PoseRow& row : report.poses) data.poses.push_back(report::PoseRowOf(row));
         for (const MotionRow& row : report.motions) {
-          html::MotionRow out_row;
-          out_row.where = row.where;
-          out_row.from = row.from;
-          out_row.to = row.to;
-          out_row.kind = row.kind;
-          out_row.verdict = row.verdict;
-          out_row.held = row.held;
-          out_row.duration = row.duration;
-          report::Profile(out_row, *cell, replayed, held_layouts);
-          data.motions.push_back(std::move(out_row));
+          data.motions.push_back(report::MotionRowOf(row, *cell, replayed, held_layouts));
         }
         // Action durations for the probabilistic analysis, as `analyze --workcell` measures
         // them.

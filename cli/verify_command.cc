@@ -1,7 +1,6 @@
 // `lightrocks verify` and `lightrocks simulate`: the flags become the pipeline's options
 // (pipeline/kinematic.h), and its result is rendered as text, JSON, SARIF or JUnit.
 #include <cmath>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <fstream>
 #include <numbers>
@@ -9,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "pipeline/kinematic.h"
+#include "reports/kinematic_tables.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/trace.h"
@@ -16,8 +16,6 @@
 
 namespace lr {
 namespace {
-
-namespace fs = std::filesystem;
 
 // The tables of `verify` and `simulate` for `--format json` (docs/json-format.md).
 std::string ResultsJson(const VerifyReport& verify, const std::vector<SimulationReport>& simulations) {
@@ -29,19 +27,20 @@ std::string ResultsJson(const VerifyReport& verify, const std::vector<Simulation
     Json joints = Json::array();
     for (double value : row.q) joints.push_back(value);
     Json pose{{"pose", row.pose},
-              {"verdict", row.verdict},
+              {"verdict", PoseVerdictText(row.verdict)},
               {"joints", std::move(joints)},
-              {"solved_from", row.solved_from},
+              {"solved_from", SolvedFromText(row)},
               {"clearance", std::isfinite(row.clearance) ? Json(row.clearance) : Json()},
-              {"closest", row.closest}};
-    if (row.verdict == "collides") pose["penetration"] = row.penetration;
+              {"closest", ClosestText(row)}};
+    if (row.verdict == PoseVerdict::kCollides) pose["penetration"] = row.penetration;
     poses.push_back(std::move(pose));
   }
   Json motions = Json::array();
   for (const MotionRow& row : verify.motions) {
     motions.push_back(Json{{"action", row.where}, {"from", row.from}, {"to", row.to},
-                           {"kind", row.kind}, {"held", row.held.empty() ? Json() : Json(row.held)},
-                           {"verdict", row.verdict}, {"states_checked", row.samples},
+                           {"kind", MotionKindText(row.kind)},
+                           {"held", row.held.empty() ? Json() : Json(row.held)},
+                           {"verdict", MotionVerdictText(row)}, {"states_checked", row.samples},
                            {"duration", row.duration}});
   }
   Json sims = Json::array();
@@ -108,10 +107,7 @@ std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options
     verify.packages.push_back({package.substr(0, eq), package.substr(eq + 1)});
   }
   // Meshes reached by relative paths may lie in the model roots and the checked folders.
-  verify.model_roots = options.check.check.roots;
-  for (const std::string& path : options.check.check.paths) {
-    verify.model_roots.push_back(fs::is_directory(path) ? path : fs::path(path).parent_path().string());
-  }
+  verify.model_roots = MeshFolders(options.check.check);
   return verify;
 }
 

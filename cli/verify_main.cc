@@ -8,6 +8,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "pipeline/diff_kinematic.h"
 
 namespace {
 
@@ -138,6 +139,19 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   report_cmd->add_option("--config", report_config, "configuration file");
 
+  // `diff --workcell`: the diff of `lightrocks`, and the poses and motions the change reaches.
+  lr::DiffCommandOptions diff;
+  lr::VerifyCommandOptions diff_verify;  // tolerances, packages and K of the verification
+  CLI::App* diff_cmd = app.add_subcommand(
+      "diff", "what a change does between two folders or git revisions, with the taught poses "
+              "and motions of the workcell that the change reaches (docs/ci.md)");
+  lr::AddDiffOptions(*diff_cmd, diff);
+  AddToleranceOptions(*diff_cmd, diff_verify);
+  diff_cmd->add_option("--package", diff_verify.packages, "NAME=DIR for package:// meshes")
+      ->allow_extra_args(false);
+  diff_cmd->add_option("--max-cycles", diff_verify.max_cycles, "cycle bound K (default 2)")
+      ->check(CLI::Range(1, 100));
+
   // `robot acm`: sampled self-collision matrix of a URDF, written as an SRDF.
   lr::RobotAcmCommandOptions acm;
   std::string acm_samples = "10000", acm_seed = "1";
@@ -181,6 +195,15 @@ int main(int argc, char** argv) {
     if (!lr::ParseCountOption("--debounce-ms", lsp_debounce, 0, debounce, std::cerr)) return 2;
     return lr::RunLspCommand(static_cast<int>(std::min<std::uint64_t>(debounce, 60'000)),
                              argv[0]);
+  }
+  if (diff_cmd->parsed()) {
+    const std::optional<lr::VerifyOptions> tolerances =
+        lr::ToVerifyOptions(diff_verify, std::cerr);
+    if (!tolerances) return 2;
+    const int cycles = diff_verify.max_cycles;
+    return lr::RunDiffCommand(diff, std::cout, std::cerr, [&](const lr::DiffOptions& options) {
+      return lr::RunKinematicDiff(options, *tolerances, cycles);
+    });
   }
   if (acm_cmd->parsed()) {
     std::uint64_t samples = 0;

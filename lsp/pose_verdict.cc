@@ -49,8 +49,12 @@ std::string PoseVerdict(const Snapshot& snapshot, std::size_t file_index, const 
                         const std::vector<std::string>& roots) {
   if (snapshot.run == nullptr || file_index >= snapshot.run->models.files.size()) return {};
   const LoadedFile& file = snapshot.run->models.files[file_index];
-  const auto* workcell = std::get_if<ast::Workcell>(&file.ast->model);
-  if (workcell == nullptr) return {};
+  // The workcell as the check resolved it (Program::workcells): the cell is built from that.
+  const ModelSymbol* symbol =
+      snapshot.run->symbols ? snapshot.run->symbols->ModelOfFile(file_index) : nullptr;
+  if (symbol == nullptr || snapshot.run->program == nullptr) return {};
+  const auto workcell = snapshot.run->program->workcells.find(symbol);
+  if (workcell == snapshot.run->program->workcells.end()) return {};
   const std::string key = SourceOverlays::Key(file.display_path) + '\n' +
                           std::string(snapshot.run->models.sources.file(file.id).text());
   std::lock_guard<std::mutex> lock(cache_mutex);
@@ -62,7 +66,7 @@ std::string PoseVerdict(const Snapshot& snapshot, std::size_t file_index, const 
     options.model_roots = roots;
     options.model_roots.push_back(std::filesystem::path(file.display_path).parent_path().string());
     DiagnosticSink findings;  // the check reports the workcell's problems
-    cache->cell = KinematicCell::Build(*workcell, file.display_path, cache->sources, findings, options);
+    cache->cell = KinematicCell::Build(workcell->second, cache->sources, findings, options);
   }
   if (!cache->cell->usable()) return {};
   auto [it, inserted] = cache->verdicts.try_emplace(pose);

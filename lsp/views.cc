@@ -192,7 +192,7 @@ Json ExecuteCommand(RequestContext& context, const Json& params) {
       findings.push_back(FindingJson(d, k.run->models.sources, request->encoding));
     }
     std::size_t motions_ok = 0;
-    for (const MotionRow& row : k.report.motions) motions_ok += row.verdict == "ok" ? 1 : 0;
+    for (const MotionRow& row : k.report.motions) motions_ok += row.verdict == MotionVerdict::kOk ? 1 : 0;
     const std::string summary =
         std::to_string(k.report.poses.size()) + " taught poses, " +
         std::to_string(k.report.motions.size()) + " motions (" + std::to_string(motions_ok) +

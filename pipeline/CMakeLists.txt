@@ -13,3 +13,11 @@ target_link_libraries(lr_pipeline PUBLIC lr_analysis lr_frontend
 # report_*.cc: what `report` gathers from the phases' results into the page's data.
 add_library(lr_pipeline_kinematic kinematic.cc report_findings.cc report_replay.cc)
 target_link_libraries(lr_pipeline_kinematic PUBLIC lr_pipeline lr_verification lr_sim lr_html_report)
+
+# `diff`: two versions (folders or git revisions, git_tree.cc) checked and compared; the C++
+# target tells which models' generated code changed. diff_kinematic.cc adds the poses and motions
+# of a workcell, verified for the nets the change reaches.
+add_library(lr_pipeline_diff diff.cc diff_semantic.cc git_tree.cc)
+target_link_libraries(lr_pipeline_diff PUBLIC lr_pipeline lr_codegen)
+add_library(lr_pipeline_diff_kinematic diff_kinematic.cc)
+target_link_libraries(lr_pipeline_diff_kinematic PUBLIC lr_pipeline_diff lr_pipeline_kinematic)

@@ -73,6 +73,66 @@ bool ReadThresholds(const toml::table& table, Thresholds& out, std::string& erro
   return true;
 }
 
+// A duration such as "10 s" or "500 ms" in seconds; nullopt when `text` is none.
+std::optional<double> ParseDuration(const std::string& text) {
+  std::size_t used = 0;
+  double number = 0;
+  try {
+    number = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  std::string unit = text.substr(used);
+  unit.erase(0, unit.find_first_not_of(' '));
+  const Unit* found = FindUnit(unit);
+  if (found == nullptr || found->dimension != Dimension::Of(0, 0, 1, 0) || !std::isfinite(number) ||
+      number < 0) {
+    return std::nullopt;
+  }
+  return number * found->to_si;
+}
+
+bool ReadDiffThresholds(const toml::table& table, DiffThresholds& out, std::string& error) {
+  if (auto value = table["max_success_probability_drop"]) {
+    auto number = value.value<double>();
+    if (!number || !(*number >= 0 && *number <= 1)) {
+      error = "`[diff] max_success_probability_drop` must be a number in [0, 1]";
+      return false;
+    }
+    out.max_success_probability_drop = *number;
+  }
+  if (auto value = table["max_cycle_time_growth"]) {
+    // A fraction (0.05), or a percentage written as a string ("5 %").
+    std::optional<double> fraction = value.value<double>();
+    if (const auto text = value.value<std::string>()) {
+      std::size_t used = 0;
+      try {
+        const double percent = std::stod(*text, &used);
+        std::string rest = text->substr(used);
+        rest.erase(0, rest.find_first_not_of(' '));
+        if (rest == "%") fraction = percent / 100;
+      } catch (const std::exception&) {
+      }
+    }
+    if (!fraction || !std::isfinite(*fraction) || *fraction < 0) {
+      error = "`[diff] max_cycle_time_growth` must be a fraction such as 0.05 or a percentage "
+              "such as \"5 %\"";
+      return false;
+    }
+    out.max_cycle_time_growth = *fraction;
+  }
+  if (auto value = table["max_cycle_time_increase"]) {
+    const auto text = value.value<std::string>();
+    const std::optional<double> seconds = text ? ParseDuration(*text) : std::nullopt;
+    if (!seconds) {
+      error = "`[diff] max_cycle_time_increase` must be a duration such as \"2 s\" or \"500 ms\"";
+      return false;
+    }
+    out.max_cycle_time_increase = *seconds;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Config> LoadConfig(const std::string& explicit_path, std::string& error) {
@@ -174,6 +234,16 @@ std::optional<Config> Parse(const std::string& path, std::string_view text, std:
         Thresholds specific;
         if (!ReadThresholds(*process, specific, error)) return std::nullopt;
         config.process_thresholds[std::string(key.str())] = specific;
+      }
+    }
+  }
+  if (const toml::table* diff = table["diff"].as_table()) {
+    if (!ReadDiffThresholds(*diff, config.diff, error)) return std::nullopt;
+    for (const auto& [key, value] : *diff) {
+      if (const toml::table* net = value.as_table()) {
+        DiffThresholds specific;
+        if (!ReadDiffThresholds(*net, specific, error)) return std::nullopt;
+        config.net_diff[std::string(key.str())] = specific;
       }
     }
   }

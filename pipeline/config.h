@@ -11,6 +11,11 @@
 ///   success_outcomes = ["done"]
 ///   [thresholds.ScrewAssembly]               # per process, overriding the global values
 ///   min_success_probability = 0.95
+///   [diff]                                   # gates of `lightrocks diff` (docs/ci.md)
+///   max_success_probability_drop = 0.01      # absolute, in [0, 1]
+///   max_cycle_time_growth = "5 %"            # relative: "5 %" or the fraction 0.05
+///   max_cycle_time_increase = "2 s"          # absolute, a duration
+///   [diff.ScrewAssembly]                     # per net, overriding the global values
 
 #include <map>
 #include <optional>
@@ -29,6 +34,13 @@ struct Thresholds {
   std::vector<std::string> success_outcomes;
 };
 
+/// `[diff]`: how much a change may worsen a net before `lightrocks diff` fails (exit 1).
+struct DiffThresholds {
+  std::optional<double> max_success_probability_drop;  // absolute, in [0, 1]
+  std::optional<double> max_cycle_time_growth;         // relative: 0.05 is 5 %
+  std::optional<double> max_cycle_time_increase;       // s
+};
+
 struct Config {
   std::string path;  // the file it was read from; empty: no configuration
   std::vector<std::string> roots;    // resolved against the file's folder
@@ -36,6 +48,8 @@ struct Config {
   std::map<Code, std::optional<Severity>> severity;  // nullopt: the code is off
   Thresholds thresholds;
   std::map<std::string, Thresholds> process_thresholds;
+  DiffThresholds diff;
+  std::map<std::string, DiffThresholds> net_diff;  // `[diff.NAME]`, by model name
 };
 
 /// Reads `explicit_path`, or the nearest `lightrocks.toml` from the working directory upwards.

@@ -1,6 +1,7 @@
 #include "pipeline/kinematic.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -69,6 +70,23 @@ bool IsNet(ast::ModelKind kind) {
 }
 
 }  // namespace
+
+std::vector<std::string> MeshFolders(const CheckOptions& check) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> folders = check.roots;
+  for (const std::string& path : check.paths) {
+    folders.push_back(fs::is_directory(path) ? path : fs::path(path).parent_path().string());
+  }
+  return folders;
+}
+
+KinematicOptions KinematicOptionsFor(std::vector<std::string> paths, std::vector<std::string> roots,
+                                     std::string workcell) {
+  KinematicOptions options;
+  options.check = CheckOptionsFor(std::move(paths), std::move(roots), std::move(workcell));
+  options.verify.model_roots = MeshFolders(options.check);
+  return options;
+}
 
 KinematicResult RunVerification(const KinematicOptions& options) {
   KinematicResult k;

@@ -25,6 +25,15 @@ struct KinematicOptions {
   std::string scenario_path;  // a scenario file (kScenario), read through check.overlays too
 };
 
+/// The folders that meshes a robot description reaches by a relative path may lie in, as
+/// `verify` sets them: the model roots, and the checked folders (a checked file's folder).
+std::vector<std::string> MeshFolders(const CheckOptions& check);
+
+/// Options for verifying `paths` against `roots` in the workcell at `workcell`, with the mesh
+/// folders set (MeshFolders) and everything else at its default.
+KinematicOptions KinematicOptionsFor(std::vector<std::string> paths, std::vector<std::string> roots,
+                                     std::string workcell);
+
 /// Why a kinematic run did not get to the workcell; kNone when it did.
 enum class KinematicProblem {
   kNone,

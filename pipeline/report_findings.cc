@@ -169,14 +169,10 @@ std::string DefaultTitle(const CheckRun& run, const std::vector<std::string>& pa
   return title;
 }
 
-std::vector<std::string> CompliantContacts(const ModelSymbol& workcell) {
+std::vector<std::string> CompliantContacts(const WorkcellValue& workcell) {
   std::vector<std::string> contacts;
-  if (const auto* cell = std::get_if<ast::Workcell>(&workcell.file->model)) {
-    for (const ast::WorkcellItem& item : cell->items) {
-      if (const auto* contact = std::get_if<ast::ContactItem>(&item.item)) {
-        contacts.push_back(contact->first.name + " with " + contact->second.name);
-      }
-    }
+  for (const WorkcellContact& contact : workcell.contacts) {
+    contacts.push_back(contact.first.name + " with " + contact.second.name);
   }
   return contacts;
 }

@@ -10,8 +10,10 @@
 
 #include "pipeline/check.h"
 #include "reports/html/html_report.h"
+#include "reports/kinematic_tables.h"
 #include "sim/simulation.h"
 #include "verification/kinematic_cell.h"
+#include "verification/verify.h"
 
 namespace lr::report {
 
@@ -27,7 +29,7 @@ std::string DefaultTitle(const CheckRun& run, const std::vector<std::string>& pa
                          const std::string& workcell);
 
 /// The `contact A with B;` pairs of a workcell, as "A with B".
-std::vector<std::string> CompliantContacts(const ModelSymbol& workcell);
+std::vector<std::string> CompliantContacts(const WorkcellValue& workcell);
 
 /// Where an edge of a net diagram comes from in the source.
 struct EdgeSpan {
@@ -66,10 +68,13 @@ html::Trace TraceOf(const SimulationReport& report, KinematicCell& cell, const M
                     const std::string& mode, std::map<std::string, ReplayedMotion>& motions,
                     std::map<std::string, ObjectLayout>& held_layouts);
 
-/// The clearance along one motion of the table (on the replayed run as it ran, else between the
-/// taught poses it names).
-void Profile(html::MotionRow& row, KinematicCell& cell,
-             const std::map<std::string, ReplayedMotion>& replayed,
-             const std::map<std::string, ObjectLayout>& held_layouts);
+/// A row of the pose table as the page shows it (the words of reports/kinematic_tables.h).
+html::PoseRow PoseRowOf(const PoseRow& row);
+
+/// A row of the motion table as the page shows it, with the clearance along the motion (on the
+/// replayed run as it ran, else between the taught poses it names).
+html::MotionRow MotionRowOf(const MotionRow& motion, KinematicCell& cell,
+                            const std::map<std::string, ReplayedMotion>& replayed,
+                            const std::map<std::string, ObjectLayout>& held_layouts);
 
 }  // namespace lr::report

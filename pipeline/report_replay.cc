@@ -118,56 +118,83 @@ html::Trace TraceOf(const SimulationReport& report, KinematicCell& cell, const M
   return trace;
 }
 
+html::PoseRow PoseRowOf(const PoseRow& row) {
+  html::PoseRow out;
+  out.pose = row.pose;
+  out.verdict = PoseVerdictText(row.verdict);
+  out.joints = JointsText(row);
+  if (std::isfinite(row.clearance)) out.clearance = row.clearance;
+  out.closest = ClosestText(row);
+  // `Verify` measures the margins only at poses it reached without collision.
+  if ((row.verdict == PoseVerdict::kOk || row.verdict == PoseVerdict::kWarning) &&
+      std::isfinite(row.worst_margin)) {
+    out.worst_margin_deg = row.worst_margin * 180 / std::numbers::pi;
+  }
+  return out;
+}
+
 // The clearance along one motion of the table: on a replayed run exactly as it ran; otherwise
 // between the taught poses it names, from the poses' IK solutions near `home`.
-void Profile(html::MotionRow& row, KinematicCell& cell,
-             const std::map<std::string, ReplayedMotion>& replayed,
-             const std::map<std::string, ObjectLayout>& held_layouts) {
+html::MotionRow MotionRowOf(const MotionRow& motion, KinematicCell& cell,
+                            const std::map<std::string, ReplayedMotion>& replayed,
+                            const std::map<std::string, ObjectLayout>& held_layouts) {
+  html::MotionRow row;
+  row.where = motion.where;
+  row.from = motion.from;
+  row.to = motion.to;
+  row.kind = MotionKindText(motion.kind);
+  row.verdict = MotionVerdictText(motion);
+  row.held = motion.held;
+  row.duration = motion.duration;
+  const bool lin = motion.kind == MotionKind::kLin;
+  const std::optional<PoseId> from_pose = cell.FindPose(motion.from);
+  const std::optional<PoseId> to_pose = cell.FindPose(motion.to);
+  const bool from_usable = from_pose && cell.HasPose(*from_pose);
+  const bool to_usable = to_pose && cell.HasPose(*to_pose);
   std::vector<Joints> path;
   ObjectLayout layout;
   if (auto it = replayed.find(row.where); it != replayed.end() && it->second.kind == row.kind) {
     layout = it->second.layout;
-    if (row.kind == "lin" && cell.HasPose(row.to)) {
-      path = cell.Lin(it->second.q0, row.to, layout).path;
+    if (lin && to_usable) {
+      path = cell.Lin(it->second.q0, *to_pose, layout).path;
       path.insert(path.begin(), it->second.q0);
     } else {
       path = {it->second.q0, it->second.q1};
     }
-    row.profile_source = row.kind == "compliant"
+    row.profile_source = motion.kind == MotionKind::kCompliant
                              ? "replayed run (joint-space interpolation of the compliant motion)"
                              : "replayed run";
-  } else if ((row.kind == "ptp" || row.kind == "lin") && cell.HasPose(row.from) &&
-             cell.HasPose(row.to)) {
+  } else if (motion.kind != MotionKind::kCompliant && from_usable && to_usable) {
     layout = cell.InitialLayout();
     if (!row.held.empty()) {
       auto held = held_layouts.find(row.held);
       if (held == held_layouts.end()) {
         row.profile_source = "not sampled: no replayed run grasps `" + row.held + "`";
-        return;
+        return row;
       }
       layout = held->second;
     }
     const Joints home = cell.home().value_or(Joints(cell.dof(), 0.0));
-    const KinematicCell::PoseSolution from = cell.Solve(row.from, home, layout);
+    const KinematicCell::PoseSolution from = cell.Solve(*from_pose, home, layout);
     if (!from.reachable) {
       row.profile_source = "not sampled: `" + row.from + "` is not reachable";
-      return;
+      return row;
     }
-    if (row.kind == "lin") {
-      path = cell.Lin(from.q, row.to, layout).path;
+    if (lin) {
+      path = cell.Lin(from.q, *to_pose, layout).path;
       path.insert(path.begin(), from.q);
     } else {
-      const KinematicCell::PoseSolution to = cell.Solve(row.to, from.q, layout);
+      const KinematicCell::PoseSolution to = cell.Solve(*to_pose, from.q, layout);
       if (!to.reachable) {
         row.profile_source = "not sampled: `" + row.to + "` is not reachable";
-        return;
+        return row;
       }
       path = {from.q, to.q};
     }
     row.profile_source = "from the taught poses (IK near `home`)";
   } else {
     row.profile_source = "not sampled: not on a replayed run";
-    return;
+    return row;
   }
   double least = 1e300;
   for (const ClearanceSample& s : cell.ClearanceAlong(path, layout, kClearanceSamples)) {
@@ -179,6 +206,7 @@ void Profile(html::MotionRow& row, KinematicCell& cell,
     }
   }
   if (!row.profile.empty()) row.min_clearance = least;
+  return row;
 }
 
 }  // namespace lr::report

@@ -1,4 +1,6 @@
 add_library(lr_reports
+  codequality_report.cc
+  diff_report.cc
   fingerprint.cc
   json_report.cc
   junit_report.cc
@@ -23,3 +25,12 @@ add_library(lr_html_report
 )
 target_include_directories(lr_html_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lr_html_report PRIVATE PkgConfig::GRAPHVIZ)
+
+# The words and tables of `verify` and `simulate` (kinematic_tables.h): the typed rows of the
+# verification and the simulation as text. A library of its own, so that `lightrocks` (lr_reports)
+# does not link FCL and OMPL. The HTML report's rows are made from the same words, so everything
+# that links the page links it.
+add_library(lr_kinematic_report kinematic_tables.cc)
+target_include_directories(lr_kinematic_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lr_kinematic_report PUBLIC lr_verification lr_sim)
+target_link_libraries(lr_html_report PUBLIC lr_kinematic_report)

@@ -3,6 +3,7 @@
 add_library(lr_sim
   evaluate.cc
   machine.cc
+  program_cell.cc
   readings.cc
   scenario.cc
   simulate.cc

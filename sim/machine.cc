@@ -248,8 +248,9 @@ Value Machine::Sensor(const Robot& robot, const CallSite& call, const Value& rec
       params[0].kind == Type::Kind::kPose) {
     // `reached(target)`: is the TCP at the taught pose.
     if (!robot.known || args.empty() || args[0].kind != Value::Kind::kPose) return Value::Unknown();
-    if (!cell_.HasPose(args[0].text)) return Value::Unknown();
-    return Value::Bool(cell_.AtPose(robot.q, args[0].text));
+    const std::optional<PoseId> pose = cell_.FindPose(args[0].text);
+    if (!pose || !cell_.HasPose(*pose)) return Value::Unknown();
+    return Value::Bool(cell_.AtPose(robot.q, *pose));
   }
   return Value::Unknown();
 }
@@ -416,7 +417,7 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
   if (kind == "compliant") {
     if (!robot.known) {
       execution.note = "not checked: the configuration before it is not known";
-      Unchecked(state, "compliant", "relative", held, execution.note);
+      Unchecked(state, MotionKind::kCompliant, "relative", held, UncheckedReason::kStartUnknown);
       return;
     }
     const double translation = length && length->kind == Value::Kind::kNumber ? length->number : 0;
@@ -446,13 +447,16 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
       row.where = PathOf(state);
       row.from = robot.at.empty() ? "(joints)" : robot.at;
       row.to = "relative";
-      row.kind = "compliant";
+      row.kind = MotionKind::kCompliant;
       row.held = held;
       row.samples = result.samples;
       row.seconds_checked = seconds;
-      row.verdict = result.verdict == MotionResult::Verdict::kCollides ? "collides"
-                    : result.stopped ? "stopped by " + result.stop_reason
-                                     : "ok";
+      if (result.verdict == MotionResult::Verdict::kCollides) {
+        row.verdict = MotionVerdict::kCollides;
+      } else if (result.stopped) {
+        row.verdict = MotionVerdict::kStopped;
+        row.stop_reason = result.stop_reason;
+      }
       report_.motions.push_back(row);
       if (result.verdict == MotionResult::Verdict::kCollides) {
         char percent[16];
@@ -477,31 +481,35 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
   }
 
   // ptp and lin: to a taught pose.
-  if (pose != nullptr && pose->kind == Value::Kind::kPose && cell_.PoseFailed(pose->text)) {
+  const MotionKind motion = kind == "ptp" ? MotionKind::kPtp : MotionKind::kLin;
+  const std::optional<PoseId> target_id =
+      pose != nullptr && pose->kind == Value::Kind::kPose ? cell_.FindPose(pose->text) : std::nullopt;
+  if (target_id && cell_.PoseFailed(*target_id)) {
     // Taught, but not usable: its finding is at the workcell (LR601, LR610).
     execution.note = "not checked: the target pose cannot be used";
-    Unchecked(state, kind, pose->text, held, execution.note);
+    Unchecked(state, motion, pose->text, held, UncheckedReason::kTargetUnusable);
     ++report_.motions_blocked;
     report_.blocking_poses.insert(pose->text);
     robot.known = false;
     robot.at.clear();
     return;
   }
-  if (pose == nullptr || pose->kind != Value::Kind::kPose || !cell_.HasPose(pose->text)) {
+  if (!target_id || !cell_.HasPose(*target_id)) {
     execution.note = "not checked: the target is not known on this path";
-    Unchecked(state, kind, "?", held, execution.note);
+    Unchecked(state, motion, "?", held, UncheckedReason::kTargetUnknown);
     ++report_.targets_unknown;
     robot.known = false;
     robot.at.clear();
     return;
   }
   const std::string& target = pose->text;
+  const PoseId target_pose = *target_id;
   const Span at = pose->origin.valid() ? pose->origin : SpanOf(state);
   if (!robot.known) {
     // The start is not known (no `home`, or an unknown target before): begin at the target.
-    const KinematicCell::PoseSolution solution = cell_.Solve(target, start_q_, layout);
+    const KinematicCell::PoseSolution solution = cell_.Solve(target_pose, start_q_, layout);
     execution.note = "not checked: the configuration before it is not known";
-    Unchecked(state, kind, target, held, execution.note);
+    Unchecked(state, motion, target, held, UncheckedReason::kStartUnknown);
     // Not the first motion of a cell without `home` (LR611): an earlier motion was not checked.
     if (cell_.home() || cell_.PoseFailed("home")) ++report_.motions_blocked;
     robot.known = solution.reachable && solution.collision_free;
@@ -517,7 +525,7 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     }
     return;
   }
-  const KinematicCell::PoseSolution solution = cell_.Solve(target, robot.q, layout);
+  const KinematicCell::PoseSolution solution = cell_.Solve(target_pose, robot.q, layout);
   if (solution.reachable && !solution.collision_free && !(layout == cell_.InitialLayout())) {
     // Collision-free when taught (or LR602 there), but not with what this path holds or has
     // moved: only the path shows it.
@@ -530,7 +538,7 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
               witness, state)) {
         d->notes.push_back({"`" + chart_.states[state.stack.back().state].name + "` moves here",
                             SpanOf(state)});
-        d->notes.push_back({"pose `" + target + "` is taught here", cell_.PoseSpan(target)});
+        d->notes.push_back({"pose `" + target + "` is taught here", cell_.PoseSpan(target_pose)});
         d->notes.push_back({"joints " + KinematicCell::Degrees(solution.q), Span{}});
         d->joints = solution.q;
       }
@@ -541,7 +549,9 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
     // next one, which would start in the collision, is checked.
     execution.note = "not checked: the target pose is " +
                      std::string(solution.reachable ? "in collision" : "unreachable");
-    Unchecked(state, kind, target, held, execution.note);
+    Unchecked(state, motion, target, held,
+              solution.reachable ? UncheckedReason::kTargetInCollision
+                                 : UncheckedReason::kTargetUnreachable);
     ++report_.motions_blocked;
     report_.blocking_poses.insert(target);
     robot.known = false;
@@ -561,12 +571,12 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
   bool fresh = false;
   if (cached == motions_.end()) {
     const auto started = std::chrono::steady_clock::now();
-    MotionResult result = kind == "ptp" ? cell_.Ptp(robot.q, solution.q, layout)
-                                        : cell_.Lin(robot.q, target, layout);
-    if (kind == "lin" && result.verdict != MotionResult::Verdict::kFree) {
+    MotionResult result = motion == MotionKind::kPtp ? cell_.Ptp(robot.q, solution.q, layout)
+                                                     : cell_.Lin(robot.q, target_pose, layout);
+    if (motion == MotionKind::kLin && result.verdict != MotionResult::Verdict::kFree) {
       result.q_end = solution.q;  // the run goes on from the target
     }
-    ReportMotion(state, kind, target, at, result, solution.q, layout, witness);
+    ReportMotion(state, kind, target_pose, at, result, solution.q, layout, witness);
     fresh = true;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -589,25 +599,24 @@ void Machine::Move(const State& state, const std::string& kind, const CallSite& 
   execution.duration = duration;
   if (fresh) {
     report_.motions.back().duration = duration;
-    CheckJointMargins(state, target, result.q_end, at, witness);
+    CheckJointMargins(state, target_pose, result.q_end, at, witness);
   }
   robot.q = result.q_end;
   robot.at = target;
 }
 
-void Machine::CheckJointMargins(const State& state, const std::string& target, const Joints& q,
-                                Span at, const std::vector<WitnessStep>& witness) {
+void Machine::CheckJointMargins(const State& state, PoseId target_pose, const Joints& q, Span at,
+                                const std::vector<WitnessStep>& witness) {
   // The pose table checks the configuration solved from `home` in the initial layout; a path
   // that reaches the pose on another branch, or a linear motion that ends where IK along the
-  // line ends, can sit nearer a limit: checked here, where the robot actually is.
-  auto taught = taught_q_.find(target);
-  if (taught == taught_q_.end()) {
-    const Joints from = cell_.home().value_or(start_q_);
-    taught = taught_q_.emplace(target, cell_.Solve(target, from, cell_.InitialLayout()).q).first;
-  }
+  // line ends, can sit nearer a limit: checked here, where the robot actually is. The table's
+  // configuration is the cell's one solve of the pose from there.
+  const std::string& target = cell_.PoseName(target_pose);
+  const Joints from = cell_.home().value_or(start_q_);
+  const Joints table_q = cell_.Solve(target_pose, from, cell_.InitialLayout()).q;
   // A joint the table's configuration already has near its limit is the table's finding.
   std::set<std::string> reported_by_table;
-  for (const KinematicCell::TightJoint& tight : cell_.TightJoints(taught->second)) {
+  for (const KinematicCell::TightJoint& tight : cell_.TightJoints(table_q)) {
     reported_by_table.insert(tight.joint);
   }
   for (const KinematicCell::TightJoint& tight : cell_.TightJoints(q)) {
@@ -622,13 +631,13 @@ void Machine::CheckJointMargins(const State& state, const std::string& target, c
     if (Diagnostic* d = Report(Code::LR608, at, buffer, witness, state)) {
       d->notes.push_back({"joints " + KinematicCell::Degrees(q), Span{}});
       d->joints = q;
-      d->notes.push_back({"pose `" + target + "` is taught here", cell_.PoseSpan(target)});
+      d->notes.push_back({"pose `" + target + "` is taught here", cell_.PoseSpan(target_pose)});
     }
   }
 }
 
-void Machine::Unchecked(const State& state, const std::string& kind, const std::string& to,
-                        const std::string& held, const std::string& why) {
+void Machine::Unchecked(const State& state, MotionKind kind, const std::string& to,
+                        const std::string& held, UncheckedReason why) {
   ++report_.motions_unknown;
   MotionRow row;
   row.where = PathOf(state);
@@ -636,14 +645,17 @@ void Machine::Unchecked(const State& state, const std::string& kind, const std::
   row.to = to;
   row.kind = kind;
   row.held = held;
-  row.verdict = why;
-  const std::string key = row.where + '\n' + row.from + '\n' + row.to + '\n' + row.held + '\n' + why;
+  row.verdict = MotionVerdict::kNotChecked;
+  row.unchecked = why;
+  const std::string key = row.where + '\n' + row.from + '\n' + row.to + '\n' + row.held + '\n' +
+                          std::to_string(static_cast<int>(why));
   if (unchecked_.insert(key).second) report_.motions.push_back(std::move(row));
 }
 
-void Machine::ReportMotion(const State& state, const std::string& kind, const std::string& to,
-                           Span at, const MotionResult& result, const Joints& q_target,
+void Machine::ReportMotion(const State& state, const std::string& kind, PoseId to_pose, Span at,
+                           const MotionResult& result, const Joints& q_target,
                            const ObjectLayout& layout, const std::vector<WitnessStep>& witness) {
+  const std::string& to = cell_.PoseName(to_pose);
   const Robot& robot = state.robot;
   const std::string held = layout.held >= 0 ? cell_.object_names()[layout.held] : std::string();
   const StatechartState& node = chart_.states[state.stack.back().state];
@@ -651,11 +663,11 @@ void Machine::ReportMotion(const State& state, const std::string& kind, const st
   row.where = PathOf(state);
   row.from = robot.at.empty() ? "(joints)" : robot.at;
   row.to = to;
-  row.kind = kind;
+  row.kind = kind == "ptp" ? MotionKind::kPtp : MotionKind::kLin;
   row.held = held;
   row.samples = result.samples;
   row.duration = result.joint_time;
-  row.verdict = "ok";
+  row.verdict = MotionVerdict::kOk;
   char percent[16];
   std::snprintf(percent, sizeof percent, "%.0f%%", 100 * result.fraction);
   const std::string motion = "motion of `" + node.name + "` (" + kind + ") from " +
@@ -664,12 +676,12 @@ void Machine::ReportMotion(const State& state, const std::string& kind, const st
   auto add_notes = [&](Diagnostic& d) {
     d.notes.push_back({"`" + node.name + "` (action `" + node.model->name + "`) moves here",
                        node.span});
-    d.notes.push_back({"pose `" + to + "` is taught here", cell_.PoseSpan(to)});
+    d.notes.push_back({"pose `" + to + "` is taught here", cell_.PoseSpan(to_pose)});
   };
   if (result.verdict == MotionResult::Verdict::kCollides) {
     const auto detour = cell_.Detour(robot.q, q_target, layout);
     if (detour) {
-      row.verdict = "collides (detour found)";
+      row.verdict = MotionVerdict::kDetourFound;
       if (Diagnostic* d = Report(Code::LR603, at,
                                  motion + " collides at " + percent + " of its path: `" +
                                      result.body_a + "` with `" + result.body_b + "`",
@@ -687,7 +699,7 @@ void Machine::ReportMotion(const State& state, const std::string& kind, const st
                             Span{}});
       }
     } else {
-      row.verdict = "no path";
+      row.verdict = MotionVerdict::kNoPath;
       const std::string budget = "RRTConnect found none in " +
                                  std::to_string(cell_.options().plan_iterations) +
                                  " iterations (`--plan-iterations`)";
@@ -701,7 +713,8 @@ void Machine::ReportMotion(const State& state, const std::string& kind, const st
       }
     }
   } else if (result.verdict != MotionResult::Verdict::kFree) {
-    row.verdict = result.verdict == MotionResult::Verdict::kSingular ? "singular" : "leaves workspace";
+    row.verdict = result.verdict == MotionResult::Verdict::kSingular ? MotionVerdict::kSingular
+                                                                     : MotionVerdict::kLeavesWorkspace;
     if (Diagnostic* d = Report(Code::LR605, at, "linear " + motion + ": " + result.detail,
                                witness, state)) {
       add_notes(*d);

@@ -322,30 +322,4 @@ std::vector<const ModelSymbol*> SimulationRoots(const Program& program,
   return roots;
 }
 
-std::string RenderSimulationTable(const std::vector<SimulationReport>& reports) {
-  if (reports.empty()) return {};
-  std::string out =
-      "\n| simulated | outcomes reached | paths | cut by K | stopped | states | motions checked | "
-      "cycle time min | cycle time max |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  char buffer[64];
-  for (const SimulationReport& r : reports) {
-    std::string outcomes;
-    for (const std::string& o : r.outcomes) outcomes += (outcomes.empty() ? "" : ", ") + o;
-    out += "| " + r.root + " | " + (outcomes.empty() ? "-" : outcomes) + " | " +
-           std::to_string(r.paths) + " | " + std::to_string(r.cut_paths) + " | " +
-           std::to_string(r.stopped_paths) + " | " + std::to_string(r.states) + " | " +
-           std::to_string(r.motions_checked);
-    for (const std::optional<double>& t : {r.min_cycle, r.max_cycle}) {
-      if (t) {
-        std::snprintf(buffer, sizeof buffer, " | %.2f s", *t);
-        out += buffer;
-      } else {
-        out += " | -";
-      }
-    }
-    out += " |\n";
-  }
-  return out;
-}
-
 }  // namespace lr

@@ -15,6 +15,7 @@
 #include "analysis/program.h"
 #include "analysis/statechart.h"
 #include "frontend/diagnostic.h"
+#include "sim/program_cell.h"
 #include "sim/scenario.h"
 #include "verification/kinematic_cell.h"
 #include "verification/verify.h"
@@ -101,8 +102,5 @@ SimulationReport Simulate(const Program& program, const ModelSymbol& root, Kinem
 /// `lightrocks verify` simulates.
 std::vector<const ModelSymbol*> SimulationRoots(const Program& program,
                                                 const std::vector<bool>& requested);
-
-/// Cycle-time and exploration table in the style of RenderVerifyTables.
-std::string RenderSimulationTable(const std::vector<SimulationReport>& reports);
 
 }  // namespace lr

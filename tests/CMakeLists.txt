@@ -108,6 +108,7 @@ gtest_discover_tests(lr_scale_tests PROPERTIES LABELS scale DISCOVERY_TIMEOUT 60
 
 add_executable(lr_verification_tests
   verification/kinematics_test.cc
+  verification/ik_closed_form_test.cc
   verification/collision_test.cc
   verification/verify_test.cc
   verification/determinism_test.cc
@@ -213,3 +214,23 @@ target_link_libraries(lr_lsp_tests PRIVATE lr_lsp GTest::gtest_main)
 target_include_directories(lr_lsp_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/lsp/lsp_test_client.h
 target_compile_definitions(lr_lsp_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_lsp_tests PROPERTIES LABELS lsp DISCOVERY_TIMEOUT 60)
+
+# `lightrocks diff` (tests/diff): a git repository built in the test from the shipped models, one
+# commit per kind of change, compared through the library and through the binary; the CI
+# integrations (action.yml, the GitLab template, the pre-commit hooks) parsed and run.
+add_executable(lr_diff_tests diff/diff_test.cc)
+target_link_libraries(lr_diff_tests PRIVATE lr_pipeline_diff lr_reports GTest::gtest_main)
+target_include_directories(lr_diff_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/diff/diff_repo.h
+target_compile_definitions(lr_diff_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_diff_tests PROPERTIES LABELS diff DISCOVERY_TIMEOUT 60)
+add_executable(lr_diff_cli_tests diff/diff_cli_test.cc)
+target_link_libraries(lr_diff_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(lr_diff_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(lr_diff_cli_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LR_BINARY="$<TARGET_FILE:lightrocks>")
+add_dependencies(lr_diff_cli_tests lightrocks lightrocks-verify)
+gtest_discover_tests(lr_diff_cli_tests PROPERTIES LABELS diff DISCOVERY_TIMEOUT 60)
+add_test(NAME Diff.ci_files
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/diff/ci_files_test.py
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:lightrocks>)
+set_tests_properties(Diff.ci_files PROPERTIES LABELS diff SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -10,6 +10,7 @@ find_package(pugixml REQUIRED)
 add_library(lr_verification
   collision_world.cc
   detour.cc
+  ik_closed_form.cc
   kinematic_cell.cc
   kinematics.cc
   link_graph.cc
@@ -20,8 +21,10 @@ add_library(lr_verification
 )
 target_include_directories(lr_verification PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+# Verification reads frontend only (the layering of the folders): the workcell comes resolved
+# (frontend/workcell_value.h), what the models ask of it as KinematicDemands (verify.h).
 target_link_libraries(lr_verification
-  PUBLIC lr_analysis lr_robot_description
+  PUBLIC lr_frontend lr_robot_description
   PRIVATE Eigen3::Eigen fcl ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES} assimp::assimp pugixml::pugixml)
 
 # The robot description loader (internal/urdf_loader.h says what each file reads): a library of

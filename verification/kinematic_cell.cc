@@ -1,6 +1,7 @@
 #include "verification/kinematic_cell.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -75,50 +76,58 @@ bool BoxCorners(const verification::CollisionShape& shape, const Eigen::Isometry
   return true;
 }
 
-// The primitive of a workcell shape item in its own frame (the item's placement is applied by
-// the caller: objects move); mirrors verification::BuildCell, which keeps no such list.
-std::optional<verification::CollisionShape> ShapeOf(const ast::ShapeItem& item) {
-  using verification::Evaluate;
-  verification::CollisionShape shape;
-  auto value = [](const ast::ExprPtr& expr) { return Evaluate(expr.get()).value_or(0); };
-  switch (item.kind) {
-    case ast::ShapeKind::kBox:
-      if (!item.size) return std::nullopt;
-      shape.kind = verification::CollisionShape::Kind::kBox;
-      shape.size = {value(item.size->x), value(item.size->y), value(item.size->z)};
-      return shape;
-    case ast::ShapeKind::kCylinder:
-      shape.kind = verification::CollisionShape::Kind::kCylinder;
-      shape.radius = value(item.radius);
-      shape.length = value(item.length);
-      return shape;
-    case ast::ShapeKind::kSphere:
-      shape.kind = verification::CollisionShape::Kind::kSphere;
-      shape.radius = value(item.radius);
-      return shape;
-    case ast::ShapeKind::kMesh: return std::nullopt;
-  }
-  return std::nullopt;
+// The bits of each joint value: a start that differs in any bit (0.0 and -0.0 too) is another
+// start.
+std::vector<std::uint64_t> BitsOf(const Joints& q) {
+  std::vector<std::uint64_t> bits;
+  bits.reserve(q.size());
+  for (double v : q) bits.push_back(std::bit_cast<std::uint64_t>(v));
+  return bits;
 }
 
 }  // namespace
 
-std::unique_ptr<KinematicCell> KinematicCell::Build(const ast::Workcell& workcell,
-                                                    const std::string& workcell_path,
+std::unique_ptr<KinematicCell> KinematicCell::Build(const WorkcellValue& workcell,
                                                     SourceManager& sources, DiagnosticSink& sink,
                                                     const VerifyOptions& options) {
   std::unique_ptr<KinematicCell> cell(new KinematicCell());
   cell->options_ = options;
-  cell->cell_ = verification::BuildCell(workcell, workcell_path, sources, sink, options);
+  cell->cell_ = verification::BuildCell(workcell, sources, sink, options);
   for (const auto& [name, X_WO] : cell->cell_->objects) cell->object_names_.push_back(name);
-  if (cell->usable()) cell->applied_ = cell->InitialLayout();
+  if (cell->usable()) {
+    cell->applied_ = cell->InitialLayout();
+    cell->SolveCartesianHome(sink);
+    verification::AddNamedStates(*cell->cell_);
+  }
   return cell;
+}
+
+// A Cartesian `home` is solved once, as the pose table solves a Cartesian pose in a cell without
+// a joint `home`: IK from zero joints (clamped into the limits), or from its `near`, preferring a
+// collision-free solution in the cell as the workcell lays it out. Deterministic (the IK is).
+// Without a solution it is LR601 at the pose, and runs start in no known configuration.
+void KinematicCell::SolveCartesianHome(DiagnosticSink& sink) {
+  if (!cell_->cartesian_home) return;
+  const PoseId home = *cell_->cartesian_home;
+  const PoseSolution solution = Solve(home, Joints(dof(), 0.0), InitialLayout());
+  verification::TaughtPose& taught = cell_->poses[IndexOf(home)];
+  if (!solution.reachable) {
+    Diagnostic& d = sink.Report(Code::LR601, taught.span,
+                                "taught pose `home`, where every run starts, is unreachable: " +
+                                    solution.why);
+    d.help = "teach `home` where the arm reaches it, or as joints: `pose home joints (…);`";
+    taught.failed = true;
+    return;
+  }
+  cell_->home = ToEigen(solution.q);
+  cell_->has_home = true;
+  cell_->home_solved = true;
 }
 
 KinematicCell::~KinematicCell() = default;
 
 bool KinematicCell::usable() const { return cell_ && cell_->world != nullptr; }
-const ast::Workcell& KinematicCell::workcell() const { return *cell_->ast; }
+const WorkcellValue& KinematicCell::workcell() const { return cell_->workcell; }
 std::size_t KinematicCell::dof() const { return cell_->kinematics->dof(); }
 
 std::vector<std::string> KinematicCell::joint_names() const {
@@ -143,27 +152,73 @@ std::string KinematicCell::DeviceOf(const InterfaceSymbol& interface) const {
 const std::string& KinematicCell::robot_name() const { return cell_->robot_name; }
 const std::string& KinematicCell::tool_name() const { return cell_->tool_name; }
 
-bool KinematicCell::HasPose(const std::string& name) const { return cell_->poses.contains(name); }
-bool KinematicCell::PoseFailed(const std::string& name) const {
-  return cell_->failed_poses.contains(name);
+std::optional<PoseId> KinematicCell::FindPose(std::string_view name) const {
+  auto it = cell_->pose_ids.find(name);
+  if (it == cell_->pose_ids.end()) return std::nullopt;
+  return it->second;
 }
 
-Span KinematicCell::PoseSpan(const std::string& name) const {
-  auto it = cell_->poses.find(name);
-  return it == cell_->poses.end() ? Span{} : it->second.span;
+const std::string& KinematicCell::PoseName(PoseId pose) const {
+  return cell_->poses.at(IndexOf(pose)).name;
 }
 
-KinematicCell::PoseSolution KinematicCell::Solve(const std::string& pose, const Joints& q_from,
+bool KinematicCell::HasPose(PoseId pose) const { return cell_->poses.at(IndexOf(pose)).usable; }
+bool KinematicCell::HasPose(std::string_view name) const {
+  const verification::TaughtPose* taught = cell_->Find(name);
+  return taught != nullptr && taught->usable;
+}
+
+bool KinematicCell::PoseFailed(PoseId pose) const { return cell_->poses.at(IndexOf(pose)).failed; }
+bool KinematicCell::PoseFailed(std::string_view name) const {
+  const verification::TaughtPose* taught = cell_->Find(name);
+  return taught != nullptr && taught->failed;
+}
+
+Span KinematicCell::PoseSpan(PoseId pose) const { return cell_->poses.at(IndexOf(pose)).span; }
+Span KinematicCell::PoseSpan(std::string_view name) const {
+  const verification::TaughtPose* taught = cell_->Find(name);
+  return taught == nullptr ? Span{} : taught->span;
+}
+
+KinematicCell::PoseSolution KinematicCell::Solve(std::string_view pose, const Joints& q_from,
                                                  const ObjectLayout& layout) {
-  PoseSolution solution;
-  auto it = cell_->poses.find(pose);
-  if (it == cell_->poses.end()) {
-    solution.why = "the workcell teaches no pose `" + pose + "`";
+  const std::optional<PoseId> id = FindPose(pose);
+  if (!id || !HasPose(*id)) {
+    PoseSolution solution;
+    solution.why = "the workcell teaches no pose `" + std::string(pose) + "`";
     return solution;
   }
+  return Solve(*id, q_from, layout);
+}
+
+KinematicCell::PoseSolution KinematicCell::Solve(PoseId pose, const Joints& q_from,
+                                                 const ObjectLayout& layout) {
+  const verification::TaughtPose& taught = cell_->poses.at(IndexOf(pose));
+  if (!taught.usable) {
+    throw std::invalid_argument("KinematicCell::Solve: pose `" + taught.name +
+                                "` cannot be used (HasPose is false)");
+  }
+  // A joint pose, and a Cartesian one with `near`, does not depend on where the robot comes
+  // from.
+  const bool from_matters = !taught.joints && !taught.near;
+  auto& solved = solutions_[{pose, from_matters ? BitsOf(q_from) : std::vector<std::uint64_t>{}}];
+  for (const auto& [known_layout, solution] : solved) {
+    if (known_layout == layout) {
+      ++solve_stats_.reused;
+      return solution;
+    }
+  }
+  ++solve_stats_.solved;
+  solved.emplace_back(layout, SolveUncached(pose, q_from, layout));
+  return solved.back().second;
+}
+
+KinematicCell::PoseSolution KinematicCell::SolveUncached(PoseId pose, const Joints& q_from,
+                                                         const ObjectLayout& layout) {
+  PoseSolution solution;
   Apply(layout);
   const auto& kin = *cell_->kinematics;
-  const verification::TaughtPose& taught = it->second;
+  const verification::TaughtPose& taught = cell_->poses[IndexOf(pose)];
   if (taught.joints) {
     for (Eigen::Index j = 0; j < taught.q.size(); ++j) {
       if (taught.q[j] < kin.lower()[j] - 1e-9 || taught.q[j] > kin.upper()[j] + 1e-9) {
@@ -211,11 +266,10 @@ Placement KinematicCell::Tcp(const Joints& q) const {
   return ToPlacement(cell_->kinematics->X_WT(ToEigen(q)));
 }
 
-bool KinematicCell::AtPose(const Joints& q, const std::string& pose) const {
-  auto it = cell_->poses.find(pose);
-  if (it == cell_->poses.end()) return false;
+bool KinematicCell::AtPose(const Joints& q, PoseId pose) const {
+  const verification::TaughtPose& taught = cell_->poses.at(IndexOf(pose));
   const auto& kin = *cell_->kinematics;
-  const Eigen::Isometry3d target = it->second.joints ? kin.X_WT(it->second.q) : it->second.X_WT;
+  const Eigen::Isometry3d target = taught.joints ? kin.X_WT(taught.q) : taught.X_WT;
   const Eigen::Isometry3d here = kin.X_WT(ToEigen(q));
   const double distance = (target.translation() - here.translation()).norm();
   const double angle = Eigen::AngleAxisd(target.linear().transpose() * here.linear()).angle();
@@ -357,11 +411,10 @@ MotionResult KinematicCell::Ptp(const Joints& q0, const Joints& q1, const Object
   return Finish(q0, std::move(result));
 }
 
-MotionResult KinematicCell::Lin(const Joints& q0, const std::string& pose,
-                                const ObjectLayout& layout) {
+MotionResult KinematicCell::Lin(const Joints& q0, PoseId pose, const ObjectLayout& layout) {
   Apply(layout);
   const auto& kin = *cell_->kinematics;
-  const verification::TaughtPose& taught = cell_->poses.at(pose);
+  const verification::TaughtPose& taught = cell_->poses.at(IndexOf(pose));
   const Eigen::Isometry3d target = taught.joints ? kin.X_WT(taught.q) : taught.X_WT;
   verification::MotionOptions options;
   options.resolution = options_.resolution;
@@ -472,14 +525,14 @@ std::vector<BodyOutline> KinematicCell::Outlines(const Joints& q, const ObjectLa
       }
     }
   }
-  for (const ast::WorkcellItem& item : cell_->ast->items) {
-    const auto* shape_item = std::get_if<ast::ShapeItem>(&item.item);
-    if (shape_item == nullptr || cell_->left_out.contains(shape_item->name.name)) continue;
-    const std::optional<verification::CollisionShape> shape = ShapeOf(*shape_item);
-    if (!shape) continue;
-    BodyOutline body{shape_item->name.name, BodyOutline::Kind::kObstacle, {}};
+  const WorkcellValue& workcell = cell_->workcell;
+  for (std::size_t b = 0; b < workcell.bodies.size() && b < cell_->shapes.size(); ++b) {
+    const WorkcellBody& item = workcell.bodies[b];
+    const std::optional<verification::CollisionShape>& shape = cell_->shapes[b];
+    if (!shape || shape->kind == verification::CollisionShape::Kind::kMesh) continue;
+    BodyOutline body{item.name.name, BodyOutline::Kind::kObstacle, {}};
     Eigen::Isometry3d X_WO = cell_->world->BodyPose(body.name);
-    if (shape_item->movable) {
+    if (item.movable) {
       body.kind = BodyOutline::Kind::kObject;
       for (std::size_t i = 0; i < object_names_.size(); ++i) {
         if (object_names_[i] != body.name) continue;

@@ -2,18 +2,23 @@
 /// A workcell built into a robot, a tool and a collision world, seen through plain types: joint
 /// vectors and placements instead of Eigen, names instead of FCL objects. The simulation
 /// (sim/) drives it; `Verify` (verify.h) checks taught poses in it. docs/verification.md gives
-/// the semantics of every query. No Eigen, FCL or OMPL in this header.
+/// the semantics of every query. It is built from the workcell's resolved value
+/// (frontend/workcell_value.h) and keeps its taught poses by the value's `PoseId`s, the SRDF
+/// group states after them. No Eigen, FCL or OMPL in this header.
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
-#include "frontend/ast.h"
 #include "frontend/diagnostic.h"
 #include "frontend/symbol_table.h"
+#include "frontend/workcell_value.h"
 #include "verification/verify_options.h"
 
 namespace lr {
@@ -83,10 +88,11 @@ struct BodyOutline {
 
 class KinematicCell {
  public:
-  /// Reads the robot and tool and builds the world; problems are LR610 findings. `usable()` is
-  /// false when the robot could not be read.
-  static std::unique_ptr<KinematicCell> Build(const ast::Workcell& workcell,
-                                              const std::string& workcell_path,
+  /// Reads the robot and tool the resolved `workcell` names (its files relative to its path) and
+  /// builds the world; problems are LR610 findings, a Cartesian `home` without IK solution
+  /// LR601. `usable()` is false when the robot could not be read. The cell keeps a copy of
+  /// `workcell`.
+  static std::unique_ptr<KinematicCell> Build(const WorkcellValue& workcell,
                                               SourceManager& sources, DiagnosticSink& sink,
                                               const VerifyOptions& options);
   ~KinematicCell();
@@ -94,7 +100,8 @@ class KinematicCell {
   KinematicCell& operator=(const KinematicCell&) = delete;
 
   bool usable() const;
-  const ast::Workcell& workcell() const;
+  /// What the cell was built from.
+  const WorkcellValue& workcell() const;
   const VerifyOptions& options() const { return options_; }
   std::size_t dof() const;
   std::vector<std::string> joint_names() const;
@@ -107,22 +114,41 @@ class KinematicCell {
   const std::string& robot_name() const;
   const std::string& tool_name() const;
 
-  bool HasPose(const std::string& name) const;
+  /// The taught pose (of the workcell, or an SRDF group state) of that name, usable or not.
+  std::optional<PoseId> FindPose(std::string_view name) const;
+  const std::string& PoseName(PoseId pose) const;
+  /// True for a taught pose whose values can be used (a motion can go there).
+  bool HasPose(PoseId pose) const;
+  bool HasPose(std::string_view name) const;
   /// True for a pose the workcell teaches that cannot be used; its finding is at the workcell
   /// (LR610: joint count, a value that is no finite number; LR601: a Cartesian `home` without IK
   /// solution). Motions to it are not checked.
-  bool PoseFailed(const std::string& name) const;
-  /// The `pose` item in the workcell, for notes.
-  Span PoseSpan(const std::string& name) const;
+  bool PoseFailed(PoseId pose) const;
+  bool PoseFailed(std::string_view name) const;
+  /// The `pose` item in the workcell (or the SRDF `<group_state>`), for notes.
+  Span PoseSpan(PoseId pose) const;
+  Span PoseSpan(std::string_view name) const;
   struct PoseSolution {
     bool reachable = false;
     bool collision_free = false;
     Joints q;
     std::string why;  // when not reachable
   };
-  /// The configuration for a taught pose coming from `q_from` (IK for a Cartesian pose,
-  /// preferring collision-free solutions in `layout`).
-  PoseSolution Solve(const std::string& pose, const Joints& q_from, const ObjectLayout& layout);
+  /// The configuration for a taught pose coming from `q_from` (IK for a Cartesian pose from
+  /// `q_from`, or from its `near` joints, preferring collision-free solutions in `layout`).
+  /// Solved once per pose, start and layout: a second call with the same three (bit for bit)
+  /// returns the first answer (`solve_stats()`). @pre `HasPose(pose)`.
+  PoseSolution Solve(PoseId pose, const Joints& q_from, const ObjectLayout& layout);
+  /// By name, for callers that hold one (an editor's hover): "the workcell teaches no pose" for
+  /// a name that is no usable pose.
+  PoseSolution Solve(std::string_view pose, const Joints& q_from, const ObjectLayout& layout);
+  /// How often `Solve` ran the IK (or, for a joint pose, the collision check) and how often it
+  /// answered from what it had solved before.
+  struct SolveStats {
+    std::size_t solved = 0;
+    std::size_t reused = 0;
+  };
+  const SolveStats& solve_stats() const { return solve_stats_; }
   /// A joint within the configured margin of a limit (LR608).
   struct TightJoint {
     std::string joint;
@@ -133,8 +159,8 @@ class KinematicCell {
   std::vector<TightJoint> TightJoints(const Joints& q) const;
   /// The TCP in the world.
   Placement Tcp(const Joints& q) const;
-  /// True when the TCP at `q` is at the taught pose (0.1 mm, 0.01°).
-  bool AtPose(const Joints& q, const std::string& pose) const;
+  /// True when the TCP at `q` is at the taught pose (0.1 mm, 0.01°). @pre `HasPose(pose)`.
+  bool AtPose(const Joints& q, PoseId pose) const;
 
   const std::vector<std::string>& object_names() const { return object_names_; }
   ObjectLayout InitialLayout() const;
@@ -151,7 +177,8 @@ class KinematicCell {
 
   /// Motions as docs/verification.md "What is checked" defines them, in `layout`.
   MotionResult Ptp(const Joints& q0, const Joints& q1, const ObjectLayout& layout);
-  MotionResult Lin(const Joints& q0, const std::string& pose, const ObjectLayout& layout);
+  /// @pre `HasPose(pose)`.
+  MotionResult Lin(const Joints& q0, PoseId pose, const ObjectLayout& layout);
   /// `axis` 0, 1, 2: the TCP's x, y or z axis.
   MotionResult Compliant(const Joints& q0, double translation, double rotation, int axis,
                          const ObjectLayout& layout);
@@ -188,12 +215,21 @@ class KinematicCell {
   /// What the collision world holds in `layout`, hashed: the context of a detour's seed.
   std::uint64_t LayoutHash(const ObjectLayout& layout) const;
   MotionResult Finish(const Joints& q0, MotionResult result) const;
+  PoseSolution SolveUncached(PoseId pose, const Joints& q_from, const ObjectLayout& layout);
+  /// A Cartesian `home` solved once from zero joints (or its `near`), LR601 without solution.
+  void SolveCartesianHome(DiagnosticSink& sink);
 
   std::unique_ptr<verification::Cell> cell_;
   std::unique_ptr<verification::SelfCollisionSampler> sampler_;  // made on first use
   VerifyOptions options_;
   std::vector<std::string> object_names_;
   ObjectLayout applied_;  // what the collision world currently holds
+  /// Solve's answers by pose and start (the start's bits; empty where it does not matter), then
+  /// by layout.
+  std::map<std::pair<PoseId, std::vector<std::uint64_t>>,
+           std::vector<std::pair<ObjectLayout, PoseSolution>>>
+      solutions_;
+  SolveStats solve_stats_;
 };
 
 }  // namespace lr

@@ -81,11 +81,6 @@ class Machine {
                const std::vector<Value>& args) const;
 
  private:
-  struct MotionVerdict {
-    bool ok = true;
-    Joints q_end;
-    double duration = 0;
-  };
   Advance Propagate(State next, int child, std::string outcome);
   std::optional<std::string> Enter(State& state, int target,
                                    const std::vector<StatechartBinding>& bindings,
@@ -96,15 +91,16 @@ class Machine {
   void Move(const State& state, const std::string& kind, const CallSite& call,
             const std::vector<Value>& args, const std::vector<WitnessStep>& witness,
             Execution& execution);
-  /// A motion the simulation could not check (a row in the motion table).
-  void Unchecked(const State& state, const std::string& kind, const std::string& to,
-                 const std::string& held, const std::string& why);
-  void ReportMotion(const State& state, const std::string& kind, const std::string& to,
-                    Span at, const MotionResult& result, const Joints& q_target,
+  /// A motion the simulation could not check (a row in the motion table, once per place,
+  /// start, target, held object and reason).
+  void Unchecked(const State& state, MotionKind kind, const std::string& to,
+                 const std::string& held, UncheckedReason why);
+  void ReportMotion(const State& state, const std::string& kind, PoseId to, Span at,
+                    const MotionResult& result, const Joints& q_target,
                     const ObjectLayout& layout, const std::vector<WitnessStep>& witness);
   /// LR608 at the configuration a motion to `target` ends in, for the joints near a limit there
   /// that the pose table's configuration (solved from `home`) keeps clear.
-  void CheckJointMargins(const State& state, const std::string& target, const Joints& q, Span at,
+  void CheckJointMargins(const State& state, PoseId target, const Joints& q, Span at,
                          const std::vector<WitnessStep>& witness);
   Diagnostic* Report(Code code, Span span, const std::string& message,
                      const std::vector<WitnessStep>& witness, const State& state);
@@ -121,7 +117,6 @@ class Machine {
   std::set<std::string> reported_;                            // findings already given
   std::set<std::string> unchecked_;                           // rows of unchecked motions
   std::map<std::string, MotionResult> motions_;               // checked motions by key
-  std::map<std::string, Joints> taught_q_;                    // pose -> the pose table's solution
   Joints start_q_;
 };
 

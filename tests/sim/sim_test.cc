@@ -10,8 +10,8 @@
 #include <set>
 #include <sstream>
 
-#include "cli/commands.h"
 #include "pipeline/check.h"
+#include "pipeline/kinematic.h"
 #include "sim/simulated_robot.h"
 #include "sim/simulation.h"
 #include "sim/trace.h"
@@ -301,27 +301,23 @@ TEST(Simulation, CompliantMotionTurnsAboutTheAxisItsStereotypeNames) {
   EXPECT_LT(std::abs(dot), 0.9999);
 }
 
-std::string SimulateToTrace(const std::string& trace_path) {
-  SimulateCommandOptions options;
-  options.model = "ScrewAssembly";
-  options.verify.explore = "first";
-  options.verify.check.check.paths = {kSource + "/models/assembly/screwing",
-                                      kSource + "/models/assembly/common"};
-  options.verify.check.check.roots = {kSource + "/models"};
-  options.verify.check.check.workcell = kSource + "/models/cells/ScrewCell.workcell";
-  options.verify.check.check.paths.push_back(options.verify.check.check.workcell);
-  options.trace = trace_path;
-  std::ostringstream out, err;
-  EXPECT_EQ(RunSimulateCommand(options, out, err), 0) << out.str() << err.str();
-  std::ifstream in(trace_path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+// The trace `simulate --explore first --trace FILE` writes, from the pipeline's simulation.
+std::string SimulateToTrace() {
+  const std::string workcell = kSource + "/models/cells/ScrewCell.workcell";
+  KinematicOptions options = KinematicOptionsFor(
+      {kSource + "/models/assembly/screwing", kSource + "/models/assembly/common", workcell},
+      {kSource + "/models"}, workcell);
+  options.sim.mode = SimOptions::Mode::kFirst;
+  const KinematicResult k = RunSimulation(options, "ScrewAssembly");
+  EXPECT_TRUE(k.ok()) << k.problem_message;
+  EXPECT_EQ(k.run->error_count(), 0u);
+  if (!k.ok() || k.cell == nullptr || !k.cell->usable()) return {};
+  return TraceJsonLines(k.simulations.front(), k.cell->joint_names());
 }
 
 TEST(Simulation, TraceIsDeterministicJsonLines) {
-  const fs::path dir = fs::temp_directory_path() / "lr-sim-trace";
-  fs::create_directories(dir);
-  const std::string a = SimulateToTrace((dir / "a.jsonl").string());
-  const std::string b = SimulateToTrace((dir / "b.jsonl").string());
+  const std::string a = SimulateToTrace();
+  const std::string b = SimulateToTrace();
   EXPECT_EQ(a, b);
   std::istringstream lines(a);
   std::vector<nlohmann::json> parsed;
@@ -338,7 +334,6 @@ TEST(Simulation, TraceIsDeterministicJsonLines) {
     EXPECT_TRUE(first.contains(field)) << field;
   }
   EXPECT_EQ(first["tcp"]["quaternion"].size(), 4u);
-  fs::remove_all(dir);
 }
 
 // The simulated robot under a program driven by hand, step by step as generated code drives it
@@ -470,7 +465,7 @@ TEST(Near, FixesTheIkBranchWhereverTheRobotComesFrom) {
   // Both reach the same TCP (re-checked by FK).
   const Placement a = cell.Tcp(free.q), b = cell.Tcp(near.q);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.position[k], b.position[k], 1e-4);
-  EXPECT_TRUE(cell.AtPose(near.q, "front"));
+  EXPECT_TRUE(cell.AtPose(near.q, *cell.FindPose("front")));
 }
 
 TEST(JointMargins, AreCheckedWhereThePathLeavesTheRobotNotOnlyInThePoseTable) {
@@ -494,7 +489,7 @@ TEST(JointMargins, AreCheckedWhereThePathLeavesTheRobotNotOnlyInThePoseTable) {
       << margin->message;
   ASSERT_EQ(margin->joints.size(), 7u);
   EXPECT_GT(margin->joints[0], 165 * M_PI / 180);
-  EXPECT_TRUE(cell.AtPose(margin->joints, "front"));
+  EXPECT_TRUE(cell.AtPose(margin->joints, *cell.FindPose("front")));
   const std::vector<std::string> codes = bench.Codes();
   EXPECT_EQ(std::count(codes.begin(), codes.end(), "LR608"), 1) << testing::PrintToString(codes);
 }

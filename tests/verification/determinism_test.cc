@@ -1,6 +1,7 @@
-// `lightrocks verify` gives the same bytes for the same inputs: detours are searched with OMPL
-// seeded from each query and bounded by iterations, never by time, so neither the machine's
-// load nor the queries asked before change a finding (docs/verification.md, How).
+// The verification (pipeline/kinematic.h, what `lightrocks verify` runs) gives the same bytes
+// for the same inputs: detours are searched with OMPL seeded from each query and bounded by
+// iterations, never by time, so neither the machine's load nor the queries asked before change
+// a finding (docs/verification.md, How). And a taught pose is solved once per start.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,8 +11,11 @@
 #include <thread>
 #include <vector>
 
-#include "cli/commands.h"
 #include "pipeline/check.h"
+#include "pipeline/kinematic.h"
+#include "reports/json_report.h"
+#include "reports/kinematic_tables.h"
+#include "reports/text_report.h"
 #include "verification/verify.h"
 
 namespace lr {
@@ -20,24 +24,20 @@ namespace {
 const std::string kSource = LR_SOURCE_DIR;
 
 struct Rendered {
-  int status = -1;
+  std::size_t errors = 0;
   std::string text;  // the findings and tables as `--format text` writes them
-  std::string json;  // the same run as `--format json`
+  std::string json;  // the findings as `--format json` writes them
 };
 
 Rendered Verify(const std::string& workcell, const std::string& models) {
-  VerifyCommandOptions options;
-  options.check.check.paths = {kSource + "/" + models};
-  options.check.check.roots = {kSource + "/models"};
-  options.check.check.workcell = kSource + "/" + workcell;
+  const KinematicResult k = RunVerification(
+      KinematicOptionsFor({kSource + "/" + models}, {kSource + "/models"}, kSource + "/" + workcell));
+  const CheckRun& run = *k.run;
   Rendered rendered;
-  std::ostringstream text, json, err;
-  options.check.format = OutputFormat::kText;
-  rendered.status = RunVerifyCommand(options, text, err);
-  options.check.format = OutputFormat::kJson;
-  RunVerifyCommand(options, json, err);
-  rendered.text = text.str();
-  rendered.json = json.str();
+  rendered.errors = run.error_count();
+  rendered.text = RenderText(run.diagnostics, run.models.sources) + RenderVerifyTables(k.report) +
+                  RenderSimulationTable(k.simulations);
+  rendered.json = RenderJson(run.diagnostics, run.models.sources, run.requested_files);
   return rendered;
 }
 
@@ -93,7 +93,7 @@ TEST(VerifyDeterminism, DetourFindingsAreByteIdenticalUnderFullCpuLoad) {
       CpuHog hog;
       loaded = Verify(cell, models);
     }
-    EXPECT_EQ(loaded.status, quiet.status) << cell;
+    EXPECT_EQ(loaded.errors, quiet.errors) << cell;
     EXPECT_EQ(loaded.text, quiet.text) << cell;
     EXPECT_EQ(loaded.json, quiet.json) << cell;
   }
@@ -151,6 +151,47 @@ TEST(VerifyDeterminism, ADetourDoesNotDependOnTheQueriesBeforeIt) {
   second->Detour(home, over.q, layout);
   EXPECT_EQ(second->Detour(right.q, left.q, layout), back);
   EXPECT_EQ(second->Detour(left.q, right.q, layout), first);
+}
+
+// A taught pose is solved once per starting configuration (and object layout): the pose table,
+// the simulation's first motion from `home` and its joint-margin check at the end of that motion
+// ask the same question, and the cell answers it once.
+TEST(VerifyPoseSolutions, APoseIsSolvedOncePerStart) {
+  KinematicResult k = RunVerification(KinematicOptionsFor(
+      {kSource + "/models/assembly/screwing"}, {kSource + "/models"},
+      kSource + "/models/cells/ScrewCell.workcell"));
+  ASSERT_TRUE(k.ok()) << k.problem_message;
+  ASSERT_TRUE(k.cell != nullptr && k.cell->usable());
+  KinematicCell& cell = *k.cell;
+  const KinematicCell::SolveStats after_run = cell.solve_stats();
+  // ScrewAssembly moves from `home` to `aboveScrew` first: that motion's target and the pose
+  // table's row of `aboveScrew` are one solve.
+  EXPECT_GT(after_run.solved, 0u);
+  EXPECT_GE(after_run.reused, 2u) << after_run.solved << " solved";
+
+  const Joints home = *cell.home();
+  const ObjectLayout layout = cell.InitialLayout();
+  const std::optional<PoseId> above = cell.FindPose("aboveScrew");
+  ASSERT_TRUE(above.has_value());
+  const KinematicCell::PoseSolution again = cell.Solve(*above, home, layout);
+  EXPECT_EQ(cell.solve_stats().solved, after_run.solved);
+  EXPECT_EQ(cell.solve_stats().reused, after_run.reused + 1);
+  // The same answer as the pose table's.
+  const auto row = std::find_if(k.report.poses.begin(), k.report.poses.end(),
+                                [](const PoseRow& r) { return r.pose == "aboveScrew"; });
+  ASSERT_NE(row, k.report.poses.end());
+  EXPECT_EQ(again.q, row->q);
+  // Another start is another question; asked twice, it is solved once.
+  const KinematicCell::PoseSolution from_above = cell.Solve(*above, again.q, layout);
+  EXPECT_EQ(cell.solve_stats().solved, after_run.solved + 1);
+  EXPECT_EQ(cell.Solve(*above, again.q, layout).q, from_above.q);
+  EXPECT_EQ(cell.solve_stats().solved, after_run.solved + 1);
+  // So is another layout: the screw held in the gripper (a collision-free solution is preferred
+  // with what the tool holds).
+  ObjectLayout holding = layout;
+  holding.held = 0;
+  cell.Solve(*above, home, holding);
+  EXPECT_EQ(cell.solve_stats().solved, after_run.solved + 2);
 }
 
 }  // namespace

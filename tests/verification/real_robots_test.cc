@@ -17,10 +17,11 @@
 #include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
 #include "pipeline/check.h"
+#include "pipeline/kinematic.h"
+#include "reports/kinematic_tables.h"
+#include "reports/text_report.h"
 #include "verification/internal/kinematics.h"
 #include "verification/internal/workcell_world.h"
 #include "verification/kinematic_cell.h"
@@ -139,19 +140,22 @@ std::unique_ptr<BuiltCell> Build(const fs::path& path) {
   return built;
 }
 
-nlohmann::json VerifyJson(const fs::path& path, double* seconds) {
-  VerifyCommandOptions options;
-  options.check.check.paths = {kFixtures + "/demo"};
-  options.check.check.roots = {kFixtures};
-  options.check.check.workcell = path.string();
-  options.check.format = OutputFormat::kJson;
-  for (const auto& [name, dir] : Packages()) options.packages.push_back(name + "=" + dir);
-  std::ostringstream out, err;
+// `verify` of the demo models in the workcell at `path` (the pipeline's, pipeline/kinematic.h).
+KinematicResult VerifyCell(const fs::path& path, double* seconds) {
+  KinematicOptions options = KinematicOptionsFor({kFixtures + "/demo"}, {kFixtures}, path.string());
+  options.verify.packages = Packages();
   const auto start = std::chrono::steady_clock::now();
-  RunVerifyCommand(options, out, err);
+  KinematicResult k = RunVerification(options);
   *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return nlohmann::json::parse(out.str(), nullptr, false);
+  return k;
 }
+
+// The findings and tables as `verify` prints them, for failure messages.
+std::string Dump(const KinematicResult& k) {
+  return RenderText(k.run->diagnostics, k.run->models.sources) + RenderVerifyTables(k.report);
+}
+
+std::string CodeOf(const Diagnostic& d) { return std::string(Info(d.code).name); }
 
 double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
@@ -208,9 +212,9 @@ void CheckSetup(const RealSetup& s) {
   for (const auto& [name, X] : taught) poses += CartesianItem(name, X);
   const fs::path path = WriteCell(s.name, "cell", Workcell(s, poses, post));
   double seconds = 0;
-  const nlohmann::json report = VerifyJson(path, &seconds);
-  ASSERT_TRUE(report.is_object()) << path;
-  const std::string dump = report.dump(1);
+  const KinematicResult report = VerifyCell(path, &seconds);
+  ASSERT_TRUE(report.ok()) << path << ": " << report.problem_message;
+  const std::string dump = Dump(report);
   // About 0.3-2.5 s on the 2-core build machine; the bound leaves room for a loaded machine.
   EXPECT_LT(seconds, 10.0) << "verify took " << seconds << " s";
 
@@ -223,8 +227,8 @@ void CheckSetup(const RealSetup& s) {
   }
   const std::regex pair_re("`([^`]+)` (?:collides )?with `([^`]+)`");
   bool far = false, over = false, cross = false, lr617 = false;
-  for (const auto& finding : report["findings"]) {
-    const std::string code = finding["code"], message = finding["message"];
+  for (const Diagnostic& finding : report.run->diagnostics) {
+    const std::string code = CodeOf(finding), message = finding.message;
     if (code == "LR602" || code == "LR603") {
       std::smatch m;
       for (auto it = std::sregex_iterator(message.begin(), message.end(), pair_re);
@@ -245,8 +249,7 @@ void CheckSetup(const RealSetup& s) {
     if (code == "LR601" && message.find("`over`") != std::string::npos) over = true;
     if (code == "LR603" && message.find("from `left` to `right`") != std::string::npos) {
       cross = true;
-      EXPECT_NE(finding["help"].get<std::string>().find("via joints"), std::string::npos)
-          << finding.dump(1);
+      EXPECT_NE(finding.help.value_or("").find("via joints"), std::string::npos) << message;
     }
     if (code == "LR617") lr617 = true;
     if (code == "LR610") ADD_FAILURE() << message;
@@ -258,13 +261,13 @@ void CheckSetup(const RealSetup& s) {
 
   // The IK answers, re-checked by our forward kinematics.
   std::set<std::string> solved;
-  for (const auto& row : report["results"]["poses"]) {
-    const std::string name = row["pose"];
+  for (const PoseRow& row : report.report.poses) {
+    const std::string& name = row.pose;
     if (!taught.count(name)) continue;
-    EXPECT_EQ(row["verdict"], "ok") << row.dump();
-    Joints q = row["joints"].get<Joints>();
-    ASSERT_EQ(q.size(), 7u) << row.dump();
-    EXPECT_LE(Distance(cell.Tcp(q).position, taught[name].position), 1e-4) << row.dump();
+    EXPECT_EQ(row.verdict, PoseVerdict::kOk) << name << ": " << PoseVerdictText(row.verdict);
+    const Joints& q = row.q;
+    ASSERT_EQ(q.size(), 7u) << name;
+    EXPECT_LE(Distance(cell.Tcp(q).position, taught[name].position), 1e-4) << name;
     solved.insert(name);
   }
   EXPECT_EQ(solved.size(), 3u) << dump;
@@ -380,35 +383,35 @@ TEST(RealRobots, OverlappingPairSaysHowOftenItCollides) {
   const std::string poses = JointsItem("home", s.home) + JointsItem("p1", s.p1) +
                             JointsItem("p2", s.p2) + JointsItem("p3", s.p3);
   double seconds = 0;
-  const nlohmann::json out = VerifyJson(WriteCell(s.name, "cell", Workcell(s, poses, "")), &seconds);
-  ASSERT_TRUE(out.is_object());
+  const KinematicResult out = VerifyCell(WriteCell(s.name, "cell", Workcell(s, poses, "")), &seconds);
+  ASSERT_TRUE(out.ok()) << out.problem_message;
   bool rate_note = false, typo = false;
-  for (const auto& finding : out["findings"]) {
-    const std::string code = finding["code"];
+  for (const Diagnostic& finding : out.run->diagnostics) {
+    const std::string code = CodeOf(finding);
     if (code == "LR105") {
-      typo = finding["message"].get<std::string>().find("`iiwa_lnk_7`") != std::string::npos &&
-             finding["help"] == "did you mean `iiwa_link_7`?";
+      typo = finding.message.find("`iiwa_lnk_7`") != std::string::npos &&
+             finding.help == "did you mean `iiwa_link_7`?";
     }
     if (code != "LR602") continue;
-    EXPECT_NE(finding["message"].get<std::string>().find("mm deep"), std::string::npos);
-    EXPECT_EQ(finding["joints"].size(), 7u);  // the configuration, in rad
-    for (const auto& note : finding["notes"]) {
-      const std::string text = note["message"];
+    EXPECT_NE(finding.message.find("mm deep"), std::string::npos);
+    EXPECT_EQ(finding.joints.size(), 7u);  // the configuration, in rad
+    for (const DiagnosticNote& note : finding.notes) {
+      const std::string& text = note.message;
       if (text.find("`iiwa_link_5` and `iiwa_link_7` collide in") != std::string::npos &&
           text.find("% of random configurations") != std::string::npos) {
         rate_note = true;
       }
     }
-    EXPECT_NE(finding["help"].get<std::string>().find("allow iiwa_link_5 with iiwa_link_7;"),
+    EXPECT_NE(finding.help.value_or("").find("allow iiwa_link_5 with iiwa_link_7;"),
               std::string::npos);
   }
-  EXPECT_TRUE(rate_note) << out.dump(1);
-  EXPECT_TRUE(typo) << out.dump(1);
+  EXPECT_TRUE(rate_note) << Dump(out);
+  EXPECT_TRUE(typo) << Dump(out);
   // The pose table shows the depth of the colliding pair, never a clearance.
-  for (const auto& row : out["results"]["poses"]) {
-    if (row["verdict"] != "collides") continue;
-    EXPECT_TRUE(row["clearance"].is_null());
-    EXPECT_GT(row["penetration"].get<double>(), 0.0);
+  for (const PoseRow& row : out.report.poses) {
+    if (row.verdict != PoseVerdict::kCollides) continue;
+    EXPECT_FALSE(std::isfinite(row.clearance));
+    EXPECT_GT(row.penetration, 0.0);
   }
 }
 

@@ -1,46 +1,51 @@
-// Golden findings of `lightrocks verify` on the faulty workcells in models/examples/faulty, and
-// the shipped case studies verifying clean on every simulated path.
+// Golden findings of the verification (pipeline/kinematic.h, what `lightrocks verify` runs) on
+// the faulty workcells in models/examples/faulty, and the shipped case studies verifying clean
+// on every simulated path. The command line's own behaviour is tests/cli's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
-#include "cli/commands.h"
+#include "pipeline/kinematic.h"
+#include "reports/kinematic_tables.h"
 #include "reports/location.h"
+#include "reports/text_report.h"
 
 namespace lr {
 namespace {
 
+// What the pipeline's verification (pipeline/kinematic.h) found, as a test reads it.
 struct Outcome {
-  int status;
+  int status;            // 1 with an error among the findings, else 0 (as `verify` exits)
   std::string findings;  // "path:line:col: severity[code]" lines
-  std::string text;
+  std::string text;      // the findings and tables as `verify` prints them, for messages
+  KinematicResult result;
 };
 
-// Runs `options` for JSON (the exit status and text) and for text, whose findings become
-// "path:line:col: severity[code]" lines with the paths relative to the first of `prefixes` that
-// starts them. Pulling code and place out of the text format keeps a failing test readable.
-// The lines are grouped by prefix, in the tool's order within each: the tool orders files by
-// their full path, so between two trees the order would depend on where the checkout lives.
-Outcome RunVerify(VerifyCommandOptions options, const std::vector<std::string>& prefixes) {
-  options.check.format = OutputFormat::kJson;
-  std::ostringstream out, err;
+// Runs `options`; the findings become "path:line:col: severity[code]" lines with the paths
+// relative to the first of `prefixes` that starts them. Pulling code and place out of the
+// findings keeps a failing test readable. The lines are grouped by prefix, in the pipeline's
+// order within each: it orders files by their full path, so between two trees the order would
+// depend on where the checkout lives.
+Outcome RunVerify(const KinematicOptions& options, const std::vector<std::string>& prefixes) {
   Outcome outcome;
-  outcome.status = RunVerifyCommand(options, out, err);
-  outcome.text = out.str() + err.str();
-  options.check.format = OutputFormat::kText;
-  std::ostringstream text;
-  RunVerifyCommand(options, text, err);
+  outcome.result = RunVerification(options);
+  const CheckRun& run = *outcome.result.run;
+  outcome.status = run.error_count() > 0 ? 1 : 0;
+  outcome.text = RenderText(run.diagnostics, run.models.sources) +
+                 RenderVerifyTables(outcome.result.report) +
+                 RenderSimulationTable(outcome.result.simulations);
   std::vector<std::string> by_prefix(prefixes.size());
-  std::istringstream lines(text.str());
-  for (std::string line; std::getline(lines, line);) {
-    const auto bracket = line.find("]: ");
-    if (bracket == std::string::npos) continue;
+  for (const Diagnostic& d : run.diagnostics) {
+    const std::string line = FormatLocation(run.models.sources, d.span) + ": " +
+                             std::string(SeverityName(d.severity)) + "[" +
+                             std::string(Info(d.code).name) + "]";
     for (std::size_t i = 0; i < prefixes.size(); ++i) {
       if (line.rfind(prefixes[i], 0) == 0) {
-        by_prefix[i] += line.substr(prefixes[i].size(), bracket + 1 - prefixes[i].size()) + "\n";
+        by_prefix[i] += line.substr(prefixes[i].size()) + "\n";
         break;
       }
     }
@@ -50,11 +55,29 @@ Outcome RunVerify(VerifyCommandOptions options, const std::vector<std::string>& 
 }
 
 Outcome Verify(const std::string& workcell, const std::string& models) {
-  VerifyCommandOptions options;
-  options.check.check.paths = {std::string(LR_SOURCE_DIR) + "/" + models};
-  options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models"};
-  options.check.check.workcell = std::string(LR_SOURCE_DIR) + "/" + workcell;
-  return RunVerify(options, {std::string(LR_SOURCE_DIR) + "/"});
+  return RunVerify(KinematicOptionsFor({std::string(LR_SOURCE_DIR) + "/" + models},
+                                       {std::string(LR_SOURCE_DIR) + "/models"},
+                                       std::string(LR_SOURCE_DIR) + "/" + workcell),
+                   {std::string(LR_SOURCE_DIR) + "/"});
+}
+
+std::size_t MotionsChecked(const Outcome& outcome) {
+  std::size_t checked = 0;
+  for (const SimulationReport& r : outcome.result.simulations) checked += r.motions_checked;
+  return checked;
+}
+
+std::size_t MotionsNotChecked(const Outcome& outcome) {
+  std::size_t unchecked = 0;
+  for (const SimulationReport& r : outcome.result.simulations) unchecked += r.motions_unknown;
+  return unchecked;
+}
+
+bool HasCode(const Outcome& outcome, Code code) {
+  for (const Diagnostic& d : outcome.result.run->diagnostics) {
+    if (d.code == code) return true;
+  }
+  return false;
 }
 
 TEST(Verify, FaultyCellShowsEachPoseAndMotionFinding) {
@@ -175,8 +198,8 @@ TEST(Verify, ConveyorSuctionStudyVerifiesClean) {
   const Outcome outcome = Verify("models/cells/ConveyorCell.workcell", "models/assembly/conveyor");
   EXPECT_EQ(outcome.status, 0) << outcome.text;
   EXPECT_EQ(outcome.findings, "") << outcome.text;
-  EXPECT_NE(outcome.text.find("\"motions_checked\": 12,"), std::string::npos) << outcome.text;
-  EXPECT_NE(outcome.text.find("\"motions_not_checked\": 0,"), std::string::npos) << outcome.text;
+  EXPECT_EQ(MotionsChecked(outcome), 12u) << outcome.text;
+  EXPECT_EQ(MotionsNotChecked(outcome), 0u) << outcome.text;
 }
 
 // The pick pose of box 1 taught 15 mm above the box's top: the cup's face is not within 2 mm of
@@ -200,16 +223,17 @@ TEST(Verify, BoxesSetBackIntoTheirSlotsArePickedAgainAlike) {
   EXPECT_EQ(outcome.status, 0) << outcome.text;
   EXPECT_EQ(outcome.findings, "") << outcome.text;
   // All 24 motions were checked, and both boxes were grasped again from where they were set down.
-  EXPECT_NE(outcome.text.find("\"motions_checked\": 24,"), std::string::npos) << outcome.text;
-  EXPECT_NE(outcome.text.find("\"motions_not_checked\": 0,"), std::string::npos) << outcome.text;
+  EXPECT_EQ(MotionsChecked(outcome), 24u) << outcome.text;
+  EXPECT_EQ(MotionsNotChecked(outcome), 0u) << outcome.text;
   for (const std::string box : {"box1", "box2"}) {
     for (const char* round : {"First", "Again"}) {
-      const std::string lift = "\"action\": \"" + box + round + "/pick/lift\"";
-      const auto at = outcome.text.find(lift);
-      ASSERT_NE(at, std::string::npos) << lift << "\n" << outcome.text;
-      const std::string motion = outcome.text.substr(at, outcome.text.find('}', at) - at);
-      EXPECT_NE(motion.find("\"held\": \"" + box + "\""), std::string::npos) << motion;
-      EXPECT_NE(motion.find("\"verdict\": \"ok\""), std::string::npos) << motion;
+      const std::string lift = box + round + "/pick/lift";
+      const auto& motions = outcome.result.report.motions;
+      const auto motion = std::find_if(motions.begin(), motions.end(),
+                                       [&](const MotionRow& row) { return row.where == lift; });
+      ASSERT_NE(motion, motions.end()) << lift << "\n" << outcome.text;
+      EXPECT_EQ(motion->held, box) << lift;
+      EXPECT_EQ(motion->verdict, MotionVerdict::kOk) << lift << ": " << MotionVerdictText(*motion);
     }
   }
 }
@@ -218,14 +242,10 @@ TEST(Verify, BoxesSetBackIntoTheirSlotsArePickedAgainAlike) {
 // robot's links and suggesting the closest (`iiwa_link_ee`, not the equally close
 // `iiwa_link_0`, which the suggestion took before).
 TEST(Verify, UnknownMountLinkIsLR610ListingTheRobotsLinks) {
-  VerifyCommandOptions options;
   const std::string cell = "models/examples/faulty/cells/WrongMountCell.workcell";
-  options.check.check.paths = {std::string(LR_SOURCE_DIR) + "/" + cell};
-  options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models"};
-  options.check.check.workcell = options.check.check.paths[0];
-  std::ostringstream out, err;
-  EXPECT_EQ(RunVerifyCommand(options, out, err), 1) << err.str();
-  const std::string text = out.str();
+  const Outcome outcome = Verify(cell, cell);
+  EXPECT_EQ(outcome.status, 1);
+  const std::string& text = outcome.text;
   const std::string at = std::string(LR_SOURCE_DIR) + "/" + cell + ":7:";
   EXPECT_NE(text.find(at + "67: error[LR610]: robot `iiwa14` has no link `iiwa_link_e` to mount "
                            "the tool on\n"),
@@ -259,15 +279,13 @@ Outcome VerifyWritten(const fs::path& dir, const std::string& name, const std::s
   fs::create_directories(dir / "cells");
   const fs::path workcell = dir / "cells" / (name + ".workcell");
   std::ofstream(workcell, std::ios::binary) << cell;
-  VerifyCommandOptions options;
+  std::vector<std::string> absolute;
   for (const std::string& path : paths) {
-    options.check.check.paths.push_back(fs::path(path).is_absolute()
-                                            ? path
-                                            : std::string(LR_SOURCE_DIR) + "/" + path);
+    absolute.push_back(fs::path(path).is_absolute() ? path : std::string(LR_SOURCE_DIR) + "/" + path);
   }
-  options.check.check.roots = {std::string(LR_SOURCE_DIR) + "/models", dir.string()};
-  options.check.check.workcell = workcell.string();
-  return RunVerify(options, {std::string(LR_SOURCE_DIR) + "/", dir.string() + "/"});
+  return RunVerify(KinematicOptionsFor(absolute, {std::string(LR_SOURCE_DIR) + "/models", dir.string()},
+                                       workcell.string()),
+                   {std::string(LR_SOURCE_DIR) + "/", dir.string() + "/"});
 }
 
 fs::path ScratchDir(const std::string& name) {
@@ -308,19 +326,21 @@ TEST(VerifyWorkcellPoses, CartesianHomeIsSolvedByIkAndEveryRunStartsThere) {
   EXPECT_EQ(outcome.findings, "models/assembly/screwing/Screwing.skill:20:3: note[LR409]\n")
       << outcome.text;
   // `@home` in MoveHome: the one solution, from zero joints; every motion checked from it.
-  EXPECT_NE(outcome.text.find("\"pose\": \"home\""), std::string::npos) << outcome.text;
-  EXPECT_NE(outcome.text.find("\"solved_from\": \"IK from zero joints\""), std::string::npos)
+  const auto& poses = outcome.result.report.poses;
+  const auto home = std::find_if(poses.begin(), poses.end(),
+                                 [](const PoseRow& row) { return row.pose == "home"; });
+  ASSERT_NE(home, poses.end()) << outcome.text;
+  EXPECT_EQ(home->verdict, PoseVerdict::kOk) << outcome.text;
+  EXPECT_EQ(home->solved_from, PoseSource::kIkFromZeroJoints) << outcome.text;
+  const auto& motions = outcome.result.report.motions;
+  EXPECT_TRUE(std::any_of(motions.begin(), motions.end(),
+                          [](const MotionRow& row) { return row.from == "home"; }))
       << outcome.text;
-  EXPECT_NE(outcome.text.find("\"from\": \"home\""), std::string::npos) << outcome.text;
-  const std::string unchecked = "\"motions_not_checked\": ";
-  std::size_t simulations = 0;
-  for (auto at = outcome.text.find(unchecked); at != std::string::npos;
-       at = outcome.text.find(unchecked, at + 1)) {
-    EXPECT_EQ(outcome.text.compare(at + unchecked.size(), 2, "0,"), 0) << outcome.text.substr(at, 40);
-    ++simulations;
+  ASSERT_EQ(outcome.result.simulations.size(), 2u) << outcome.text;  // ScrewAssembly and MoveHome
+  for (const SimulationReport& simulation : outcome.result.simulations) {
+    EXPECT_EQ(simulation.motions_unknown, 0u) << simulation.root;
   }
-  EXPECT_EQ(simulations, 2u) << outcome.text;  // ScrewAssembly and MoveHome
-  EXPECT_EQ(outcome.text.find("LR611"), std::string::npos) << outcome.text;
+  EXPECT_FALSE(HasCode(outcome, Code::LR611)) << outcome.text;
   // Deterministic: the same IK answer, the same report.
   EXPECT_EQ(VerifyWritten(dir, "CartesianHomeCell", cell, kScrewingAndHome).text, outcome.text);
 }
