@@ -419,12 +419,22 @@ void Server::CheckLoop() {
       continue;
     }
     bool current = false;
+    std::shared_ptr<const Snapshot> replaced;
     {
       std::lock_guard<std::mutex> lock(state_mutex_);
+      replaced = std::move(latest_);
       latest_ = snapshot;
       checked_generation_ = generation;
       current = generation == generation_;
     }
+    // Freeing a snapshot of a large workspace (its trees are shared, but its program, findings
+    // and symbol index are not) takes milliseconds: the indexer does it, not this thread.
+    {
+      std::lock_guard<std::mutex> lock(index_mutex_);
+      retired_.push_back(std::move(replaced));
+      retired_.push_back(std::move(previous));
+    }
+    index_wanted_.notify_one();
     // Findings of a text that has changed since would point at the wrong places; the check of
     // the newer text follows.
     if (current) Publish(*snapshot);
@@ -459,15 +469,20 @@ void Server::IndexLoop() {
   while (true) {
     std::shared_ptr<const Snapshot> snapshot;
     std::string workcell;
+    std::vector<std::shared_ptr<const Snapshot>> retired;
     {
       std::unique_lock<std::mutex> lock(index_mutex_);
-      index_wanted_.wait(lock, [&] { return index_stopping_ || index_next_ != nullptr; });
+      index_wanted_.wait(lock, [&] {
+        return index_stopping_ || index_next_ != nullptr || !retired_.empty();
+      });
       if (index_stopping_) return;
+      retired.swap(retired_);
       snapshot = std::move(index_next_);
       index_next_ = nullptr;
       workcell = index_workcell_;
     }
-    SymbolIndex::Of(*snapshot, workcell);
+    retired.clear();  // the last references, usually
+    if (snapshot != nullptr) SymbolIndex::Of(*snapshot, workcell);
   }
 }
 

@@ -117,6 +117,7 @@ class Server {
   std::condition_variable index_wanted_;
   std::shared_ptr<const Snapshot> index_next_;
   std::string index_workcell_;
+  std::vector<std::shared_ptr<const Snapshot>> retired_;  // replaced snapshots, freed there
   bool index_stopping_ = false;
   std::thread indexer_;
   std::mutex jobs_mutex_;
