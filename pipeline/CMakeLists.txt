@@ -18,6 +18,6 @@ target_link_libraries(lr_pipeline_kinematic PUBLIC lr_pipeline lr_verification l
 # target tells which models' generated code changed. diff_kinematic.cc adds the poses and motions
 # of a workcell, verified for the nets the change reaches.
 add_library(lr_pipeline_diff diff.cc diff_semantic.cc git_tree.cc)
-target_link_libraries(lr_pipeline_diff PUBLIC lr_pipeline lr_codegen)
+target_link_libraries(lr_pipeline_diff PUBLIC lr_pipeline lr_codegen lr_reports)
 add_library(lr_pipeline_diff_kinematic diff_kinematic.cc)
 target_link_libraries(lr_pipeline_diff_kinematic PUBLIC lr_pipeline_diff lr_pipeline_kinematic)

@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "pipeline/internal/diff_session.h"
+#include "reports/fingerprint.h"
 
 namespace lr {
 namespace internal {
@@ -443,20 +444,6 @@ void CompareModels(DiffSession& session) {
 
 namespace {
 
-std::uint64_t Fnv1a(std::string_view text, std::uint64_t hash = 0xcbf29ce484222325ull) {
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
-
-std::string_view Trim(std::string_view text) {
-  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-  return text;
-}
-
 // One finding of one version, with what it is matched by.
 struct Keyed {
   const DiffSide* side = nullptr;
@@ -507,7 +494,6 @@ std::vector<Keyed> FindingMatcher::KeyAll(const DiffSide& side, bool is_base) {
         keyed.message.erase(at, folder.size());
       }
     }
-    std::uint64_t hash = Fnv1a(Info(d.code).name);
     if (d.span.valid()) {
       std::string relative = RelativeOf(side, d.span.file);
       if (is_base) {
@@ -517,14 +503,11 @@ std::vector<Keyed> FindingMatcher::KeyAll(const DiffSide& side, bool is_base) {
       }
       keyed.path = session_.head.Shown(relative);
       const SourceFile& file = sources.file(d.span.file);
-      keyed.line = std::string(Trim(file.Line(file.Locate(d.span.begin).line)));
-      hash = Fnv1a("\n" + keyed.path + "\n", hash);
-      hash = Fnv1a(keyed.line, hash);
+      keyed.line = std::string(TrimBlanks(file.Line(file.Locate(d.span.begin).line)));
     }
-    hash = Fnv1a("\n" + keyed.message, hash);
-    char buffer[17];
-    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
-    keyed.fingerprint = buffer;
+    // As `check` fingerprints it, with the path HEAD shows (a renamed file's new one).
+    keyed.fingerprint =
+        Fingerprint(d.code, d.span.valid() ? &keyed.path : nullptr, keyed.line, keyed.message);
     all.push_back(std::move(keyed));
   }
   return all;

@@ -16,12 +16,6 @@ std::uint64_t Fnv1a(std::string_view text, std::uint64_t hash = 0xcbf29ce4842223
   return hash;
 }
 
-std::string_view Trim(std::string_view text) {
-  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-  return text;
-}
-
 std::string PercentEncode(std::string_view path) {
   std::string out;
   for (unsigned char c : path) {
@@ -38,17 +32,32 @@ std::string PercentEncode(std::string_view path) {
 
 }  // namespace
 
-std::string Fingerprint(const Diagnostic& diagnostic, const SourceManager& sources) {
-  std::uint64_t hash = Fnv1a(Info(diagnostic.code).name);
-  if (diagnostic.span.valid()) {
-    const SourceFile& file = sources.file(diagnostic.span.file);
-    hash = Fnv1a("\n" + file.path() + "\n", hash);
-    hash = Fnv1a(Trim(file.Line(file.Locate(diagnostic.span.begin).line)), hash);
+std::string_view TrimBlanks(std::string_view text) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  return text;
+}
+
+std::string Fingerprint(Code code, const std::string* path, std::string_view line,
+                        std::string_view message) {
+  std::uint64_t hash = Fnv1a(Info(code).name);
+  if (path != nullptr) {
+    hash = Fnv1a("\n" + *path + "\n", hash);
+    hash = Fnv1a(line, hash);
   }
-  hash = Fnv1a("\n" + diagnostic.message, hash);
+  hash = Fnv1a("\n", hash);
+  hash = Fnv1a(message, hash);
   char buffer[17];
   std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
   return buffer;
+}
+
+std::string Fingerprint(const Diagnostic& diagnostic, const SourceManager& sources) {
+  if (!diagnostic.span.valid()) return Fingerprint(diagnostic.code, nullptr, {}, diagnostic.message);
+  const SourceFile& file = sources.file(diagnostic.span.file);
+  return Fingerprint(diagnostic.code, &file.path(),
+                     TrimBlanks(file.Line(file.Locate(diagnostic.span.begin).line)),
+                     diagnostic.message);
 }
 
 std::string ArtifactUri(const std::string& path) {

@@ -4,6 +4,7 @@
 /// (trimmed), not its line number, so it survives edits elsewhere in the file.
 
 #include <string>
+#include <string_view>
 
 #include "frontend/diagnostic.h"
 #include "frontend/source.h"
@@ -12,6 +13,15 @@ namespace lr {
 
 /// 16 hex digits (FNV-1a, 64 bit).
 std::string Fingerprint(const Diagnostic& diagnostic, const SourceManager& sources);
+
+/// The same from its parts: the finding's code and message, and for a finding with a span the
+/// path it is shown with and the text of its first line (null path: no span). `diff` names a
+/// renamed file's finding by its new path this way.
+std::string Fingerprint(Code code, const std::string* path, std::string_view line,
+                        std::string_view message);
+
+/// `line` without the blanks and tabs at either end, as fingerprints hash it.
+std::string_view TrimBlanks(std::string_view line);
 
 /// A path as SARIF and JUnit want it: relative to the working directory when inside it, with
 /// forward slashes; otherwise a `file://` URI.
