@@ -11,6 +11,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "frontend/overlays.h"
 #include "pipeline/internal/diff_session.h"
 #include "reports/fingerprint.h"
 
@@ -20,14 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Normal(const std::string& path) {
-  std::error_code ec;
-  fs::path absolute = fs::absolute(path, ec);
-  if (ec) absolute = path;
-  std::string text = absolute.lexically_normal().generic_string();
-  if (text.size() > 1 && text.back() == '/') text.pop_back();
-  return text;
-}
+// The one form paths are compared in, as the loader's overlays compare them.
+std::string Normal(const fs::path& path) { return SourceOverlays::Key(path.string()); }
 
 std::string Relative(const std::string& path, const std::string& root) {
   return fs::path(Normal(path)).lexically_relative(root).generic_string();

@@ -18,6 +18,7 @@
 #include <system_error>
 
 #include "frontend/loader.h"
+#include "frontend/overlays.h"
 
 extern char** environ;
 
@@ -41,14 +42,8 @@ std::string TrimNewline(std::string text) {
   return text;
 }
 
-std::string Normal(const fs::path& path) {
-  std::error_code ec;
-  fs::path absolute = fs::absolute(path, ec);
-  if (ec) absolute = path;
-  std::string text = absolute.lexically_normal().generic_string();
-  if (text.size() > 1 && text.back() == '/') text.pop_back();
-  return text;
-}
+// The one form paths are compared in, as the loader's overlays compare them.
+std::string Normal(const fs::path& path) { return SourceOverlays::Key(path.string()); }
 
 bool IsHexCommit(std::string_view text) {
   if (text.size() != 40 && text.size() != 64) return false;
