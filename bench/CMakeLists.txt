@@ -37,3 +37,7 @@ target_link_libraries(lr_bench_real_robots PRIVATE lr_verify_driver lr_verificat
 # The language server on a synthetic library (issue 15's editing-loop goals).
 add_executable(lr_bench_lsp bench_lsp.cc)
 target_link_libraries(lr_bench_lsp PRIVATE nlohmann_json::nlohmann_json)
+
+# The editor's re-check in process (Recheck), without the language server around it.
+add_executable(lr_bench_recheck bench_recheck.cc)
+target_link_libraries(lr_bench_recheck PRIVATE lr_pipeline)

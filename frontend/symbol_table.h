@@ -4,6 +4,8 @@
 /// same-package visibility) builds on it in analysis/scope.h.
 
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,16 @@ class SymbolTable {
   /// interfaces that redefine a built-in type.
   static SymbolTable Build(const ModelSet& models, DiagnosticSink& sink);
 
+  /// The table of `models` when only the files at `changed` (indices into models.files) differ
+  /// from those `previous` was built from: `previous` with the changed files' trees, its
+  /// indexes shared, and the LR102s about built-in names in the changed files reported. nullopt
+  /// when a changed file does not declare exactly what it declared before (its model's name and
+  /// kind, its interfaces in order, robot API or not): then Build. The caller makes sure that
+  /// no finding of `previous`'s Build involves a changed file (a model defined twice).
+  static std::optional<SymbolTable> Update(const SymbolTable& previous, const ModelSet& models,
+                                           const std::vector<std::size_t>& changed,
+                                           DiagnosticSink& sink);
+
   const ModelSymbol* FindModel(std::string_view qualified_name) const;
   /// Models declared in exactly this package (not sub-packages), in name order.
   std::vector<const ModelSymbol*> ModelsInPackage(std::string_view package) const;
@@ -57,10 +69,15 @@ class SymbolTable {
  private:
   std::vector<ModelSymbol> models_;
   std::vector<InterfaceSymbol> interfaces_;
-  std::map<std::string, std::size_t, std::less<>> model_index_;
-  std::map<std::string, std::size_t, std::less<>> interface_index_;
-  std::map<std::string, std::vector<std::size_t>, std::less<>> packages_;
-  std::vector<std::size_t> model_of_file_;
+  // The name indexes depend only on the declarations: tables with the same declarations (an
+  // update after an edit) share them instead of building them again.
+  struct Indexes {
+    std::map<std::string, std::size_t, std::less<>> models;
+    std::map<std::string, std::size_t, std::less<>> interfaces;
+    std::map<std::string, std::vector<std::size_t>, std::less<>> packages;
+    std::vector<std::size_t> model_of_file;
+  };
+  std::shared_ptr<const Indexes> indexes_ = std::make_shared<const Indexes>();
 };
 
 /// `Pose`, the quantity types: visible everywhere, never redefined.

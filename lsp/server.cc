@@ -519,16 +519,23 @@ void Server::Publish(const Snapshot& snapshot) {
     if (params.is_null()) params = {{"uri", UriFromPath(path)}, {"diagnostics", Json::array()}};
     for (const Json& d : kinematic) params["diagnostics"].push_back(d);
   }
-  for (const std::string& path : published_) {
+  // A file that had diagnostics and has none now gets its empty list.
+  for (const auto& [path, sent] : published_) {
     if (by_file.count(path) == 0) {
       by_file[path] = {{"uri", UriFromPath(path)}, {"diagnostics", Json::array()}};
     }
   }
-  published_.clear();
   for (auto& [path, params] : by_file) {
-    if (!params["diagnostics"].empty()) published_.insert(path);
-    if (const auto version = snapshot.versions.find(path); version != snapshot.versions.end()) {
-      params["version"] = version->second;
+    const auto version = snapshot.versions.find(path);
+    const bool open = version != snapshot.versions.end();
+    if (open) params["version"] = version->second;
+    // Files not open in the editor are sent again only when their list changed.
+    const auto sent = published_.find(path);
+    if (!open && sent != published_.end() && sent->second == params) continue;
+    if (params["diagnostics"].empty()) {
+      if (sent != published_.end()) published_.erase(sent);
+    } else {
+      published_[path] = params;
     }
     Notify("textDocument/publishDiagnostics", std::move(params));
   }

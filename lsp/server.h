@@ -102,7 +102,10 @@ class Server {
   bool stopping_ = false;
   std::shared_ptr<const Snapshot> latest_;
   std::mutex publish_mutex_;          // Publish runs on the checker's and on job threads
-  std::set<std::string> published_;  // files with diagnostics on the client
+  // What the client was last sent for each file with diagnostics on it: a check re-sends only
+  // the lists that changed (a library of thousands of files with notes would otherwise cost
+  // every keystroke thousands of notifications).
+  std::map<std::string, Json> published_;
   std::map<std::string, Json> verified_;  // path key → LR6xx diagnostics of the last verify
 
   bool initialized_ = false;

@@ -89,15 +89,33 @@ std::unique_ptr<CheckRun> Recheck(const CheckRun& previous, const std::vector<Ch
   run->models = std::move(*models);
   run->io_problems = run->models.io_problems;
 
-  DiagnosticSink symbol_sink(options.error_limit);
-  run->symbols = std::make_unique<SymbolTable>(SymbolTable::Build(run->models, symbol_sink));
-  if (!run->symbols->SameDeclarations(*previous.symbols)) return RunCheck(options);
-
   std::vector<std::size_t> changed_files;
   std::vector<bool> file_changed(run->models.sources.size(), false);
   for (const ChangedText& text : texts) {
     changed_files.push_back(text.file_index);
     file_changed[run->models.files[text.file_index].id] = true;
+  }
+
+  // The symbol table: the previous one with the changed files' trees when they declare what they
+  // did (most edits), which keeps its name indexes; built again otherwise. A model defined twice
+  // involving a changed file is left to Build, which reports it.
+  DiagnosticSink symbol_sink(options.error_limit);
+  const auto touches_changed = [&](const Diagnostic& d) {
+    if (d.span.valid() && file_changed[d.span.file]) return true;
+    return std::any_of(d.notes.begin(), d.notes.end(), [&](const DiagnosticNote& note) {
+      return note.span.valid() && file_changed[note.span.file];
+    });
+  };
+  std::optional<SymbolTable> updated;
+  if (std::none_of(previous.phases.symbols.begin(), previous.phases.symbols.end(), touches_changed)) {
+    updated = SymbolTable::Update(*previous.symbols, run->models, changed_files, symbol_sink);
+  }
+  if (updated) {
+    run->symbols = std::make_unique<SymbolTable>(std::move(*updated));
+    run->phases.symbols = previous.phases.symbols;
+  } else {
+    run->symbols = std::make_unique<SymbolTable>(SymbolTable::Build(run->models, symbol_sink));
+    if (!run->symbols->SameDeclarations(*previous.symbols)) return RunCheck(options);
   }
   const std::vector<bool> redo = ModelsToRedo(previous, changed_files);
   std::vector<bool> file_redone(run->models.sources.size(), false);
@@ -113,7 +131,7 @@ std::unique_ptr<CheckRun> Recheck(const CheckRun& previous, const std::vector<Ch
 
   run->phases.load = load_sink.Take();
   Append(run->phases.load, previous.phases.load, not_in_file(file_changed));
-  run->phases.symbols = symbol_sink.Take();
+  Append(run->phases.symbols, symbol_sink.Take(), [](const Diagnostic&) { return true; });
   run->workcell_file = previous.workcell_file;
   if (previous.poses) run->poses = std::make_unique<std::map<std::string, Span>>(*previous.poses);
 

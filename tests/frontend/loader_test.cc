@@ -145,6 +145,61 @@ TEST(Loader, SymbolTableIndexesModelsPackagesAndInterfaces) {
   EXPECT_TRUE(table.FindInterface("r.R.G")->robot_api);
 }
 
+// An edit that keeps a file's declarations updates the table in place of building it again: the
+// same answers as Build, pointing into the new trees; any change of what is declared is Build's.
+TEST(Loader, SymbolTableUpdateAfterAnEditAgreesWithBuild) {
+  TempDir dir("symbols-update");
+  dir.Write("demo/Open.action", kOpen);
+  const std::string diagram = "package r;\n<<robot>> classdiagram R {\n  interface G { void open(); }\n  interface H { }\n}\n";
+  dir.Write("r/R.cd", diagram);
+  LoadOptions options;
+  options.paths = {dir.path().string()};
+  DiagnosticSink sink;
+  const ModelSet before = LoadModels(options, sink);
+  const SymbolTable previous = SymbolTable::Build(before, sink);
+  ASSERT_EQ(sink.ErrorCount(), 0u);
+  std::size_t cd = 0;
+  for (std::size_t i = 0; i < before.files.size(); ++i) {
+    if (before.files[i].display_path.ends_with("R.cd")) cd = i;
+  }
+  const auto reload = [&](const std::string& text) {
+    DiagnosticSink reload_sink;
+    std::optional<ModelSet> after = ReloadFiles(before, {{cd, text}}, 1 << 20, nullptr, reload_sink);
+    EXPECT_TRUE(after.has_value());
+    return std::move(*after);
+  };
+  // A method added and a comment: same declarations.
+  const ModelSet edited = reload("// edited\n" + diagram.substr(0, diagram.find("void open();")) +
+                                 "void open(); void close();" +
+                                 diagram.substr(diagram.find("void open();") + 12));
+  DiagnosticSink update_sink;
+  const std::optional<SymbolTable> updated = SymbolTable::Update(previous, edited, {cd}, update_sink);
+  ASSERT_TRUE(updated.has_value());
+  DiagnosticSink build_sink;
+  const SymbolTable built = SymbolTable::Build(edited, build_sink);
+  EXPECT_TRUE(updated->SameDeclarations(built));
+  for (const char* name : {"r.R.G", "r.R.H"}) {
+    ASSERT_NE(updated->FindInterface(name), nullptr) << name;
+    EXPECT_EQ(updated->FindInterface(name)->decl, built.FindInterface(name)->decl) << name;
+    EXPECT_EQ(updated->FindInterface(name)->diagram, updated->FindModel("r.R"));
+  }
+  EXPECT_EQ(updated->FindInterface("r.R.G")->decl->methods.size(), 2u);
+  EXPECT_EQ(updated->FindModel("r.R")->file, edited.files[cd].ast.get());
+  EXPECT_EQ(updated->ModelOfFile(cd), updated->FindModel("r.R"));
+  EXPECT_EQ(updated->FindModel("demo.Open")->file, before.files[1 - cd].ast.get());
+  EXPECT_EQ(update_sink.diagnostics().size(), 0u);
+  // What a file declares changed: an interface renamed, added, removed, or made no robot API.
+  for (const std::string& text :
+       {std::string("package r;\n<<robot>> classdiagram R {\n  interface G2 { }\n  interface H { }\n}\n"),
+        std::string("package r;\n<<robot>> classdiagram R {\n  interface G { }\n  interface H { }\n  interface I { }\n}\n"),
+        std::string("package r;\n<<robot>> classdiagram R {\n  interface G { }\n}\n"),
+        std::string("package r;\nclassdiagram R {\n  interface G { }\n  interface H { }\n}\n")}) {
+    const ModelSet changed = reload(text);
+    DiagnosticSink changed_sink;
+    EXPECT_FALSE(SymbolTable::Update(previous, changed, {cd}, changed_sink).has_value()) << text;
+  }
+}
+
 // --- in-memory sources (SourceOverlays) ---
 
 TEST(SourceOverlays, PathsAreComparedAbsoluteAndNormal) {

@@ -67,5 +67,36 @@ TEST(RecheckThroughTheServer, AnEditIsRecheckedIncrementallyAndOpeningIsWhole) {
   EXPECT_FALSE((*closed)["params"]["incremental"].get<bool>());
 }
 
+// A check re-sends only the lists that changed, besides those of open documents: a library of
+// thousands of files with notes would otherwise cost each keystroke thousands of notifications.
+TEST(RecheckThroughTheServer, UnchangedListsOfClosedFilesAreNotSentAgain) {
+  testing::LspTestClient client;
+  client.Initialize(kRoot);
+  ASSERT_TRUE(client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration));
+  // A closed file with a note (LR409), published after the first check.
+  const std::string noted = UriFromPath(kRoot + "/models/nxt/cleanup/CollectBlueObjects.process");
+  const auto of_noted = [&](const Json& p) { return p.value("uri", "") == noted; };
+  const std::optional<Json> first = client.AwaitNotification("textDocument/publishDiagnostics", of_noted);
+  ASSERT_TRUE(first);
+  ASSERT_FALSE((*first)["diagnostics"].empty());
+
+  const std::string path = kRoot + "/models/assembly/screwing/Screwing.skill";
+  const std::string uri = UriFromPath(path);
+  const std::string text = testing::ReadText(path);
+  client.Notify("textDocument/didOpen",
+                {{"textDocument", {{"uri", uri}, {"languageId", "lightrocks"}, {"version", 1}, {"text", text}}}});
+  ASSERT_TRUE(client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration));
+  client.Notify("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", 2}}},
+                                           {"contentChanges", Json::array({{{"text", text + "\n"}}})}});
+  ASSERT_TRUE(client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration));
+  // The open document got its list with each check; the closed file's list did not change.
+  const auto of_open = [&](int version) {
+    return [&uri, version](const Json& p) { return p.value("uri", "") == uri && p.value("version", 0) == version; };
+  };
+  EXPECT_TRUE(client.AwaitNotification("textDocument/publishDiagnostics", of_open(1), std::chrono::milliseconds(0)));
+  EXPECT_TRUE(client.AwaitNotification("textDocument/publishDiagnostics", of_open(2), std::chrono::milliseconds(0)));
+  EXPECT_FALSE(client.AwaitNotification("textDocument/publishDiagnostics", of_noted, std::chrono::milliseconds(0)));
+}
+
 }  // namespace
 }  // namespace lr::lsp

@@ -1,0 +1,84 @@
+// lr_bench_recheck: the editor's re-check in process, without the server around it. Checks a
+// library whole, then edits one skill N times (a comment line at its top whose text changes, as
+// lr_bench_lsp does over pipes) and re-checks each edit with Recheck. Prints the whole check's
+// time and the median and p95 of the re-checks: what the language server's latency is made of.
+//   lr_bench_recheck LIBRARY [EDITS]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pipeline/check.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double Ms(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double, std::milli>(d).count();
+}
+
+double Percentile(std::vector<double> values, double p) {
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(p * static_cast<double>(values.size() - 1))];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: lr_bench_recheck LIBRARY [EDITS]\n");
+    return 2;
+  }
+  const std::string library = fs::absolute(argv[1]).lexically_normal().generic_string();
+  const int edits = argc > 2 ? std::max(1, std::atoi(argv[2])) : 100;
+  // The first skill in path order, the one lr_bench_lsp edits.
+  std::vector<fs::path> skills;
+  for (const auto& entry : fs::recursive_directory_iterator(library)) {
+    if (entry.path().extension() == ".skill") skills.push_back(entry.path());
+  }
+  std::sort(skills.begin(), skills.end());
+  std::string skill_path, skill_text;
+  for (const fs::path& path : skills) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (text.str().find(" n0;") == std::string::npos || text.str().find("n0:") == std::string::npos) continue;
+    skill_path = path.generic_string();
+    skill_text = text.str();
+    break;
+  }
+  if (skill_path.empty()) {
+    std::fprintf(stderr, "no skill in %s\n", library.c_str());
+    return 2;
+  }
+  const lr::CheckOptions options = lr::CheckOptionsFor({library});
+  auto started = std::chrono::steady_clock::now();
+  std::unique_ptr<lr::CheckRun> run = lr::RunCheck(options);
+  const double whole = Ms(std::chrono::steady_clock::now() - started);
+  std::vector<double> latencies;
+  std::size_t incremental = 0, rechecked = 0;
+  for (int v = 0; v < edits; ++v) {
+    const std::string text = "// edit " + std::to_string(v) + "\n" + skill_text;
+    started = std::chrono::steady_clock::now();
+    std::unique_ptr<lr::CheckRun> next = lr::Recheck(*run, {{skill_path, text}}, options);
+    latencies.push_back(Ms(std::chrono::steady_clock::now() - started));
+    incremental += next->incremental ? 1 : 0;
+    rechecked = next->models_rechecked;
+    run = std::move(next);
+  }
+  std::printf("| measure | value |\n|---|---:|\n");
+  std::printf("| models | %zu |\n", run->models.files.size());
+  std::printf("| whole check | %.0f ms |\n", whole);
+  std::printf("| re-check of one skill edit, median of %d | %.1f ms |\n", edits,
+              Percentile(latencies, 0.5));
+  std::printf("| re-check, p95 | %.1f ms |\n", Percentile(latencies, 0.95));
+  std::printf("| incremental | %zu of %d |\n", incremental, edits);
+  std::printf("| models re-checked per edit | %zu |\n", rechecked);
+  return 0;
+}
