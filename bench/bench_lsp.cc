@@ -84,7 +84,10 @@ int main(int argc, char** argv) {
 
   StdioClient client({argv[1], "lsp", "--debounce-ms", "0"});
   const auto start = Clock::now();
-  const int init = client.Request("initialize", {{"rootUri", "file://" + library}, {"capabilities", Json::object()}});
+  // As VS Code and Neovim ≥ 0.9 do, the client watches files: opening a document then needs
+  // no whole check to see what changed on disk.
+  const Json capabilities = {{"workspace", {{"didChangeWatchedFiles", {{"dynamicRegistration", true}}}}}};
+  const int init = client.Request("initialize", {{"rootUri", "file://" + library}, {"capabilities", capabilities}});
   if (!client.Response(init)) return 1;
   client.Notify("initialized", Json::object());
   const auto checked = [](const Json& m) { return m.value("method", "") == "lightrocks/checkFinished"; };

@@ -1,8 +1,8 @@
 #include "lsp/index.h"
 
-#include <unordered_map>
-
 #include <algorithm>
+#include <functional>
+#include <unordered_map>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -48,36 +48,138 @@ class IndexBuilder {
       : index_(index), snapshot_(snapshot), run_(*snapshot.run) {}
 
   void Build() {
-    if (!index_.workcell_path_.empty()) {
-      if (const LoadedFile* file = snapshot_.FileAt(index_.workcell_path_)) {
-        const auto i = static_cast<std::size_t>(file - run_.models.files.data());
-        const ModelSymbol* model = run_.symbols->ModelOfFile(i);
-        if (model != nullptr && model->kind == ast::ModelKind::kWorkcell) index_.workcell_ = model;
+    FindWorkcell();
+    owned_.assign(run_.symbols->models().size(), {});
+    model_symbol_.assign(run_.symbols->models().size(), kNone);
+    for (const ModelSymbol& model : run_.symbols->models()) Declare(model);
+    for (std::size_t i = 0; i < run_.models.files.size(); ++i) IndexFile(i);
+    SortOccurrences([](FileId) { return true; });
+    Finish();
+  }
+
+  /// `earlier`'s index taken over for the files that did not change since it was built (not in
+  /// `rechecked`), the rest indexed again. False when that cannot be done (the declarations
+  /// differ, or a re-checked file holds a workcell, whose URDF links are shared by every
+  /// workcell naming them): then Build.
+  bool Update(const SymbolIndex& earlier, const std::vector<bool>& rechecked) {
+    const std::vector<ModelSymbol>& models = run_.symbols->models();
+    if (earlier.owned_.size() != models.size() || rechecked.size() != run_.models.files.size()) return false;
+    for (const ModelSymbol& model : models) {
+      if (rechecked[model.file_index] && model.kind == ast::ModelKind::kWorkcell) return false;
+    }
+    FindWorkcell();
+    owned_.assign(models.size(), {});
+    model_symbol_.assign(models.size(), kNone);
+    // The interfaces of this run's table by declaration: an unchanged diagram's are the same
+    // declarations under new symbols.
+    std::unordered_map<const ast::Interface*, const InterfaceSymbol*> interface_of;
+    for (const InterfaceSymbol& interface : run_.symbols->interfaces()) interface_of[interface.decl] = &interface;
+    std::vector<std::size_t> moved(earlier.symbols_.size(), kNone);  // earlier id → id here
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      if (rechecked[models[m].file_index]) {
+        Declare(models[m]);
+        continue;
+      }
+      for (std::size_t id : earlier.owned_[m]) {
+        // The earlier symbol's model and interface belong to an earlier symbol table, which may
+        // be gone: replaced by this table's, found by index and by declaration.
+        IndexedSymbol symbol = earlier.symbols_[id];
+        symbol.model = &models[m];
+        if (const ast::Interface* decl = earlier.interface_decl_[id]) {
+          const auto it = interface_of.find(decl);
+          if (it == interface_of.end()) return false;
+          symbol.interface = it->second;
+        }
+        moved[id] = Push(m, std::move(symbol));
+        if (index_.symbols_[moved[id]].kind == SymbolKind::kLink) {
+          const IndexedSymbol& link = index_.symbols_[moved[id]];
+          links_.emplace(link.declaration.path + '\n' + link.name, moved[id]);
+        }
       }
     }
-    for (const ModelSymbol& model : run_.symbols->models()) Declare(model);
-    for (std::size_t i = 0; i < run_.models.files.size(); ++i) {
-      const LoadedFile& file = run_.models.files[i];
-      for (const ast::Import& import : file.ast->imports) IndexImport(import);
-      if (const ModelSymbol* model = run_.symbols->ModelOfFile(i)) Uses(*model);
+    // Earlier symbols of re-checked models, for the occurrences in other files that name them
+    // (an import, say): when the model declares the same kinds and names in the same order (it
+    // was resolved again, not edited), the one at the same place; otherwise the one of the same
+    // kind and name, if any. Interfaces and methods of an edited diagram are named only by
+    // files that use it, and so were re-checked.
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      if (!rechecked[models[m].file_index]) continue;
+      const std::vector<std::size_t>& before = earlier.owned_[m];
+      const std::vector<std::size_t>& now = owned_[m];
+      const bool same = before.size() == now.size() &&
+                        std::equal(before.begin(), before.end(), now.begin(), [&](std::size_t a, std::size_t b) {
+                          return earlier.symbols_[a].kind == index_.symbols_[b].kind &&
+                                 earlier.symbols_[a].name == index_.symbols_[b].name;
+                        });
+      for (std::size_t k = 0; k < before.size(); ++k) {
+        const IndexedSymbol& was = earlier.symbols_[before[k]];
+        if (same) {
+          moved[before[k]] = now[k];
+        } else if (was.kind == SymbolKind::kModel) {
+          moved[before[k]] = model_symbol_[m];
+        } else if (was.kind != SymbolKind::kInterface && was.kind != SymbolKind::kMethod) {
+          if (const std::optional<std::size_t> found = Find(was.kind, &models[m], was.name)) moved[before[k]] = *found;
+        }
+      }
     }
+    // Occurrences and quantities of the files not re-checked, pointing at the symbols here.
+    std::vector<bool> rechecked_id(run_.models.sources.size(), false);
+    for (std::size_t i = 0; i < run_.models.files.size(); ++i) {
+      if (rechecked[i] && run_.models.files[i].id != kNoFile) rechecked_id[run_.models.files[i].id] = true;
+    }
+    const auto taken_over = [&](FileId file) { return file < rechecked_id.size() && !rechecked_id[file]; };
+    for (const auto& [file, occurrences] : earlier.occurrences_) {
+      if (!taken_over(file)) continue;
+      std::vector<Occurrence>& here = index_.occurrences_[file];
+      here.reserve(occurrences.size());
+      for (const Occurrence& occurrence : occurrences) {
+        if (moved[occurrence.symbol] == kNone) continue;
+        here.push_back(Occurrence{occurrence.span, moved[occurrence.symbol], occurrence.is_declaration});
+      }
+    }
+    for (const auto& [file, quantities] : earlier.quantities_) {
+      if (taken_over(file)) index_.quantities_.emplace(file, quantities);
+    }
+    index_.external_ = earlier.external_;
+    for (std::size_t i = 0; i < run_.models.files.size(); ++i) {
+      if (rechecked[i]) IndexFile(i);
+    }
+    SortOccurrences([&](FileId file) { return !taken_over(file); });
+    Finish();
+    return true;
+  }
+
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+  void FindWorkcell() {
+    if (index_.workcell_path_.empty()) return;
+    if (const LoadedFile* file = snapshot_.FileAt(index_.workcell_path_)) {
+      const auto i = static_cast<std::size_t>(file - run_.models.files.data());
+      const ModelSymbol* model = run_.symbols->ModelOfFile(i);
+      if (model != nullptr && model->kind == ast::ModelKind::kWorkcell) index_.workcell_ = model;
+    }
+  }
+
+  void IndexFile(std::size_t i) {
+    const LoadedFile& file = run_.models.files[i];
+    for (const ast::Import& import : file.ast->imports) IndexImport(import);
+    if (const ModelSymbol* model = run_.symbols->ModelOfFile(i)) Uses(*model);
+  }
+
+  void SortOccurrences(const std::function<bool(FileId)>& which) {
     for (auto& [file, occurrences] : index_.occurrences_) {
+      if (!which(file)) continue;
       std::stable_sort(occurrences.begin(), occurrences.end(),
                        [](const Occurrence& a, const Occurrence& b) { return a.span.begin < b.span.begin; });
     }
   }
 
- private:
-  // The key owns its name: some names are made while indexing (a workcell's link names).
-  using Key = std::tuple<SymbolKind, const void*, std::string>;
-  struct KeyHash {
-    std::size_t operator()(const Key& key) const {
-      const std::size_t a = std::hash<int>()(static_cast<int>(std::get<0>(key)));
-      const std::size_t b = std::hash<const void*>()(std::get<1>(key));
-      const std::size_t c = std::hash<std::string>()(std::get<2>(key));
-      return (a * 31 + b) * 1'000'003 ^ c;
-    }
-  };
+  void Finish() { index_.owned_ = std::move(owned_); }
+
+  std::size_t ModelIndex(const ModelSymbol* model) const {
+    return static_cast<std::size_t>(model - run_.symbols->models().data());
+  }
 
   // Path keys are made once per file: SourceOverlays::Key normalises the path each time.
   Place PlaceOf(Span span) {
@@ -86,37 +188,89 @@ class IndexBuilder {
     return Place{it->second, span.file, span.begin, span.end};
   }
 
-  // Declares a symbol once (the first declaration wins); returns its index.
-  std::size_t Add(const Key& key, IndexedSymbol symbol, Span declaration) {
-    const auto [it, inserted] = keys_.try_emplace(key, index_.symbols_.size());
-    if (!inserted) return it->second;
-    if (declaration.valid()) symbol.declaration = PlaceOf(declaration);
+  // Appends a symbol owned by model `m` (the one declaring it; a URDF link: the workcell that
+  // named it first); returns its id.
+  std::size_t Push(std::size_t m, IndexedSymbol symbol) {
+    const std::size_t id = index_.symbols_.size();
+    index_.interface_decl_.push_back(symbol.interface != nullptr ? symbol.interface->decl : nullptr);
     index_.symbols_.push_back(std::move(symbol));
-    if (declaration.valid()) Use(it->second, declaration, true);
-    return it->second;
+    owned_[m].push_back(id);
+    const IndexedSymbol& added = index_.symbols_[id];
+    switch (added.kind) {
+      case SymbolKind::kModel: model_symbol_[m] = id; break;
+      case SymbolKind::kInterface: by_decl_.emplace(index_.interface_decl_[id], id); break;
+      case SymbolKind::kMethod: by_decl_.emplace(added.method, id); break;
+      case SymbolKind::kLink: break;  // found by links_, not by Find
+      default: lookup_.erase(m);  // the model's table is made again on its next Find
+    }
+    return id;
   }
 
-  const std::size_t* Find(SymbolKind kind, const void* owner, std::string_view name) const {
-    const auto it = keys_.find(Key{kind, owner, std::string(name)});
-    return it == keys_.end() ? nullptr : &it->second;
+  // Declares a symbol of `owner` and the occurrence of its declaration; returns its id. A name
+  // the model declares twice (an error the check reports) is the first one's.
+  std::size_t Add(const ModelSymbol& owner, IndexedSymbol symbol, Span declaration) {
+    if (symbol.kind != SymbolKind::kModel && symbol.kind != SymbolKind::kInterface && symbol.kind != SymbolKind::kMethod) {
+      const auto [it, inserted] = declared_.try_emplace({symbol.kind, symbol.name}, index_.symbols_.size());
+      if (!inserted) return it->second;
+    }
+    if (declaration.valid()) symbol.declaration = PlaceOf(declaration);
+    const std::size_t id = Push(ModelIndex(&owner), std::move(symbol));
+    if (declaration.valid()) Use(id, declaration, true);
+    return id;
+  }
+
+  // The symbol of `kind` and `name` that `owner` declares (the first, when it declares two);
+  // a model's own symbol with `name` empty. Tables sorted by kind and name, made per model on
+  // first use: an update looks up only the models the re-checked files name.
+  std::optional<std::size_t> Find(SymbolKind kind, const ModelSymbol* owner, std::string_view name) {
+    if (owner == nullptr) return std::nullopt;
+    const std::size_t m = ModelIndex(owner);
+    if (m >= owned_.size()) return std::nullopt;
+    if (kind == SymbolKind::kModel) {
+      return model_symbol_[m] == kNone ? std::nullopt : std::optional<std::size_t>(model_symbol_[m]);
+    }
+    auto table = lookup_.find(m);
+    if (table == lookup_.end()) {
+      std::vector<std::size_t> ids = owned_[m];
+      std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) {
+        const IndexedSymbol& x = index_.symbols_[a];
+        const IndexedSymbol& y = index_.symbols_[b];
+        return std::tie(x.kind, x.name) < std::tie(y.kind, y.name);
+      });
+      table = lookup_.emplace(m, std::move(ids)).first;
+    }
+    const std::vector<std::size_t>& ids = table->second;
+    const auto it = std::lower_bound(ids.begin(), ids.end(), std::pair{kind, name}, [&](std::size_t id, const auto& key) {
+      const IndexedSymbol& x = index_.symbols_[id];
+      return x.kind != key.first ? x.kind < key.first : std::string_view(x.name) < key.second;
+    });
+    if (it == ids.end() || index_.symbols_[*it].kind != kind || index_.symbols_[*it].name != name) return std::nullopt;
+    return *it;
+  }
+
+  // Interfaces and methods by their declarations.
+  std::optional<std::size_t> FindDeclared(const void* decl) const {
+    const auto it = by_decl_.find(decl);
+    return it == by_decl_.end() ? std::nullopt : std::optional<std::size_t>(it->second);
   }
 
   void Use(std::size_t symbol, Span span, bool declaration = false) {
     if (!span.valid()) return;
     index_.occurrences_[span.file].push_back(Occurrence{span, symbol, declaration});
   }
-  void UseIf(const std::size_t* symbol, Span span) {
-    if (symbol != nullptr) Use(*symbol, span);
+  void UseIf(std::optional<std::size_t> symbol, Span span) {
+    if (symbol) Use(*symbol, span);
   }
 
   void Declare(const ModelSymbol& model) {
+    declared_.clear();
     const ast::ModelFile& file = *model.file;
     if (const ast::Identifier* name = file.model_name()) {
       IndexedSymbol symbol;
       symbol.kind = SymbolKind::kModel;
       symbol.name = model.name;
       symbol.model = &model;
-      Add(Key{SymbolKind::kModel, &model, ""}, symbol, name->span);
+      Add(model, symbol, name->span);
     }
     const auto declare_params = [&](const ast::ParameterBlock& block) {
       for (const ast::ParameterDecl& parameter : block.parameters) {
@@ -125,7 +279,7 @@ class IndexBuilder {
         symbol.name = parameter.name.name;
         symbol.model = &model;
         symbol.parameter = &parameter;
-        Add(Key{SymbolKind::kParameter, &model, parameter.name.name}, symbol, parameter.name.span);
+        Add(model, symbol, parameter.name.span);
       }
     };
     const auto declare_outcome = [&](const ast::Identifier& name, const ast::ExitRule* exit) {
@@ -134,12 +288,11 @@ class IndexBuilder {
       symbol.name = name.name;
       symbol.model = &model;
       symbol.exit = exit;
-      const std::size_t* known = Find(SymbolKind::kOutcome, &model, name.name);
       // Several exit rules may lead to one outcome: each names it, the first declares it.
-      if (known != nullptr) {
-        Use(*known, name.span);
+      if (const auto known = declared_.find({SymbolKind::kOutcome, name.name}); known != declared_.end()) {
+        Use(known->second, name.span);
       } else {
-        Add(Key{SymbolKind::kOutcome, &model, name.name}, symbol, name.span);
+        Add(model, symbol, name.span);
       }
     };
     if (const auto* diagram = std::get_if<ast::ClassDiagram>(&file.model)) {
@@ -150,7 +303,7 @@ class IndexBuilder {
         symbol.name = interface->decl->name.name;
         symbol.model = &model;
         symbol.interface = interface;
-        Add(Key{SymbolKind::kInterface, interface, ""}, symbol, interface->decl->name.span);
+        Add(model, symbol, interface->decl->name.span);
         for (const ast::Method& method : interface->decl->methods) {
           IndexedSymbol m;
           m.kind = SymbolKind::kMethod;
@@ -158,7 +311,7 @@ class IndexBuilder {
           m.model = &model;
           m.interface = interface;
           m.method = &method;
-          Add(Key{SymbolKind::kMethod, &method, ""}, m, method.name.span);
+          Add(model, m, method.name.span);
         }
       }
     } else if (const auto* action = std::get_if<ast::Action>(&file.model)) {
@@ -173,7 +326,7 @@ class IndexBuilder {
         symbol.name = node.name.name;
         symbol.model = &model;
         symbol.node = &node;
-        Add(Key{SymbolKind::kNode, &model, node.name.name}, symbol, node.name.span);
+        Add(model, symbol, node.name.span);
       }
     } else if (const auto* cell = std::get_if<ast::Workcell>(&file.model)) {
       for (const ast::WorkcellItem& item : cell->items) {
@@ -195,7 +348,7 @@ class IndexBuilder {
         symbol.name = name->name;
         symbol.model = &model;
         symbol.item = &item;
-        Add(Key{kind, &model, name->name}, symbol, name->span);
+        Add(model, symbol, name->span);
       }
     }
   }
@@ -207,7 +360,7 @@ class IndexBuilder {
     if (const ModelSymbol* model = run_.symbols->FindModel(name)) {
       UseIf(Find(SymbolKind::kModel, model, ""), last);
     } else if (const InterfaceSymbol* interface = run_.symbols->FindInterface(name)) {
-      UseIf(Find(SymbolKind::kInterface, interface, ""), last);
+      UseIf(FindDeclared(interface->decl), last);
     }
   }
 
@@ -216,7 +369,7 @@ class IndexBuilder {
     if (name.parts.empty()) return;
     if (name.parts.size() == 1 && IsBuiltinTypeName(name.parts[0].name)) return;
     if (const InterfaceSymbol* interface = scope.FindInterface(name)) {
-      UseIf(Find(SymbolKind::kInterface, interface, ""), name.parts.back().span);
+      UseIf(FindDeclared(interface->decl), name.parts.back().span);
     }
   }
 
@@ -242,7 +395,7 @@ class IndexBuilder {
             Walk(node.base.get(), env);
             if (node.is_call && env.calls != nullptr) {
               if (const auto it = env.calls->find(&node); it != env.calls->end()) {
-                UseIf(Find(SymbolKind::kMethod, it->second, ""), node.member.span);
+                UseIf(FindDeclared(it->second), node.member.span);
               }
             }
             for (const ast::ExprPtr& argument : node.arguments) Walk(argument.get(), env);
@@ -271,7 +424,7 @@ class IndexBuilder {
       const ParamInfo* param = info.FindParam(parameter.name.name);
       if (param != nullptr && param->decl == &parameter && param->type.kind == Type::Kind::kInterface &&
           param->type.interface != nullptr && !parameter.type.name.parts.empty()) {
-        UseIf(Find(SymbolKind::kInterface, param->type.interface, ""), parameter.type.name.parts.back().span);
+        UseIf(FindDeclared(param->type.interface->decl), parameter.type.name.parts.back().span);
       }
       Walk(parameter.default_value.get(), env);
     }
@@ -334,7 +487,7 @@ class IndexBuilder {
           }
         }
         const ModelSymbol* target_model = nullptr;
-        if (const std::size_t* node = Find(SymbolKind::kNode, &model, transition.target.name)) {
+        if (const std::optional<std::size_t> node = Find(SymbolKind::kNode, &model, transition.target.name)) {
           Use(*node, transition.target.span);
           target_model = model_of(transition.target.name);
         } else {
@@ -427,13 +580,17 @@ class IndexBuilder {
       for (std::size_t i : order) {
         const auto found = urdfs[i].second.find(name.name);
         if (found == urdfs[i].second.end()) continue;
-        const Key key{SymbolKind::kLink, nullptr, urdfs[i].first + '\n' + name.name};
-        IndexedSymbol symbol;
-        symbol.kind = SymbolKind::kLink;
-        symbol.name = name.name;
-        symbol.model = &model;
-        symbol.declaration = Place{urdfs[i].first, kNoFile, found->second.first, found->second.second};
-        Use(Add(key, symbol, Span{}), span);
+        // One symbol per link of a URDF, whichever workcells name it.
+        auto [known, fresh] = links_.try_emplace(urdfs[i].first + '\n' + name.name, 0);
+        if (fresh) {
+          IndexedSymbol symbol;
+          symbol.kind = SymbolKind::kLink;
+          symbol.name = name.name;
+          symbol.model = &model;
+          symbol.declaration = Place{urdfs[i].first, kNoFile, found->second.first, found->second.second};
+          known->second = Push(ModelIndex(&model), std::move(symbol));
+        }
+        Use(known->second, span);
         return;
       }
     };
@@ -485,19 +642,49 @@ class IndexBuilder {
   SymbolIndex& index_;
   const Snapshot& snapshot_;
   const CheckRun& run_;
-  std::unordered_map<Key, std::size_t, KeyHash> keys_;
+  std::vector<std::vector<std::size_t>> owned_;  // by model index: the ids of its symbols
+  std::vector<std::size_t> model_symbol_;         // by model index: its own symbol, or kNone
+  std::unordered_map<std::size_t, std::vector<std::size_t>> lookup_;  // by model: owned_, sorted
+  std::unordered_map<const void*, std::size_t> by_decl_;  // interfaces and methods
+  std::map<std::string, std::size_t> links_;              // "URDF path\nlink" → id
+  std::map<std::pair<SymbolKind, std::string>, std::size_t> declared_;  // by the model declared
   std::unordered_map<FileId, std::string> paths_;
 };
 
-SymbolIndex::SymbolIndex(const Snapshot& snapshot, std::string workcell) : workcell_path_(std::move(workcell)) {
+SymbolIndex::SymbolIndex(const Snapshot& snapshot, std::string workcell, const SymbolIndex* earlier)
+    : workcell_path_(std::move(workcell)) {
   if (snapshot.run == nullptr || snapshot.run->symbols == nullptr || snapshot.run->program == nullptr) return;
+  run_id_ = snapshot.run->id;
+  if (earlier != nullptr && earlier->workcell_path_ == workcell_path_) {
+    if (const std::optional<std::vector<bool>> rechecked = snapshot.run->RecheckedSince(earlier->run_id_)) {
+      SymbolIndex updated(workcell_path_);
+      if (IndexBuilder(updated, snapshot).Update(*earlier, *rechecked)) {
+        updated.run_id_ = run_id_;
+        updated.updated_ = true;
+        *this = std::move(updated);
+        return;
+      }
+    }
+  }
   IndexBuilder(*this, snapshot).Build();
 }
 
 std::shared_ptr<const SymbolIndex> SymbolIndex::Of(const Snapshot& snapshot, const std::string& workcell) {
   std::lock_guard<std::mutex> lock(snapshot.derived.mutex);
   if (snapshot.derived.index == nullptr || snapshot.derived.index->workcell_path_ != workcell) {
-    snapshot.derived.index = std::make_shared<const SymbolIndex>(snapshot, workcell);
+    Snapshot::Derived::Lineage& lineage = *snapshot.derived.lineage;
+    std::shared_ptr<const SymbolIndex> earlier;
+    {
+      std::lock_guard<std::mutex> newest(lineage.mutex);
+      earlier = lineage.newest;
+    }
+    snapshot.derived.index = std::make_shared<const SymbolIndex>(snapshot, workcell, earlier.get());
+    earlier = nullptr;
+    std::lock_guard<std::mutex> newest(lineage.mutex);
+    // Run ids grow: the index of the newer run is the better start for the next update.
+    if (lineage.newest == nullptr || lineage.newest->run_id_ < snapshot.derived.index->run_id_) {
+      lineage.newest = snapshot.derived.index;
+    }
   }
   return snapshot.derived.index;
 }

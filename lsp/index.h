@@ -61,12 +61,19 @@ struct Occurrence {
 class SymbolIndex {
  public:
   /// `workcell`: the path key of the workcell the workspace configures (Workspace::workcell()),
-  /// empty when none is: `@pose` resolves to its poses.
-  SymbolIndex(const Snapshot& snapshot, std::string workcell);
+  /// empty when none is: `@pose` resolves to its poses. With `earlier`, the index of a snapshot
+  /// this one's run was re-checked from (CheckRun::RecheckedSince), that index is updated: the
+  /// files not re-checked since are taken over, only the others indexed again; the result is
+  /// the index a build from scratch makes, up to the numbering of symbols.
+  SymbolIndex(const Snapshot& snapshot, std::string workcell, const SymbolIndex* earlier = nullptr);
 
   /// The index of `snapshot`, built on first use and kept with the snapshot (rebuilt when the
-  /// configured workcell differs from the one it was built with).
+  /// configured workcell differs from the one it was built with); updated from the index of
+  /// the newest index of the snapshot's lineage (Snapshot::Derived::Lineage) where it can be.
   static std::shared_ptr<const SymbolIndex> Of(const Snapshot& snapshot, const std::string& workcell);
+
+  /// True when this index was updated from an earlier one rather than built whole.
+  bool updated() const { return updated_; }
 
   const std::vector<IndexedSymbol>& symbols() const { return symbols_; }
   /// The occurrence whose name covers `offset` in file `file` (its end included), or null.
@@ -93,6 +100,15 @@ class SymbolIndex {
   std::map<std::string, std::string> external_;  // path → text
   std::string workcell_path_;
   const ModelSymbol* workcell_ = nullptr;
+  // For updating: the ids of the symbols of each model (by index in the symbol table), each
+  // symbol's interface declaration (its InterfaceSymbol belongs to a table that may be gone),
+  // and the run the index was built for.
+  std::vector<std::vector<std::size_t>> owned_;
+  std::vector<const ast::Interface*> interface_decl_;
+  std::uint64_t run_id_ = 0;
+  bool updated_ = false;
+
+  explicit SymbolIndex(std::string workcell) : workcell_path_(std::move(workcell)) {}
 };
 
 /// True when `name` may name a model, node, outcome, parameter or pose: an identifier that is

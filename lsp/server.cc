@@ -308,7 +308,9 @@ void Server::HandleNotification(const std::string& method, const Json& params) {
       std::lock_guard<std::mutex> lock(state_mutex_);
       documents_[path] = std::move(document);
     }
-    ScheduleCheck(Change::kWhole);
+    // Opening and closing change one file's text, which a re-check handles; the disk may have
+    // changed meanwhile too, which only a whole check sees unless the client reports it.
+    ScheduleCheck(watching_files_ ? Change::kEdit : Change::kWhole);
   } else if (method == "textDocument/didChange") {
     const std::string path = document_path();
     if (path.empty() || !params.contains("contentChanges")) return;
@@ -331,7 +333,7 @@ void Server::HandleNotification(const std::string& method, const Json& params) {
       std::lock_guard<std::mutex> lock(state_mutex_);
       documents_.erase(path);
     }
-    ScheduleCheck(Change::kWhole);
+    ScheduleCheck(watching_files_ ? Change::kEdit : Change::kWhole);
   } else if (method == "textDocument/didSave") {
     // A save changes no text the server has; without watched files it is the moment to see
     // what changed on disk meanwhile.
@@ -427,14 +429,6 @@ void Server::CheckLoop() {
       checked_generation_ = generation;
       current = generation == generation_;
     }
-    // Freeing a snapshot of a large workspace (its trees are shared, but its program, findings
-    // and symbol index are not) takes milliseconds: the indexer does it, not this thread.
-    {
-      std::lock_guard<std::mutex> lock(index_mutex_);
-      retired_.push_back(std::move(replaced));
-      retired_.push_back(std::move(previous));
-    }
-    index_wanted_.notify_one();
     // Findings of a text that has changed since would point at the wrong places; the check of
     // the newer text follows.
     if (current) Publish(*snapshot);
@@ -449,6 +443,12 @@ void Server::CheckLoop() {
                                                               ? snapshot->run->models_rechecked
                                                               : snapshot->run->program->infos().size()},
                                         {"milliseconds", ms}});
+    // Freeing a snapshot of a large workspace (its trees are shared, but its program, findings
+    // and symbol index are not) takes milliseconds: done once the findings are out, and here
+    // rather than on the indexer, which may be busy for a second with a whole index while the
+    // replaced snapshots of every edit meanwhile would pile up.
+    replaced = nullptr;
+    previous = nullptr;
     // The symbol index of the new snapshot, built beside the next check rather than by the
     // first hover or definition after the edit, which would wait for it.
     if (current) {
@@ -469,19 +469,16 @@ void Server::IndexLoop() {
   while (true) {
     std::shared_ptr<const Snapshot> snapshot;
     std::string workcell;
-    std::vector<std::shared_ptr<const Snapshot>> retired;
     {
       std::unique_lock<std::mutex> lock(index_mutex_);
       index_wanted_.wait(lock, [&] {
-        return index_stopping_ || index_next_ != nullptr || !retired_.empty();
+        return index_stopping_ || index_next_ != nullptr;
       });
       if (index_stopping_) return;
-      retired.swap(retired_);
       snapshot = std::move(index_next_);
       index_next_ = nullptr;
       workcell = index_workcell_;
     }
-    retired.clear();  // the last references, usually
     if (snapshot != nullptr) SymbolIndex::Of(*snapshot, workcell);
   }
 }
@@ -506,8 +503,47 @@ void Server::PublishVerification(std::map<std::string, Json> by_file) {
 }
 
 void Server::Publish(const Snapshot& snapshot) {
-  std::map<std::string, Json> by_file = DiagnosticsByFile(snapshot, encoding_, options_.docs_url);
+  if (snapshot.run == nullptr) return;
   std::lock_guard<std::mutex> lock(publish_mutex_);
+  // After a re-check of what was sent last, only the re-checked files' findings can differ (the
+  // others' are taken over as they were): only those are turned into protocol messages.
+  const std::optional<std::vector<bool>> rechecked = snapshot.run->RecheckedSince(published_run_);
+  // The files whose lists are made: the re-checked ones, the open documents (each gets its list)
+  // and those with kinematic findings (merged into their lists below).
+  std::vector<bool> rechecked_id;
+  const auto id_of = [&](const std::string& path) -> FileId {
+    const auto file = snapshot.file_of_path.find(path);
+    return file == snapshot.file_of_path.end() ? kNoFile : snapshot.run->models.files[file->second].id;
+  };
+  if (rechecked) {
+    rechecked_id.assign(snapshot.run->models.sources.size(), false);
+    for (std::size_t i = 0; i < rechecked->size(); ++i) {
+      const FileId id = snapshot.run->models.files[i].id;
+      if ((*rechecked)[i] && id != kNoFile) rechecked_id[id] = true;
+    }
+    for (const auto& [path, version] : snapshot.versions) {
+      if (const FileId id = id_of(path); id != kNoFile) rechecked_id[id] = true;
+    }
+    for (const auto& [path, kinematic] : verified_) {
+      if (const FileId id = id_of(path); id != kNoFile) rechecked_id[id] = true;
+    }
+  }
+  const auto may_differ = [&](const std::string& path) {
+    if (!rechecked) return true;
+    const FileId id = id_of(path);
+    return id == kNoFile || rechecked_id[id];
+  };
+  std::map<std::string, Json> by_file;
+  if (rechecked) {
+    std::vector<Diagnostic> differing;
+    for (const Diagnostic& d : snapshot.run->diagnostics) {
+      if (!d.span.valid() || (d.span.file < rechecked_id.size() && rechecked_id[d.span.file])) differing.push_back(d);
+    }
+    by_file = DiagnosticsByFile(differing, snapshot.run->models.sources, encoding_, options_.docs_url);
+  } else {
+    by_file = DiagnosticsByFile(snapshot, encoding_, options_.docs_url);
+  }
+  published_run_ = snapshot.run->id;
   // Every open document gets its list, empty or not: the editor knows its text was checked.
   for (const auto& [path, version] : snapshot.versions) {
     if (by_file.count(path) == 0) {
@@ -521,7 +557,7 @@ void Server::Publish(const Snapshot& snapshot) {
   }
   // A file that had diagnostics and has none now gets its empty list.
   for (const auto& [path, sent] : published_) {
-    if (by_file.count(path) == 0) {
+    if (by_file.count(path) == 0 && may_differ(path)) {
       by_file[path] = {{"uri", UriFromPath(path)}, {"diagnostics", Json::array()}};
     }
   }

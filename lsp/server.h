@@ -106,6 +106,7 @@ class Server {
   // the lists that changed (a library of thousands of files with notes would otherwise cost
   // every keystroke thousands of notifications).
   std::map<std::string, Json> published_;
+  std::uint64_t published_run_ = 0;  // CheckRun::id of the snapshot whose findings were sent last
   std::map<std::string, Json> verified_;  // path key → LR6xx diagnostics of the last verify
 
   bool initialized_ = false;
@@ -120,7 +121,6 @@ class Server {
   std::condition_variable index_wanted_;
   std::shared_ptr<const Snapshot> index_next_;
   std::string index_workcell_;
-  std::vector<std::shared_ptr<const Snapshot>> retired_;  // replaced snapshots, freed there
   bool index_stopping_ = false;
   std::thread indexer_;
   std::mutex jobs_mutex_;

@@ -120,6 +120,7 @@ std::unique_ptr<Snapshot> Workspace::Check(const std::map<std::string, Document>
   }
   if (snapshot->run->incremental) {
     snapshot->file_of_path = previous->file_of_path;  // the same files
+    snapshot->derived.lineage = previous->derived.lineage;  // its symbol index can be updated
   } else {
     const std::vector<LoadedFile>& files = snapshot->run->models.files;
     for (std::size_t i = 0; i < files.size(); ++i) {

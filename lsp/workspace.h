@@ -48,6 +48,14 @@ struct Snapshot {
   struct Derived {
     std::mutex mutex;
     std::shared_ptr<const SymbolIndex> index;
+    /// Shared by the snapshots of one lineage (each re-checked from the one before, back to a
+    /// whole check): the newest symbol index built for any of them, which a later snapshot's
+    /// index is updated from, however many snapshots in between were never indexed.
+    struct Lineage {
+      std::mutex mutex;
+      std::shared_ptr<const SymbolIndex> newest;
+    };
+    std::shared_ptr<Lineage> lineage = std::make_shared<Lineage>();
   };
   mutable Derived derived;
 

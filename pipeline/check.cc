@@ -1,6 +1,7 @@
 #include "pipeline/check.h"
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 
 #include "analysis/net_analysis.h"
@@ -30,8 +31,26 @@ std::size_t CheckRun::error_count() const {
                     [](const Diagnostic& d) { return d.severity == Severity::kError; }));
 }
 
+std::uint64_t NextRunId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1);
+}
+
+std::optional<std::vector<bool>> CheckRun::RecheckedSince(std::uint64_t since) const {
+  if (since == 0) return std::nullopt;
+  std::vector<bool> files(models.files.size(), false);
+  for (const RecheckStep* step = history.get(); step != nullptr; step = step->earlier.get()) {
+    for (std::size_t file : step->files) {
+      if (file < files.size()) files[file] = true;
+    }
+    if (step->from == since) return files;
+  }
+  return std::nullopt;
+}
+
 std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options) {
   auto run = std::make_unique<CheckRun>();
+  run->id = NextRunId();
   DiagnosticSink sink(options.error_limit);
   LoadOptions load;
   load.paths = options.paths;

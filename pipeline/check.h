@@ -3,6 +3,7 @@
 /// load → symbol table → resolve → findings of the requested files, sorted.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -62,6 +63,20 @@ struct CheckRun {
   bool incremental = false;
   std::size_t models_rechecked = 0;
 
+  /// What a re-check did, back to the whole check it started from, so that what was derived from
+  /// an earlier run (the editor's symbol index) can be updated rather than made again.
+  struct RecheckStep {
+    std::uint64_t from = 0;           // the id of the run re-checked
+    std::vector<std::size_t> files;   // into models.files: parsed or resolved again
+    std::shared_ptr<const RecheckStep> earlier;  // how run `from` was made; null: a whole check
+    std::size_t depth = 1;
+  };
+  std::uint64_t id = 0;  // unique in the process for runs of RunCheck and Recheck; 0: neither
+  std::shared_ptr<const RecheckStep> history;  // null for a whole check
+  /// The files (by index into models.files) that may differ from those of run `since`, when
+  /// this run was re-checked from it, directly or through others; nullopt otherwise.
+  std::optional<std::vector<bool>> RecheckedSince(std::uint64_t since) const;
+
   bool has_fatal_io_problem() const;
   std::size_t error_count() const;
 };
@@ -73,6 +88,9 @@ void AdoptFindings(CheckRun& run, std::vector<Diagnostic> findings, const CheckO
 /// Makes `findings` (of every loaded file, every phase) the run's diagnostics: those of the
 /// requested files, with the configured severities, sorted.
 void ReportRequested(CheckRun& run, std::vector<Diagnostic> findings, const CheckOptions& options);
+
+/// A new CheckRun::id, never given before in this process.
+std::uint64_t NextRunId();
 
 /// Runs the check. Never throws on bad input; I/O problems are in `io_problems`.
 std::unique_ptr<CheckRun> RunCheck(const CheckOptions& options);

@@ -159,6 +159,23 @@ std::unique_ptr<CheckRun> Recheck(const CheckRun& previous, const std::vector<Ch
   }
   SortDiagnostics(run->phases.analysis, run->models.sources);  // and no finding twice
   run->incremental = true;
+  run->id = NextRunId();
+  {
+    auto step = std::make_shared<CheckRun::RecheckStep>();
+    step->from = previous.id;
+    step->files = changed_files;
+    for (std::size_t m = 0; m < redo.size(); ++m) {
+      if (redo[m]) step->files.push_back(run->symbols->models()[m].file_index);
+    }
+    // A long session's history is cut: what is derived from a run that many edits back is made
+    // again rather than updated.
+    constexpr std::size_t kMaxHistory = 64;
+    if (previous.history != nullptr && previous.history->depth < kMaxHistory) {
+      step->earlier = previous.history;
+      step->depth = previous.history->depth + 1;
+    }
+    run->history = std::move(step);
+  }
   run->models_rechecked = static_cast<std::size_t>(std::count(redo.begin(), redo.end(), true));
 
   std::vector<Diagnostic> findings = run->phases.load;

@@ -81,12 +81,13 @@ class LspTestClient {
   LspTestClient& operator=(const LspTestClient&) = delete;
 
   /// `initialize` with the folder `folder` and `initialization_options`, then `initialized`.
-  Json Initialize(const std::string& folder, Json initialization_options = Json::object()) {
+  /// `watch_files`: the client registers the server's file watchers, as VS Code does.
+  Json Initialize(const std::string& folder, Json initialization_options = Json::object(), bool watch_files = false) {
+    Json workspace{{"workspaceEdit", {{"documentChanges", true}, {"resourceOperations", Json::array({"rename"})}}}};
+    if (watch_files) workspace["didChangeWatchedFiles"] = {{"dynamicRegistration", true}};
     Json params{{"processId", nullptr},
                 {"rootUri", UriFromPath(folder)},
-                {"capabilities",
-                 {{"workspace", {{"workspaceEdit", {{"documentChanges", true},
-                                                    {"resourceOperations", Json::array({"rename"})}}}}}}},
+                {"capabilities", {{"workspace", std::move(workspace)}}},
                 {"initializationOptions", std::move(initialization_options)}};
     Json result = Request("initialize", params);
     Notify("initialized", Json::object());

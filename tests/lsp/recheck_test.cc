@@ -98,5 +98,73 @@ TEST(RecheckThroughTheServer, UnchangedListsOfClosedFilesAreNotSentAgain) {
   EXPECT_FALSE(client.AwaitNotification("textDocument/publishDiagnostics", of_noted, std::chrono::milliseconds(0)));
 }
 
+// A client that watches files reports changes on disk: opening and closing a document then
+// re-check incrementally too.
+TEST(RecheckThroughTheServer, OpeningAndClosingAreIncrementalWhenTheClientWatchesFiles) {
+  testing::LspTestClient client;
+  client.Initialize(kRoot, Json::object(), /*watch_files=*/true);
+  ASSERT_TRUE(client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration));
+  const std::string path = kRoot + "/models/assembly/screwing/Screwing.skill";
+  const std::string uri = UriFromPath(path);
+  std::string broken = testing::ReadText(path);
+  broken.insert(broken.rfind('}'), "  nowhere:done -> fixed;\n");
+  client.Notify("textDocument/didOpen",
+                {{"textDocument", {{"uri", uri}, {"languageId", "lightrocks"}, {"version", 1}, {"text", broken}}}});
+  std::optional<Json> opened = client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration);
+  ASSERT_TRUE(opened);
+  EXPECT_TRUE((*opened)["params"]["incremental"].get<bool>());
+  EXPECT_TRUE(client.AwaitNotification("textDocument/publishDiagnostics", [&](const Json& p) {
+    return p.value("uri", "") == uri && p["diagnostics"].dump().find("nowhere") != std::string::npos;
+  }));
+  client.Notify("textDocument/didClose", {{"textDocument", {{"uri", uri}}}});
+  std::optional<Json> closed = client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration);
+  ASSERT_TRUE(closed);
+  EXPECT_TRUE((*closed)["params"]["incremental"].get<bool>());
+  // Closed, the file is what the disk holds again: its finding is gone.
+  EXPECT_TRUE(client.AwaitNotification("textDocument/publishDiagnostics", [&](const Json& p) {
+    return p.value("uri", "") == uri && p["diagnostics"].dump().find("nowhere") == std::string::npos;
+  }));
+}
+
+// Only the re-checked files' findings are turned into messages after an edit: another open
+// document keeps its list, sent again whole, and a closed file with notes keeps its own.
+TEST(RecheckThroughTheServer, AnEditLeavesTheListsOfOtherFilesAsTheyWere) {
+  testing::LspTestClient client;
+  client.Initialize(kRoot, Json::object(), /*watch_files=*/true);
+  ASSERT_TRUE(client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration));
+  const auto open = [&](const std::string& relative, const std::string& marker) {
+    const std::string path = kRoot + relative;
+    std::string text = testing::ReadText(path);
+    text.insert(text.rfind('}'), "  " + marker + ":done -> fixed;\n");
+    client.Notify("textDocument/didOpen", {{"textDocument",
+                                            {{"uri", UriFromPath(path)}, {"languageId", "lightrocks"}, {"version", 1}, {"text", text}}}});
+    EXPECT_TRUE(client.AwaitNotification("lightrocks/checkFinished", IsCheckOfGeneration));
+    return std::pair{UriFromPath(path), text};
+  };
+  const auto [screwing, screwing_text] = open("/models/assembly/screwing/Screwing.skill", "nowhere");
+  const auto [retreat, retreat_text] = open("/models/assembly/common/Retreat.skill", "elsewhere");
+  const auto has = [](const Json& p, const std::string& uri, const std::string& marker) {
+    return p.value("uri", "") == uri && p["diagnostics"].dump().find(marker) != std::string::npos;
+  };
+  client.Notify("textDocument/didChange", {{"textDocument", {{"uri", screwing}, {"version", 2}}},
+                                           {"contentChanges", Json::array({{{"text", screwing_text + "\n"}}})}});
+  std::optional<Json> edited = client.AwaitNotification("lightrocks/checkFinished", [](const Json& p) {
+    return IsCheckOfGeneration(p) && p.value("incremental", false);
+  });
+  ASSERT_TRUE(edited);
+  // The last list each file got says what the editor shows.
+  std::optional<Json> last_retreat, last_noted;
+  const std::string noted = UriFromPath(kRoot + "/models/nxt/cleanup/CollectBlueObjects.process");
+  while (std::optional<Json> p = client.AwaitNotification("textDocument/publishDiagnostics", [&](const Json& p) {
+           return p.value("uri", "") == retreat || p.value("uri", "") == noted;
+         }, std::chrono::milliseconds(0))) {
+    ((*p)["params"]["uri"] == retreat ? last_retreat : last_noted) = (*p)["params"];
+  }
+  ASSERT_TRUE(last_retreat);
+  EXPECT_TRUE(has(*last_retreat, retreat, "elsewhere")) << last_retreat->dump();
+  ASSERT_TRUE(last_noted);
+  EXPECT_FALSE((*last_noted)["diagnostics"].empty());
+}
+
 }  // namespace
 }  // namespace lr::lsp
