@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <ostream>
@@ -76,7 +77,15 @@ int RunDiffCommand(const DiffCommandOptions& options, std::ostream& out, std::os
     }
     also.emplace_back(format, spec.substr(eq + 1));
   }
-  const DiffResult diff = runner ? runner(options.diff) : RunDiff(options.diff);
+  // A diff reports bad input as its problem; anything thrown below it (a file system that fails
+  // under it, memory) is one line and exit 2 as well, after the temporary trees are removed.
+  DiffResult diff;
+  try {
+    diff = runner ? runner(options.diff) : RunDiff(options.diff);
+  } catch (const std::exception& e) {
+    err << "lightrocks: error: the diff stopped: " << e.what() << "\n";
+    return 2;
+  }
   if (!diff.ok()) {
     err << "lightrocks: error: " << diff.problem_message << "\n";
     return 2;

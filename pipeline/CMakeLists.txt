@@ -16,8 +16,9 @@ target_link_libraries(lr_pipeline_kinematic PUBLIC lr_pipeline lr_verification l
 
 # `diff`: two versions (folders or git revisions, git_tree.cc) checked and compared; the C++
 # target tells which models' generated code changed. diff_kinematic.cc adds the poses and motions
-# of a workcell, verified for the nets the change reaches.
+# of a workcell: each version verified (diff_verify.cc), HEAD's roots that the change does not
+# reach taken from BASE when the workcell and its files are the same (diff_cell.cc).
 add_library(lr_pipeline_diff diff.cc diff_semantic.cc git_tree.cc)
 target_link_libraries(lr_pipeline_diff PUBLIC lr_pipeline lr_codegen lr_reports)
-add_library(lr_pipeline_diff_kinematic diff_kinematic.cc)
+add_library(lr_pipeline_diff_kinematic diff_kinematic.cc diff_verify.cc diff_cell.cc)
 target_link_libraries(lr_pipeline_diff_kinematic PUBLIC lr_pipeline_diff lr_pipeline_kinematic)

@@ -85,18 +85,18 @@ void PrepareCheck(const DiffOptions& options, ParseCache* cache, DiffSide& side)
   check.overlays = tree.overlays();
   check.parse_cache = cache;
   for (const std::string& path : options.paths) {
-    const std::string absolute = Join(tree.root(), path);
-    if (Exists(tree, absolute)) check.paths.push_back(absolute);
+    const std::optional<std::string> absolute = tree.Locate(path);  // OpenVersions checked it
+    if (absolute && Exists(tree, *absolute)) check.paths.push_back(*absolute);
   }
   if (options.paths.empty()) {
     check.paths =
         side.config.roots.empty() ? std::vector<std::string>{tree.root()} : side.config.roots;
   }
   if (!options.workcell.empty()) {
-    const std::string absolute = Join(tree.root(), options.workcell);
-    if (Exists(tree, absolute)) {
-      check.workcell = absolute;
-      side.workcell = absolute;
+    const std::optional<std::string> absolute = tree.Locate(options.workcell);
+    if (absolute && Exists(tree, *absolute)) {
+      check.workcell = *absolute;
+      side.workcell = *absolute;
     }
   }
 }
@@ -171,7 +171,7 @@ bool OpenVersions(const DiffOptions& options, bool write_other_files, DiffSessio
   session.temporary = TemporaryFolder::Create();
   if (!session.temporary) {
     result.problem = DiffProblem::kIo;
-    result.problem_message = "cannot create a temporary folder";
+    result.problem_message = "cannot create a temporary folder (is TMPDIR a writable folder?)";
     return false;
   }
   // Without files on disk both revisions are read under one path, so that HEAD's check can
@@ -180,16 +180,32 @@ bool OpenVersions(const DiffOptions& options, bool write_other_files, DiffSessio
   const std::string base_place = temporary + (write_other_files ? "/base" : "/tree");
   const std::string head_place = temporary + (write_other_files ? "/head" : "/tree");
   std::string error;
-  session.base.tree =
-      ModelTree::Open(options.base, options.repository, base_place, write_other_files, error);
+  TreeProblem problem = TreeProblem::kNone;
+  session.base.tree = ModelTree::Open(options.base, options.repository, base_place,
+                                      write_other_files, error, problem);
   if (session.base.tree) {
     session.head.tree = ModelTree::Open(options.head, options.repository, head_place,
-                                        write_other_files, error, session.base.tree.get());
+                                        write_other_files, error, problem, session.base.tree.get());
   }
   if (!session.base.tree || !session.head.tree) {
-    result.problem = DiffProblem::kVersion;
+    result.problem = problem == TreeProblem::kNoGit ? DiffProblem::kNoGit : DiffProblem::kVersion;
     result.problem_message = error;
     return false;
+  }
+  // A path of the command line must lie in both versions: elsewhere it would name the disk (a
+  // revision's path outside the repository), not the version.
+  std::vector<std::string> given = options.paths;
+  if (!options.workcell.empty()) given.push_back(options.workcell);
+  for (const DiffSide* side : {&session.base, &session.head}) {
+    for (const std::string& path : given) {
+      if (side->tree->Locate(path)) continue;
+      result.problem = DiffProblem::kIo;
+      result.problem_message = "`" + path + "` lies outside `" + side->tree->spec() + "`" +
+                               (side->tree->kind() == TreeKind::kRevision
+                                    ? " (its repository is `" + side->tree->repository_top() + "`)"
+                                    : "");
+      return false;
+    }
   }
   for (DiffSide* side : {&session.base, &session.head}) {
     if (!ReadConfig(options, *side, error)) {
@@ -205,15 +221,21 @@ bool OpenVersions(const DiffOptions& options, bool write_other_files, DiffSessio
       std::vector<std::string> folders;
       const std::string root = side->tree->root();
       for (const std::string& path : options.paths) {
+        const std::string absolute = *side->tree->Locate(path);
         std::error_code ec;
-        const bool file = std::filesystem::is_regular_file(Join(root, path), ec);
-        folders.push_back(file ? std::filesystem::path(path).parent_path().string() : path);
+        const bool file = std::filesystem::is_regular_file(absolute, ec);
+        const std::string relative = Relative(absolute, root);
+        folders.push_back(file ? std::filesystem::path(relative).parent_path().string()
+                               : relative);
       }
       for (const std::string& model_root : side->config.roots) {
         folders.push_back(Relative(model_root, root));
       }
       if (!options.workcell.empty()) {
-        folders.push_back(std::filesystem::path(options.workcell).parent_path().string());
+        folders.push_back(
+            std::filesystem::path(Relative(*side->tree->Locate(options.workcell), root))
+                .parent_path()
+                .string());
       }
       if (options.paths.empty() && side->config.roots.empty()) folders.push_back(".");
       for (std::string& folder : folders) {
@@ -227,9 +249,9 @@ bool OpenVersions(const DiffOptions& options, bool write_other_files, DiffSessio
       }
     }
   }
-  for (const std::string& path : options.paths) {
-    if (!Exists(*session.base.tree, Join(session.base.tree->root(), path)) &&
-        !Exists(*session.head.tree, Join(session.head.tree->root(), path))) {
+  for (const std::string& path : given) {
+    if (!Exists(*session.base.tree, *session.base.tree->Locate(path)) &&
+        !Exists(*session.head.tree, *session.head.tree->Locate(path))) {
       result.problem = DiffProblem::kIo;
       result.problem_message =
           "`" + path + "` is in neither `" + options.base + "` nor `" + options.head + "`";
@@ -264,9 +286,10 @@ bool OpenVersions(const DiffOptions& options, bool write_other_files, DiffSessio
   result.base = VersionOf(session.base);
   result.head = VersionOf(session.head);
   result.thresholds = session.head.config.diff;
-  if (!session.head.workcell.empty()) {
-    result.workcell =
-        session.head.Shown(Relative(session.head.workcell, session.head.tree->root()));
+  // Shown as HEAD has it, or as BASE had it when the change removed it.
+  for (const DiffSide* side : {&session.head, &session.base}) {
+    if (side->workcell.empty() || !result.workcell.empty()) continue;
+    result.workcell = side->Shown(Relative(side->workcell, side->tree->root()));
   }
   return true;
 }
@@ -606,7 +629,12 @@ void FindingMatcher::Run() {
 
 }  // namespace
 
-void CompareFindings(DiffSession& session) { FindingMatcher(session).Run(); }
+void CompareFindings(DiffSession& session) {
+  // Counted again: a later phase (the kinematic comparison) added its findings to the runs.
+  session.result.base = VersionOf(session.base);
+  session.result.head = VersionOf(session.head);
+  FindingMatcher(session).Run();
+}
 
 }  // namespace internal
 

@@ -168,7 +168,10 @@ struct PoseChange {
 };
 
 struct MotionChange {
-  std::string where;  // the action's instance path, `ScrewAssembly/first/pick/descend`
+  /// The simulated root (process, task or skill) it runs in, qualified: two roots may name
+  /// their instances alike.
+  std::string process;
+  std::string where;  // the action's instance path from the root, `ScrewAssembly/first/pick/descend`
   std::string from, to;
   KinematicVerdict before = KinematicVerdict::kNotChecked;
   KinematicVerdict after = KinematicVerdict::kNotChecked;
@@ -178,8 +181,10 @@ struct MotionChange {
 enum class DiffProblem : std::uint8_t {
   kNone,
   kVersion,  // BASE or HEAD is neither a folder nor a revision, or git could not read it
+  kNoGit,    // BASE or HEAD is no folder, and git, which would read it as a revision, cannot run
   kConfig,   // a configuration file is unreadable or invalid
-  kIo,       // a fatal I/O problem of a check (a path in neither version, …)
+  kIo,       // a fatal I/O problem of a check (a path in neither version or outside one, no
+             // temporary folder, …)
 };
 
 struct DiffResult {
@@ -202,6 +207,11 @@ struct DiffResult {
   std::string workcell;    // its path as shown
   std::vector<PoseChange> poses;
   std::vector<MotionChange> motions;
+  /// How the kinematic comparison got its simulations: BASE's roots simulated, HEAD's simulated,
+  /// and HEAD's taken over from BASE because the change provably does not reach them.
+  struct KinematicRoots {
+    std::size_t base_simulated = 0, head_simulated = 0, head_reused = 0;
+  } kinematic_roots;
   DiffThresholds thresholds;  // HEAD's `[diff]`
   bool werror = false;
 

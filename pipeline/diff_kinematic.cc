@@ -1,122 +1,32 @@
-// `diff --workcell`: the kinematic comparison. Each version is verified by RunVerification
-// (pipeline/kinematic.h) with only the files of the nets the change reaches requested, so that
-// its taught poses and the motions of its simulated paths are those the change can affect; the
-// findings of that verification join the version's check findings before they are matched.
+// `diff --workcell`: the kinematic comparison. BASE is verified as `lightrocks verify` verifies
+// its paths (pipeline/internal/diff_verify.h); HEAD too, except that a simulation root the change
+// provably does not reach — the same models below it in files of the same path and text, resolved
+// alike, no changed taught pose among those they name, and a workcell that is the same with every
+// file it reads — takes BASE's motions, durations and findings instead of being simulated again.
+// The taught poses and the motions of both are compared, the kinematic findings join each
+// version's check findings before they are matched, and the simulated action durations give the
+// probabilities their expected times, as `analyze --workcell` takes them.
 #include "pipeline/diff_kinematic.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <tuple>
 
+#include "pipeline/internal/diff_cell.h"
 #include "pipeline/internal/diff_session.h"
+#include "pipeline/internal/diff_verify.h"
 #include "pipeline/kinematic.h"
 
 namespace lr {
 namespace {
 
 namespace fs = std::filesystem;
+using internal::CellChange;
 using internal::DiffSession;
 using internal::DiffSide;
-
-// Every `@pose` an expression names.
-void PosesIn(const ast::Expr* expr, std::set<std::string>& out) {
-  if (expr == nullptr) return;
-  std::visit(
-      [&](const auto& node) {
-        using T = std::decay_t<decltype(node)>;
-        if constexpr (std::is_same_v<T, ast::PoseRef>) {
-          out.insert(node.name.name);
-        } else if constexpr (std::is_same_v<T, ast::MemberExpr>) {
-          PosesIn(node.base.get(), out);
-          for (const ast::ExprPtr& argument : node.arguments) PosesIn(argument.get(), out);
-        } else if constexpr (std::is_same_v<T, ast::UnaryExpr>) {
-          PosesIn(node.operand.get(), out);
-        } else if constexpr (std::is_same_v<T, ast::BinaryExpr>) {
-          PosesIn(node.lhs.get(), out);
-          PosesIn(node.rhs.get(), out);
-        }
-      },
-      expr->node);
-}
-
-std::set<std::string> PosesOf(const ModelSymbol& model) {
-  std::set<std::string> poses;
-  auto parameters = [&](const ast::ParameterBlock& block) {
-    for (const ast::ParameterDecl& p : block.parameters) PosesIn(p.default_value.get(), poses);
-  };
-  if (const auto* action = std::get_if<ast::Action>(&model.file->model)) {
-    parameters(action->parameters);
-    for (const ast::Statement& s : action->execution) PosesIn(s.expr.get(), poses);
-    for (const ast::EntryRule& rule : action->entries) PosesIn(rule.condition.get(), poses);
-    for (const ast::ExitRule& rule : action->exits) PosesIn(rule.condition.get(), poses);
-  } else if (const auto* net = std::get_if<ast::Net>(&model.file->model)) {
-    parameters(net->parameters);
-    for (const ast::Transition& t : net->transitions) {
-      for (const ast::Assignment& a : t.assignments) PosesIn(a.value.get(), poses);
-    }
-  }
-  return poses;
-}
-
-// A workcell as far as a change of it matters: each taught pose's text, the text of everything
-// else (robot, tool, bodies, pairs, bindings), and the files it reads, root-relative.
-struct CellText {
-  bool present = false;
-  std::map<std::string, std::string> poses;
-  std::string rest;
-  std::set<std::string> files;
-};
-
-std::string Collapsed(std::string_view text) {
-  std::string out;
-  bool space = false;
-  for (const char c : text) {
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-      space = !out.empty();
-      continue;
-    }
-    if (space) out += ' ';
-    space = false;
-    out += c;
-  }
-  return out;
-}
-
-CellText CellTextOf(const DiffSide& side) {
-  CellText cell;
-  if (side.workcell.empty()) return cell;
-  const ModelSymbol* model = FindWorkcell(*side.run, side.workcell);
-  if (model == nullptr) return cell;
-  const auto* workcell = std::get_if<ast::Workcell>(&model->file->model);
-  if (workcell == nullptr) return cell;
-  cell.present = true;
-  const SourceFile& source = side.run->models.sources.file(model->file->file);
-  const fs::path folder = fs::path(side.workcell).parent_path();
-  auto file = [&](const std::string& written) {
-    cell.files.insert((folder / written)
-                          .lexically_normal()
-                          .lexically_relative(side.tree->root())
-                          .generic_string());
-  };
-  for (const ast::WorkcellItem& item : workcell->items) {
-    const std::string text =
-        Collapsed(source.text().substr(item.span.begin, item.span.end - item.span.begin));
-    if (const auto* pose = std::get_if<ast::PoseItem>(&item.item)) {
-      cell.poses[pose->name.name] = text;
-      continue;
-    }
-    cell.rest += text + "\n";
-    if (const auto* robot = std::get_if<ast::RobotItem>(&item.item)) {
-      file(robot->urdf.value);
-      if (robot->srdf) file(robot->srdf->value);
-    } else if (const auto* tool = std::get_if<ast::ToolItem>(&item.item)) {
-      file(tool->urdf.value);
-    } else if (const auto* shape = std::get_if<ast::ShapeItem>(&item.item)) {
-      if (shape->kind == ast::ShapeKind::kMesh) file(shape->file.value);
-    }
-  }
-  return cell;
-}
+using internal::RootVerification;
+using internal::VersionVerification;
 
 KinematicVerdict VerdictOf(const PoseRow& row) {
   switch (row.verdict) {
@@ -179,83 +89,59 @@ int Rank(KinematicVerdict verdict) {
 
 struct MotionVerdictOf {
   KinematicVerdict verdict = KinematicVerdict::kNotChecked;
-  std::string from;  // the start of the row that gave the verdict
+  std::string from;   // the start of the row that gave the verdict
+  std::string where;  // the instance path from the root, `ScrewAssembly/first/pick/descend`
 };
 
-// What one version's verification found for the reached nets. A motion is known by its action
-// instance and its target: its start (a pose name, or `?` where a blocked pose before it left it
-// unknown) is what a moved pose changes.
-struct Verified {
-  std::map<std::string, KinematicVerdict> poses;
-  std::map<std::pair<std::string, std::string>, MotionVerdictOf> motions;
-};
+// A motion is known by the simulated root (its qualified name: two processes may name their
+// instances alike), its action instance below it and its target; its start (a pose name, or `?`
+// where a blocked pose before it left it unknown) is what a moved pose changes.
+using MotionKey = std::tuple<std::string, std::string, std::string>;
 
-// Verifies `nets` of `side` and adds the kinematic findings to its run.
-Verified VerifyReached(DiffSide& side, const std::set<const ModelSymbol*>& nets,
-                       const VerifyOptions& verify, int max_cycles) {
-  Verified verified;
-  if (side.workcell.empty() || nets.empty()) return verified;
-  KinematicOptions options;
-  options.check = side.check;
-  options.check.paths.clear();
-  std::set<std::string> paths;
-  for (const ModelSymbol* net : nets) {
-    paths.insert(side.run->models.files[net->file_index].display_path);
-  }
-  options.check.paths.assign(paths.begin(), paths.end());
-  if (options.check.roots.empty()) options.check.roots = side.run->models.roots;
-  options.verify = verify;
-  options.verify.model_roots = options.check.roots;
-  options.sim.max_cycles = max_cycles;
-  KinematicResult k = RunVerification(options);
-  if (!k.ok() || k.run == nullptr) return verified;
-  for (const PoseRow& row : k.report.poses) verified.poses.emplace(row.pose, VerdictOf(row));
-  for (const MotionRow& row : k.report.motions) {
-    MotionVerdictOf& motion = verified.motions[{row.where, row.to}];
-    if (Rank(VerdictOf(row)) > Rank(motion.verdict)) motion = {VerdictOf(row), row.from};
-  }
-  // The kinematic findings (LR6xx), their spans moved into the version's own sources by path.
-  SourceManager& sources = side.run->models.sources;
-  std::map<std::string, FileId> by_path;
-  for (FileId id = 0; id < sources.size(); ++id) by_path.emplace(sources.file(id).path(), id);
-  std::map<FileId, FileId> moved;
-  auto move = [&](Span span) {
-    if (!span.valid()) return span;
-    auto [it, inserted] = moved.try_emplace(span.file);
-    if (inserted) {
-      const SourceFile& file = k.run->models.sources.file(span.file);
-      auto known = by_path.find(file.path());
-      it->second = known != by_path.end() ? known->second
-                                          : sources.Add(file.path(), std::string(file.text()));
+std::map<MotionKey, MotionVerdictOf> MotionsOf(const VersionVerification& verified) {
+  std::map<MotionKey, MotionVerdictOf> motions;
+  for (const RootVerification& root : verified.roots) {
+    for (const MotionRow& row : root.motions) {
+      MotionVerdictOf& motion = motions[{root.root->qualified_name, row.where, row.to}];
+      if (Rank(VerdictOf(row)) > Rank(motion.verdict)) {
+        motion = {VerdictOf(row), row.from, root.root->name + "/" + row.where};
+      }
     }
-    span.file = it->second;
-    return span;
-  };
-  for (Diagnostic d : k.run->diagnostics) {
-    if (!Info(d.code).name.starts_with("LR6")) continue;  // the check's are in the run already
-    d.span = move(d.span);
-    for (DiagnosticNote& note : d.notes) note.span = move(note.span);
-    for (WitnessStep& step : d.witness) step.span = move(step.span);
-    if (d.fix) d.fix->span = move(d.fix->span);
-    side.run->diagnostics.push_back(std::move(d));
   }
-  SortDiagnostics(side.run->diagnostics, sources);
-  return verified;
+  return motions;
 }
 
-// The nets whose verification the change can affect, in one version: those the change reaches,
-// those that use a taught pose whose definition changed, and all of them when the cell did.
+// The verification options of one version, as `verify` run in it sets them: meshes may come from
+// its model roots and checked folders, and a `--package` folder inside the repository a revision
+// was read from is that folder of the revision.
+VerifyOptions VerifyOptionsFor(const DiffSide& side, const VerifyOptions& given) {
+  VerifyOptions options = given;
+  options.model_roots = MeshFolders(side.check);
+  if (side.tree->kind() != TreeKind::kRevision) return options;
+  std::error_code ec;
+  const fs::path top = fs::weakly_canonical(side.tree->repository_top(), ec);
+  for (auto& [name, folder] : options.packages) {
+    const fs::path canonical = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+    const fs::path inside = canonical.lexically_relative(top);
+    if (!ec && !inside.empty() && *inside.begin() != "..") {
+      folder = (fs::path(side.tree->top()) / inside).lexically_normal().generic_string();
+    }
+  }
+  return options;
+}
+
+// The nets whose verification the change can affect, in HEAD: those the change reaches, those
+// that use a taught pose whose definition changed, and all of them when the cell did.
 std::set<const ModelSymbol*> KinematicNets(const DiffSide& side,
                                            const std::set<const ModelSymbol*>& reached,
-                                           const std::set<std::string>& changed_poses,
-                                           bool cell_changed) {
+                                           const CellChange& change) {
   std::set<const ModelSymbol*> seeds;
   for (const ModelSymbol& model : side.run->symbols->models()) {
-    if (cell_changed && internal::IsNet(model.kind)) seeds.insert(&model);
+    if (change.cell && internal::IsNet(model.kind)) seeds.insert(&model);
     if (reached.contains(&model)) seeds.insert(&model);
-    if (changed_poses.empty()) continue;
-    for (const std::string& pose : PosesOf(model)) {
-      if (changed_poses.contains(pose)) seeds.insert(&model);
+    if (change.poses.empty()) continue;
+    for (const std::string& pose : internal::PosesOf(model)) {
+      if (change.poses.contains(pose)) seeds.insert(&model);
     }
   }
   std::set<const ModelSymbol*> nets;
@@ -267,35 +153,104 @@ std::set<const ModelSymbol*> KinematicNets(const DiffSide& side,
   return nets;
 }
 
-void CompareKinematics(DiffSession& session, const VerifyOptions& verify, int max_cycles) {
-  const CellText before = CellTextOf(session.base);
-  const CellText after = CellTextOf(session.head);
-  std::set<std::string> changed_poses;
-  for (const auto& [pose, text] : before.poses) {
-    auto it = after.poses.find(pose);
-    if (it == after.poses.end() || it->second != text) changed_poses.insert(pose);
+std::string_view TextOf(const DiffSide& side, const ModelSymbol& model) {
+  return side.run->models.sources.file(side.run->models.files[model.file_index].id).text();
+}
+
+// Whether the runs of HEAD's `root` are provably those of BASE's `base_root`: every model below
+// it has a BASE model of the same qualified name in a file of the same path and text, which uses
+// the BASE models of what it uses (its nodes in order, its class diagrams), and none of them
+// names a taught pose whose definition changed.
+bool SameBelow(const DiffSession& session, const ModelSymbol& root, const ModelSymbol& base_root,
+               const std::set<std::string>& changed_poses) {
+  auto base_of = [&](const ModelSymbol* model) -> const ModelSymbol* {
+    if (model == nullptr) return nullptr;
+    auto it = session.base_of.find(model);
+    return it == session.base_of.end() ? nullptr : it->second;
+  };
+  if (base_of(&root) != &base_root) return false;
+  const Program& head = session.head.program();
+  const Program& base = session.base.program();
+  std::set<const ModelSymbol*> seen;
+  std::vector<const ModelSymbol*> pending{&root};
+  while (!pending.empty()) {
+    const ModelSymbol* model = pending.back();
+    pending.pop_back();
+    if (!seen.insert(model).second) continue;
+    const ModelSymbol* before = base_of(model);
+    if (before == nullptr || before->qualified_name != model->qualified_name ||
+        session.changed_head.contains(model) || session.changed_base.contains(before) ||
+        session.head.relative[model->file_index] != session.base.relative[before->file_index] ||
+        TextOf(session.head, *model) != TextOf(session.base, *before)) {
+      return false;
+    }
+    const std::vector<const ModelSymbol*>& nodes = head.info(model).node_models;
+    const std::vector<const ModelSymbol*>& base_nodes = base.info(before).node_models;
+    if (nodes.size() != base_nodes.size()) return false;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (nodes[i] == nullptr || base_of(nodes[i]) != base_nodes[i]) return false;
+    }
+    const std::vector<const ModelSymbol*> used = internal::UsedModels(head, *model);
+    std::vector<const ModelSymbol*> base_used = internal::UsedModels(base, *before);
+    std::vector<const ModelSymbol*> mapped;
+    for (const ModelSymbol* m : used) mapped.push_back(base_of(m));
+    std::sort(mapped.begin(), mapped.end());
+    std::sort(base_used.begin(), base_used.end());
+    if (mapped != base_used) return false;
+    for (const std::string& pose : internal::PosesOf(*model)) {
+      if (changed_poses.contains(pose)) return false;
+    }
+    pending.insert(pending.end(), used.begin(), used.end());
   }
-  for (const auto& [pose, text] : after.poses) {
-    if (!before.poses.contains(pose)) changed_poses.insert(pose);
+  return true;
+}
+
+void CompareKinematics(DiffSession& session, const VerifyOptions& verify, int max_cycles,
+                       bool reuse) {
+  const VerifyOptions base_verify = VerifyOptionsFor(session.base, verify);
+  const VerifyOptions head_verify = VerifyOptionsFor(session.head, verify);
+  const CellChange change = internal::CompareCells(session, base_verify, head_verify);
+  const std::set<const ModelSymbol*> head_nets =
+      KinematicNets(session.head, session.reached_head, change);
+  const VersionVerification b = internal::VerifyVersion(session.base, base_verify, max_cycles);
+  // A changed class diagram may change a type that no node-use edge leads to (an enumeration
+  // a parameter has): then nothing is taken over.
+  bool diagram_changed = false;
+  for (const auto* changed : {&session.changed_base, &session.changed_head}) {
+    for (const ModelSymbol* model : *changed) {
+      if (model->kind == ast::ModelKind::kClassDiagram) diagram_changed = true;
+    }
   }
-  bool cell_changed =
-      before.present != after.present || before.rest != after.rest || before.files != after.files;
-  for (const std::string& file : after.files) {
-    if (session.base.tree->ReadFile(file) != session.head.tree->ReadFile(file)) cell_changed = true;
+  internal::ReuseFor reuse_for;
+  if (reuse && !change.cell && !diagram_changed) {
+    reuse_for = [&](const ModelSymbol& root) -> const RootVerification* {
+      if (head_nets.contains(&root)) return nullptr;
+      auto base_root = session.base_of.find(&root);
+      if (base_root == session.base_of.end()) return nullptr;
+      const RootVerification* found = nullptr;
+      for (const RootVerification& candidate : b.roots) {
+        if (candidate.root == base_root->second) found = &candidate;
+      }
+      if (found == nullptr || !SameBelow(session, root, *base_root->second, change.poses)) {
+        return nullptr;
+      }
+      return found;
+    };
   }
-  const auto base_nets =
-      KinematicNets(session.base, session.reached_base, changed_poses, cell_changed);
-  const auto head_nets =
-      KinematicNets(session.head, session.reached_head, changed_poses, cell_changed);
-  const Verified b = VerifyReached(session.base, base_nets, verify, max_cycles);
-  const Verified a = VerifyReached(session.head, head_nets, verify, max_cycles);
+  const VersionVerification a =
+      internal::VerifyVersion(session.head, head_verify, max_cycles, reuse_for, &session.base);
   DiffResult& result = session.result;
   result.kinematic = true;
-  // The nets a changed taught pose or cell reaches belong to the blast radius too.
+  result.kinematic_roots = {b.simulated, a.simulated, a.reused};
+  if (b.verified) session.durations_base = b.Durations();
+  if (a.verified) session.durations_head = a.Durations();
+
+  // The nets a changed taught pose or cell reaches belong to the blast radius too, and their
+  // semantics (the expected times of simulated durations) are compared.
   const ModelSymbol* workcell = session.head.workcell.empty()
                                     ? nullptr
                                     : FindWorkcell(*session.head.run, session.head.workcell);
-  if (workcell != nullptr && (!changed_poses.empty() || cell_changed)) {
+  if (workcell != nullptr && (!change.poses.empty() || change.cell)) {
     for (const ModelSymbol* net : head_nets) {
       if (session.reached_head.contains(net)) continue;
       result.reached.push_back({net->kind,
@@ -306,46 +261,57 @@ void CompareKinematics(DiffSession& session, const VerifyOptions& verify, int ma
     std::sort(result.reached.begin(), result.reached.end(),
               [](const ReachedModel& x, const ReachedModel& y) { return x.name < y.name; });
   }
-  std::set<std::string> poses;
-  for (const auto& [pose, verdict] : b.poses) poses.insert(pose);
-  for (const auto& [pose, verdict] : a.poses) poses.insert(pose);
-  auto verdict_in = [](const auto& map, const auto& key) {
-    auto it = map.find(key);
-    return it == map.end() ? KinematicVerdict::kNotChecked : it->second;
-  };
-  for (const std::string& pose : poses) {
-    const KinematicVerdict was = verdict_in(b.poses, pose);
-    const KinematicVerdict is = verdict_in(a.poses, pose);
-    // A pose only one version checked (the change reached its users in one only) has no verdict
-    // to compare with.
-    if (was != is && was != KinematicVerdict::kNotChecked && is != KinematicVerdict::kNotChecked) {
-      result.poses.push_back({pose, was, is});
+  for (const ModelSymbol* net : head_nets) {
+    session.reached_head.insert(net);
+    if (auto it = session.base_of.find(net); it != session.base_of.end()) {
+      session.reached_base.insert(it->second);
     }
   }
-  std::set<std::pair<std::string, std::string>> motions;
-  for (const auto& [key, motion] : b.motions) motions.insert(key);
-  for (const auto& [key, motion] : a.motions) motions.insert(key);
-  for (const auto& key : motions) {
-    auto was = b.motions.find(key);
-    auto is = a.motions.find(key);
-    const MotionVerdictOf none;
-    const MotionVerdictOf& before = was == b.motions.end() ? none : was->second;
-    const MotionVerdictOf& after = is == a.motions.end() ? none : is->second;
+
+  // Both versions are verified in full: a pose or motion that only one version has (a node
+  // the change adds, a pose it starts to use) is `not checked` in the other.
+  std::map<std::string, std::pair<KinematicVerdict, KinematicVerdict>> poses;
+  for (const PoseRow& row : b.poses) poses[row.pose].first = VerdictOf(row);
+  for (const PoseRow& row : a.poses) poses[row.pose].second = VerdictOf(row);
+  for (const auto& [pose, verdicts] : poses) {
+    if (verdicts.first != verdicts.second) {
+      result.poses.push_back({pose, verdicts.first, verdicts.second});
+    }
+  }
+  const std::map<MotionKey, MotionVerdictOf> was = MotionsOf(b);
+  const std::map<MotionKey, MotionVerdictOf> is = MotionsOf(a);
+  std::set<MotionKey> motions;
+  for (const auto& [key, motion] : was) motions.insert(key);
+  for (const auto& [key, motion] : is) motions.insert(key);
+  const MotionVerdictOf none;
+  for (const MotionKey& key : motions) {
+    auto before_it = was.find(key);
+    auto after_it = is.find(key);
+    const MotionVerdictOf& before = before_it == was.end() ? none : before_it->second;
+    const MotionVerdictOf& after = after_it == is.end() ? none : after_it->second;
     if (before.verdict == after.verdict) continue;
-    result.motions.push_back({key.first, after.from.empty() ? before.from : after.from, key.second,
-                              before.verdict, after.verdict});
+    MotionChange motion;
+    motion.process = std::get<0>(key);
+    motion.where = after.where.empty() ? before.where : after.where;
+    motion.from = after.from.empty() ? before.from : after.from;
+    motion.to = std::get<2>(key);
+    motion.before = before.verdict;
+    motion.after = after.verdict;
+    result.motions.push_back(std::move(motion));
   }
 }
 
 }  // namespace
 
 DiffResult RunKinematicDiff(const DiffOptions& options, const VerifyOptions& verify,
-                            int max_cycles) {
+                            int max_cycles, bool reuse) {
   internal::DiffSession session;
   if (internal::OpenVersions(options, true, session)) {
     internal::CompareModels(session);
+    // Before the semantics: the simulated durations give the expected times, and the nets a
+    // changed taught pose reaches are compared too.
+    CompareKinematics(session, verify, max_cycles, reuse);
     internal::CompareSemantics(session);
-    CompareKinematics(session, verify, max_cycles);
     internal::CompareFindings(session);
   }
   return std::move(session.result);

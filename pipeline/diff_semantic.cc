@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 
@@ -230,8 +231,12 @@ void CompareReachability(DiffSession& session) {
             });
 }
 
-ProbabilityOptions ProbabilityOptionsOf(const Config& config) {
+// As `analyze` sets them: the configured success outcomes, and with a workcell the simulated
+// action durations (`analyze --workcell`); without one an action takes its declared duration.
+ProbabilityOptions ProbabilityOptionsOf(
+    const Config& config, const std::optional<std::map<std::string, double>>& durations) {
   ProbabilityOptions options;
+  if (durations) options.simulated_durations = &*durations;
   options.default_success = config.thresholds.success_outcomes;
   for (const auto& [name, t] : config.process_thresholds) {
     if (!t.success_outcomes.empty()) options.success_by_model[name] = t.success_outcomes;
@@ -266,9 +271,9 @@ bool Differs(double before, double after) {
 void CompareProbabilities(DiffSession& session) {
   DiagnosticSink scratch_base, scratch_head;  // LR504 belongs to `analyze`
   ProbabilityAnalysis before(session.base.program(), scratch_base,
-                             ProbabilityOptionsOf(session.base.config));
+                             ProbabilityOptionsOf(session.base.config, session.durations_base));
   ProbabilityAnalysis after(session.head.program(), scratch_head,
-                            ProbabilityOptionsOf(session.head.config));
+                            ProbabilityOptionsOf(session.head.config, session.durations_head));
   // Gates apply to the nets no other model uses (the processes of a library) and to every net
   // with its own `[diff.NAME]` table.
   const UsersMap& users = session.head.users;

@@ -184,7 +184,11 @@ ProcessResult RunProcess(const std::vector<std::string>& argv, const std::string
     drain(out_index, out_read, result.out);
     drain(err_index, err_read, result.err);
   }
+  // Closed before the wait: a child still writing (after a failed poll) then ends with EPIPE
+  // instead of waiting for a reader forever.
   in_write.Close();
+  out_read.Close();
+  err_read.Close();
   const timespec no_wait{0, 0};
   while (sigtimedwait(&pipe_signal, nullptr, &no_wait) > 0) {
   }
@@ -197,10 +201,14 @@ ProcessResult RunProcess(const std::vector<std::string>& argv, const std::string
   return result;
 }
 
-std::optional<GitCheckout> FindGitCheckout(const std::string& folder) {
+std::optional<GitCheckout> FindGitCheckout(const std::string& folder, std::string* why) {
   const ProcessResult r =
       RunProcess({"git", "-C", folder, "rev-parse", "--show-toplevel", "--show-prefix"});
-  if (!r.started || r.exit_code != 0) return std::nullopt;
+  if (!r.started || r.exit_code != 0) {
+    // "fatal: detected dubious ownership in repository …" says more than "no repository".
+    if (why != nullptr && r.started) *why = TrimNewline(r.err.substr(0, r.err.find('\n')));
+    return std::nullopt;
+  }
   const std::size_t newline = r.out.find('\n');
   if (newline == std::string::npos) return std::nullopt;
   GitCheckout checkout;
@@ -223,8 +231,10 @@ std::optional<std::string> ResolveCommit(const std::string& top, const std::stri
 std::map<std::string, std::string> GitRenames(const std::string& top, const std::string& base,
                                               const std::string& head) {
   std::map<std::string, std::string> renames;
-  const ProcessResult r = RunProcess({"git", "-C", top, "diff", "--no-ext-diff", "--no-textconv",
-                                      "--name-status", "-z", "-M", base, head});
+  // `--no-color`: a `color.ui = always` of the user's configuration would colour the statuses.
+  const ProcessResult r =
+      RunProcess({"git", "-C", top, "diff", "--no-color", "--no-ext-diff", "--no-textconv",
+                  "--name-status", "-z", "-M", base, head});
   if (!r.started || r.exit_code != 0) return renames;
   // "R087\0old\0new\0", "M\0path\0", …
   std::vector<std::string> fields;
@@ -247,7 +257,11 @@ std::map<std::string, std::string> GitRenames(const std::string& top, const std:
 }
 
 std::unique_ptr<TemporaryFolder> TemporaryFolder::Create() {
-  std::string pattern = (fs::temp_directory_path() / "lightrocks-diff-XXXXXX").string();
+  // TMPDIR naming no folder is a null folder here, not the exception temp_directory_path throws.
+  std::error_code ec;
+  const fs::path temporary = fs::temp_directory_path(ec);
+  if (ec) return nullptr;
+  std::string pattern = (temporary / "lightrocks-diff-XXXXXX").string();
   if (::mkdtemp(pattern.data()) == nullptr) return nullptr;
   return std::unique_ptr<TemporaryFolder>(new TemporaryFolder(pattern));
 }
@@ -259,7 +273,9 @@ TemporaryFolder::~TemporaryFolder() {
 
 std::unique_ptr<ModelTree> ModelTree::Open(const std::string& spec, const std::string& repository,
                                            const std::string& place, bool write_other_files,
-                                           std::string& error, const ModelTree* reuse) {
+                                           std::string& error, TreeProblem& problem,
+                                           const ModelTree* reuse) {
+  problem = TreeProblem::kNone;
   std::unique_ptr<ModelTree> tree(new ModelTree());
   tree->spec_ = spec;
   std::error_code ec;
@@ -274,30 +290,38 @@ std::unique_ptr<ModelTree> ModelTree::Open(const std::string& spec, const std::s
     return tree;
   }
   const std::string from = repository.empty() ? std::string(".") : repository;
-  const std::optional<GitCheckout> checkout = FindGitCheckout(from);
+  std::string why;
+  const std::optional<GitCheckout> checkout = FindGitCheckout(from, &why);
   if (!checkout && !RunProcess({"git", "--version"}).started) {
     error = "`" + spec +
             "` is no folder, and git, which would read it as a revision, cannot be "
             "run (is it on PATH?)";
+    problem = TreeProblem::kNoGit;
     return nullptr;
   }
   if (!checkout) {
+    const bool plain = why.empty() || why.find("not a git repository") != std::string::npos;
     error = "`" + spec + "` is no folder, and `" + from +
-            "` is in no git repository whose "
-            "revision it could be";
+            "` is in no git repository whose revision it could be" +
+            (plain ? std::string() : " (git: " + why + ")");
+    problem = TreeProblem::kNotAVersion;
     return nullptr;
   }
   const std::optional<std::string> commit = ResolveCommit(checkout->top, spec);
   if (!commit) {
     error = "`" + spec + "` is neither a folder nor a revision of the git repository at `" +
             checkout->top + "`";
+    problem = TreeProblem::kNotAVersion;
     return nullptr;
   }
   tree->kind_ = TreeKind::kRevision;
   tree->in_memory_ = true;
   tree->commit_ = *commit;
   tree->repository_top_ = checkout->top;
-  if (!tree->ReadRevision(*checkout, place, write_other_files, reuse, error)) return nullptr;
+  if (!tree->ReadRevision(*checkout, place, write_other_files, reuse, error)) {
+    problem = TreeProblem::kUnreadable;
+    return nullptr;
+  }
   return tree;
 }
 
@@ -470,6 +494,31 @@ bool ModelTree::ReadIntoMemory(const std::vector<std::string>& folders, const st
   model_paths_ = std::move(paths);
   in_memory_ = true;
   return true;
+}
+
+std::optional<std::string> ModelTree::Locate(const std::string& path) const {
+  auto inside = [](const fs::path& relative) {
+    return relative.empty() || (*relative.begin() != ".." && !relative.is_absolute());
+  };
+  const fs::path given(path);
+  if (!given.is_absolute()) {
+    const std::string absolute = Normal(fs::path(root_) / given);
+    if (!inside(fs::path(absolute).lexically_relative(top_))) return std::nullopt;
+    return absolute;
+  }
+  // An absolute path names the disk: the user's work tree for a revision, the folder itself for
+  // a folder version (read into memory, its files are at another place).
+  // Both canonical: git names its top with symbolic links resolved.
+  const std::string disk_top =
+      kind_ == TreeKind::kRevision ? repository_top_ : (folder_.empty() ? root_ : folder_);
+  std::error_code ec;
+  const fs::path canonical_top = fs::weakly_canonical(disk_top, ec);
+  if (ec) return std::nullopt;
+  const fs::path canonical = fs::weakly_canonical(given, ec);
+  if (ec) return std::nullopt;
+  const fs::path relative = canonical.lexically_relative(canonical_top);
+  if (relative.empty() || !inside(relative)) return std::nullopt;
+  return Normal(fs::path(top_) / relative);
 }
 
 std::optional<std::string> ModelTree::ReadFile(const std::string& path) const {

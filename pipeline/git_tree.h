@@ -33,7 +33,8 @@ struct GitCheckout {
   std::string top;
   std::string prefix;
 };
-std::optional<GitCheckout> FindGitCheckout(const std::string& folder);
+/// @param why  when given and git ran but found no work tree, what git said (its first line)
+std::optional<GitCheckout> FindGitCheckout(const std::string& folder, std::string* why = nullptr);
 
 /// The commit `revision` names in the repository at `top` (40 hex digits), or nullopt.
 std::optional<std::string> ResolveCommit(const std::string& top, const std::string& revision);
@@ -61,6 +62,14 @@ class TemporaryFolder {
 /// The kind of a version.
 enum class TreeKind { kFolder, kRevision };
 
+/// Why ModelTree::Open gave no tree.
+enum class TreeProblem {
+  kNone,
+  kNotAVersion,  // neither a folder nor a revision of the repository (or no repository)
+  kNoGit,        // no folder, and git cannot be run to read it as a revision
+  kUnreadable,   // a revision git could not list or read, or its files could not be written
+};
+
 class ModelTree {
  public:
   ModelTree(const ModelTree&) = delete;
@@ -76,9 +85,11 @@ class ModelTree {
   ///   descriptions and meshes that `--workcell` reads from disk)
   /// @param reuse  a tree read before (or null), whose texts of the blobs this one shares are
   ///   copied instead of read from git again
+  /// @param problem  set with `error`
   static std::unique_ptr<ModelTree> Open(const std::string& spec, const std::string& repository,
                                          const std::string& place, bool write_other_files,
-                                         std::string& error, const ModelTree* reuse = nullptr);
+                                         std::string& error, TreeProblem& problem,
+                                         const ModelTree* reuse = nullptr);
 
   TreeKind kind() const { return kind_; }
   const std::string& spec() const { return spec_; }
@@ -110,6 +121,13 @@ class ModelTree {
   /// folder on disk).
   const std::vector<std::string>& model_paths() const { return model_paths_; }
   const std::vector<std::string>& srdf_paths() const { return srdf_paths_; }
+
+  /// Where a path of the command line (a model path, the workcell) is in this version,
+  /// absolute: a relative path below the root; an absolute one in the user's work tree (a
+  /// revision) or in the folder (a folder version) at its place in the version. Nullopt when it
+  /// lies outside the version: a revision's outside the repository (its files there would be
+  /// the disk's, not the revision's), a folder version's outside the folder.
+  std::optional<std::string> Locate(const std::string& path) const;
 
   /// The text of the file at root-relative `path` in this version (from memory for a
   /// revision, from disk for a folder), or nullopt.

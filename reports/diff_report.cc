@@ -285,6 +285,13 @@ std::string RenderDiffText(const DiffResult& diff, const TextReportOptions& opti
   out += Count(diff.files.size(), "file") + " changed, " + Count(diff.models.size(), "model") +
          " changed, " + Count(diff.reached.size(), "model") + " reached\n";
   out += FindingsLine(diff) + "\n";
+  if (diff.kinematic) {
+    // What the workcell's verification cost: HEAD's roots the change does not reach are BASE's.
+    const DiffResult::KinematicRoots& roots = diff.kinematic_roots;
+    out += "verified in " + diff.workcell + ": " + Count(roots.base_simulated, "root") +
+           " simulated in BASE, " + std::to_string(roots.head_simulated) + " in HEAD (" +
+           std::to_string(roots.head_reused) + " taken from BASE)\n";
+  }
   auto section = [&](std::string_view title, const std::vector<std::string>& lines) {
     if (lines.empty()) return;
     out += "\n" + std::string(title) + ":\n";
@@ -529,7 +536,8 @@ std::string RenderDiffJson(const DiffResult& diff) {
   }
   Json motions = Json::array();
   for (const MotionChange& m : diff.motions) {
-    motions.push_back(Json{{"where", m.where},
+    motions.push_back(Json{{"process", m.process},
+                           {"where", m.where},
                            {"from", m.from},
                            {"to", m.to},
                            {"before", Spelling(m.before)},

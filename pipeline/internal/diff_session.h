@@ -4,6 +4,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -55,6 +56,10 @@ struct DiffSession {
   std::set<const ModelSymbol*> reached_base, reached_head;  // changed or using a changed one
   /// BASE's model of a HEAD model (by renamed file, else by qualified name).
   std::map<const ModelSymbol*, const ModelSymbol*> base_of;
+  /// With a workcell: the mean simulated duration (s) of each action instance by its path from
+  /// the simulated root (`ScrewAssembly/first/pick/open`), as `analyze --workcell` takes them;
+  /// the probabilities' expected times use them (CompareSemantics after the kinematic phase).
+  std::optional<std::map<std::string, double>> durations_base, durations_head;
   DiffResult result;
 };
 

@@ -104,6 +104,37 @@ TEST_F(DiffCli, BadInputIsOneLineAndExitCode2) {
   EXPECT_EQ(std::count(outside.out.begin(), outside.out.end(), '\n'), 1) << outside.out;
 }
 
+// Every way the surroundings can fail is one line on stderr and exit 2, never a crash, and leaves
+// no temporary tree behind.
+TEST_F(DiffCli, BrokenSurroundingsAreOneLineAndExitCode2) {
+  const std::string tmp = Out("tmp");
+  fs::create_directories(tmp);
+  const std::string range = Commit("likely") + " " + Commit("pose");
+  const std::string cell = " --workcell models/cells/ScrewCell.workcell";
+  for (const auto& [env, args] : std::vector<std::pair<std::string, std::string>>{
+           {"PATH=/no/such/folder", "diff HEAD~1 HEAD"},  // no git
+           {"TMPDIR=/no/such/folder", "diff " + range},
+           {"TMPDIR=/no/such/folder", "diff " + range + cell},
+           {"TMPDIR=" + tmp, "diff " + range + " --workcell models/cells/NoSuch.workcell"},
+           {"TMPDIR=" + tmp, "diff " + range + cell + " ../../outside"},
+           {"TMPDIR=" + tmp, "diff " + range + " /"},
+           {"TMPDIR=" + tmp, "diff no-such-revision " + Commit("pose") + cell}}) {
+    const Shell r = testing_diff::Run("cd " + Quote(repo_->dir.string()) + " && env " + env +
+                                      " " LR_BINARY " " + args + " 2>&1 >/dev/null");
+    EXPECT_EQ(r.status, 2) << env << " " << args << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind("lightrocks: error: ", 0), 0u) << env << " " << args << "\n" << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << env << " " << args << "\n"
+                                                               << r.out;
+  }
+  // The trees of a diff that ran, with and without a workcell, are gone afterwards too.
+  for (const std::string& args : {"diff " + range, "diff " + range + cell}) {
+    const Shell r = testing_diff::Run("cd " + Quote(repo_->dir.string()) + " && TMPDIR=" +
+                                      Quote(tmp) + " " LR_BINARY " " + args + " >/dev/null 2>&1");
+    EXPECT_LE(r.status, 1) << args;
+  }
+  EXPECT_TRUE(fs::is_empty(tmp)) << "left in " << tmp;
+}
+
 TEST_F(DiffCli, SarifHasBaselineStatesAndValidates) {
   const std::string schema = std::string(LR_SOURCE_DIR) + "/tests/schemas/sarif-schema-2.1.0.json";
   if (!fs::exists(schema)) GTEST_SKIP() << "no SARIF schema at " << schema;
@@ -211,6 +242,15 @@ TEST_F(DiffCli, MovedPoseWithTheWorkcell) {
   }
   EXPECT_TRUE(unreachable) << r.out;
   EXPECT_FALSE(doc["motions"].empty());
+  for (const auto& motion : doc["motions"]) {
+    // Known by the process they run in: `where` starts with its simple name.
+    const std::string process = motion["process"].get<std::string>();
+    const std::string where = motion["where"].get<std::string>();
+    EXPECT_EQ(where.substr(0, where.find('/')), process.substr(process.rfind('.') + 1)) << where;
+  }
+  const std::string json = Out("pose.json");
+  testing_diff::WriteText(json, r.out);
+  EXPECT_EQ(Validate(json, std::string(LR_SOURCE_DIR) + "/docs/diff-schema.json"), "");
   // The processes that name the pose are what the moved pose reaches.
   ASSERT_EQ(doc["reached"].size(), 2u) << doc["reached"].dump();
   EXPECT_EQ(doc["reached"][0]["name"], "assembly.lightbulb.ScrewInLightbulb");

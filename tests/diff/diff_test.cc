@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -277,6 +278,24 @@ TEST_F(DiffTest, PathsRestrictTheComparison) {
   EXPECT_EQ(added.head.files, 1u);
 }
 
+TEST_F(DiffTest, AbsolutePathsOfTheWorkTreeAreThoseOfTheRevision) {
+  // The work tree holds `renamed`; compared by its absolute path the stacking study of two older
+  // revisions is read from them, not from the disk.
+  const std::string absolute = (repo_->dir / "models/assembly/screwing").string();
+  const DiffResult by_absolute = Diff("typo", "dropped", {absolute});
+  const DiffResult by_relative = Diff("typo", "dropped", {"models/assembly/screwing"});
+  ASSERT_TRUE(by_absolute.ok()) << by_absolute.problem_message;
+  ASSERT_TRUE(by_relative.ok()) << by_relative.problem_message;
+  EXPECT_EQ(RenderDiffJson(by_absolute), RenderDiffJson(by_relative));
+  EXPECT_EQ(by_absolute.Count(FindingState::kNew), 3u);
+  // A path outside the repository would be the disk's in both versions: a problem.
+  for (const std::string& outside : {std::string("/"), std::string("../../..")}) {
+    const DiffResult diff = Diff("typo", "dropped", {outside});
+    EXPECT_EQ(diff.problem, DiffProblem::kIo) << outside;
+    EXPECT_NE(diff.problem_message.find("lies outside"), std::string::npos) << diff.problem_message;
+  }
+}
+
 TEST_F(DiffTest, AFolderAgainstARevision) {
   // The work tree holds the last commit: against it, `renamed` is no change at all, also when
   // only a part is compared (the rest of the roots is still read as context).
@@ -324,6 +343,24 @@ TEST_F(DiffTest, BadVersionsAndConfigurationsAreProblemsNotCrashes) {
   EXPECT_NE(diff.problem_message.find("max_cycle_time_growth"), std::string::npos)
       << diff.problem_message;
   std::filesystem::remove_all(pattern);
+}
+
+TEST_F(DiffTest, AbsentGitIsAProblemOfItsOwn) {
+  // Without git on PATH a folder is still a version; a revision cannot be.
+  const std::string path = std::getenv("PATH") != nullptr ? std::getenv("PATH") : "";
+  ::setenv("PATH", "/no/such/folder", 1);
+  DiffOptions options;
+  options.repository = repo_->dir.string();
+  options.base = "HEAD~1";
+  options.head = "HEAD";
+  const DiffResult revisions = RunDiff(options);
+  options.base = options.head = (repo_->dir / "models/assembly/stacking").string();
+  const DiffResult folders = RunDiff(options);
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(revisions.problem, DiffProblem::kNoGit);
+  EXPECT_NE(revisions.problem_message.find("cannot be run"), std::string::npos)
+      << revisions.problem_message;
+  EXPECT_TRUE(folders.ok()) << folders.problem_message;
 }
 
 TEST_F(DiffTest, RevisionsAreReadWithoutTouchingTheWorkTree) {
