@@ -2,12 +2,17 @@
 // primitive collision geometry and the WSG-50; drake Franka Panda arm with its hand; the
 // example-robot-data Panda with its MoveIt SRDF), each in a cell with a table, 10 taught
 // Cartesian poses (made by forward kinematics of seeded random collision-free configurations)
-// and one skill of 20 PTP motions through them. Then full-state collision checks per second on
-// seeded random configurations, with the robot's collision filters (SRDF `disable_collisions`,
-// drake filter groups, the workcell's `allow`) and without them. Numbers only, no assertions.
+// and one skill of 20 PTP motions through them, and `lightrocks report` of the same (its ratio to
+// verify is issue 16's measure). Then full-state collision checks per second on seeded random
+// configurations, with the robot's collision filters (SRDF `disable_collisions`, drake filter
+// groups, the workcell's `allow`) and without them, and clearance queries; the checks and the
+// clearances each also every pair through FCL (`set_prefilter(false)`, the baseline in the same
+// run). Numbers only, no assertions.
 //
 //   build/bench/lr_bench_real_robots [CHECKOUT]      (bench/run_real_robots_bench.sh)
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -194,10 +199,15 @@ int main(int argc, char** argv) {
   std::ofstream(dir / "models" / "demo" / "Bench.skill") << BenchSkill();
 
   std::string verify_table =
-      "| set-up | poses | motions | errors | warnings | verify s |\n|---|---:|---:|---:|---:|---:|\n";
+      "| set-up | poses | motions | errors | warnings | verify s | report s | report / verify |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   std::string check_table =
-      "| set-up | checked pairs | colliding (of 20,000) | checks/s | no filters: checked pairs | "
-      "colliding | checks/s | Clearance calls/s |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| set-up | checked pairs | colliding (of 20,000) | checks/s, every pair through FCL | "
+      "checks/s | ratio | no filters: checked pairs | colliding | checks/s |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string clearance_table =
+      "| set-up | `Clearance` calls/s, every pair through FCL | calls/s | ratio | largest "
+      "difference m |\n|---|---:|---:|---:|---:|\n";
   int status = 0;
   for (std::size_t k = 0; k < setups.size(); ++k) {
     const Setup& s = setups[k];
@@ -245,6 +255,14 @@ int main(int argc, char** argv) {
     const auto start = Clock::now();
     RunVerifyCommand(options, out, err);
     const double verify_seconds = Seconds(start);
+    ReportCommandOptions report_options;
+    report_options.verify = options;
+    report_options.verify.check.check.paths.push_back(cell_path.string());
+    report_options.output = (dir / ("Bench" + std::to_string(k) + ".html")).string();
+    std::ostringstream report_out, report_err;
+    const auto report_start = Clock::now();
+    RunReportCommand(report_options, report_out, report_err);
+    const double report_seconds = Seconds(report_start);
     const auto report = nlohmann::json::parse(out.str(), nullptr, false);
     std::size_t pose_rows = 0, motion_rows = 0, errors = 0, warnings = 0;
     if (report.is_object()) {
@@ -258,8 +276,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: no JSON report\n%s\n", s.name, err.str().c_str());
     }
     char row[512];
-    std::snprintf(row, sizeof row, "| %s | %zu | %zu | %zu | %zu | %.2f |\n", s.name, pose_rows,
-                  motion_rows, errors, warnings, verify_seconds);
+    std::snprintf(row, sizeof row, "| %s | %zu | %zu | %zu | %zu | %.2f | %.2f | %.2f |\n", s.name,
+                  pose_rows, motion_rows, errors, warnings, verify_seconds, report_seconds,
+                  report_seconds / verify_seconds);
     verify_table += row;
 
     // Collision checks on 20,000 seeded random configurations: the cell's own world (filters of
@@ -285,26 +304,63 @@ int main(int argc, char** argv) {
                                             bare_tool ? &*bare_tool : nullptr, internal.mount_link,
                                             {table}, internal.X_MTool, no_filters);
     ChecksPerSecond(filtered, states, 1);  // warm-up
-    const auto [with_rate, with_colliding] = ChecksPerSecond(filtered, states, 3);
+    // Baseline and prefilter alternate, so that both see the same load on a shared machine.
+    double rate[2] = {0, 0};
+    int with_colliding[2] = {0, 0};
+    for (int round = 0; round < 3; ++round) {
+      for (int prefilter = 0; prefilter < 2; ++prefilter) {
+        filtered.set_prefilter(prefilter == 1);
+        const auto [r, colliding] = ChecksPerSecond(filtered, states, 1);
+        rate[prefilter] += r / 3;
+        with_colliding[prefilter] = colliding;
+      }
+    }
+    if (with_colliding[0] != with_colliding[1]) {
+      std::fprintf(stderr, "%s: %d colliding without the prefilter, %d with it\n", s.name,
+                   with_colliding[0], with_colliding[1]);
+      status = 1;
+    }
     const auto [without_rate, without_colliding] = ChecksPerSecond(unfiltered, states, 3);
+    // Clearance (distances) on the same 50 states both ways; the baseline is slow with meshes
+    // (the iiwa's: about 80 ms a call).
     const ObjectLayout layout = cell.InitialLayout();
-    const auto clearance_start = Clock::now();
-    const std::size_t clearance_calls = 200;  // mesh distances are slow (iiwa: ~12/s)
+    const std::size_t clearance_calls = 50;
+    double clearance_seconds[2] = {0, 0};
+    double largest_difference = 0;
     for (std::size_t i = 0; i < clearance_calls; ++i) {
       const Eigen::VectorXd& q = states[i];
-      cell.Clearance(Joints(q.data(), q.data() + q.size()), layout);
+      const Joints joints(q.data(), q.data() + q.size());
+      ClearanceResult result[2];
+      for (int prefilter = 0; prefilter < 2; ++prefilter) {
+        internal.world->set_prefilter(prefilter == 1);
+        const auto clearance_start = Clock::now();
+        result[prefilter] = cell.Clearance(joints, layout);
+        clearance_seconds[prefilter] += Seconds(clearance_start);
+      }
+      if (!result[0].in_collision) {
+        largest_difference =
+            std::max(largest_difference, std::abs(result[0].distance - result[1].distance));
+      }
     }
-    const double clearance_rate = static_cast<double>(clearance_calls) / Seconds(clearance_start);
-    std::snprintf(row, sizeof row, "| %s | %zu | %d | %.0f | %zu | %d | %.0f | %.0f |\n", s.name,
-                  filtered.SelfCollisionPairs().size(), with_colliding, with_rate,
-                  unfiltered.SelfCollisionPairs().size(), without_colliding, without_rate,
-                  clearance_rate);
+    internal.world->set_prefilter(true);
+    std::snprintf(row, sizeof row, "| %s | %zu | %d | %.0f | %.0f | %.2f | %zu | %d | %.0f |\n",
+                  s.name, filtered.SelfCollisionPairs().size(), with_colliding[1], rate[0], rate[1],
+                  rate[1] / rate[0], unfiltered.SelfCollisionPairs().size(), without_colliding,
+                  without_rate);
     check_table += row;
+    std::snprintf(row, sizeof row, "| %s | %.0f | %.0f | %.2f | %.1e |\n", s.name,
+                  static_cast<double>(clearance_calls) / clearance_seconds[0],
+                  static_cast<double>(clearance_calls) / clearance_seconds[1],
+                  clearance_seconds[0] / clearance_seconds[1], largest_difference);
+    clearance_table += row;
   }
   std::printf("## lightrocks verify, 10 taught Cartesian poses and 20 PTP motions per cell\n\n%s\n",
               verify_table.c_str());
   std::printf("## Full-state collision checks (FK, robot + tool self-collision, table), 20,000 "
-              "seeded random configurations, one core\n\n%s",
+              "seeded random configurations, one core\n\n%s\n",
               check_table.c_str());
+  std::printf("## KinematicCell::Clearance (every distance the verdict needs), 50 seeded random "
+              "configurations\n\n%s",
+              clearance_table.c_str());
   return status;
 }

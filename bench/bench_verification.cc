@@ -2,13 +2,18 @@
 //   1. IK on 10,000 seeded random reachable iiwa14 poses: ours and KDL's ChainIkSolverPos_NR_JL
 //      on the same poses, judged by the same tolerance (0.1 mm, 0.01°).
 //   2. Full state collision checks (FK + robot and tool against 20 obstacles) per second.
-//   3. Motion check of a PTP across the cell, and an OMPL detour: median over 100 queries (the
-//      detour seeded 100 ways).
+//   3. Motion checks of two PTPs, sampled at 2 mm and certified by conservative advancement, and
+//      OMPL detours around a post (median and p95 over 100 seeds): RRTConnect judging every state
+//      of a motion (OMPL's DiscreteMotionValidator, the baseline), RRTConnect skipping the states
+//      distances prove free (what `verify` runs), BiTRRT and LazyRRT the same way, and RRTConnect
+//      with certified motions. `lr_bench_verification ROOT motions` runs part 3 alone.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <kdl/chain.hpp>
@@ -57,28 +62,27 @@ double Micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
+double Percentile95(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[std::min(v.size() - 1, v.size() * 95 / 100)];
+}
+
+bool SameWaypoints(const std::optional<PlannedDetour>& a, const std::optional<PlannedDetour>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  if (a->waypoints.size() != b->waypoints.size()) return false;
+  for (std::size_t k = 0; k < a->waypoints.size(); ++k) {
+    if (!(a->waypoints[k].array() == b->waypoints[k].array()).all()) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
-  const std::string root = argc > 1 ? argv[1] : ".";
-  lr::SourceManager sources;
-  lr::DiagnosticSink sink;
-  UrdfOptions options;
-  options.tip_link = "iiwa_link_ee";
-  auto robot = LoadUrdf(root + "/models/robots/iiwa14.urdf", options, sources, sink, lr::Span{});
-  UrdfOptions tool_options;
-  tool_options.chain = false;
-  auto tool = LoadUrdf(root + "/models/robots/parallel_gripper.urdf", tool_options, sources, sink,
-                       lr::Span{});
-  if (!robot || !tool) {
-    std::fprintf(stderr, "cannot read the shipped robots under %s\n", root.c_str());
-    return 2;
-  }
-  Eigen::Isometry3d X_ET = Eigen::Isometry3d::Identity();
-  X_ET.translation() = Eigen::Vector3d(0, 0, 0.12);
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  const Kinematics kin(*robot, X_WB, X_ET);
-
+// Parts 1 and 2: IK beside KDL, and full state checks.
+void BenchIkAndChecks(const std::optional<RobotModel>& robot, const std::optional<RobotModel>& tool,
+                      const Kinematics& kin, const Eigen::Isometry3d& X_WB,
+                      const Eigen::Isometry3d& X_ET) {
   // --- 1. IK ---------------------------------------------------------------------------------
   KDL::Chain chain;
   for (int j : robot->dof_joints) {
@@ -178,18 +182,52 @@ int main(int argc, char** argv) {
     for (int j = 0; j < 7; ++j) q[j] = kin.lower()[j] + unit(rng) * (kin.upper()[j] - kin.lower()[j]);
     states.push_back(q);
   }
-  int colliding = 0;
-  auto t0 = Clock::now();
+  // The same states without the prefilter (every pair through FCL, as before it) and with it,
+  // alternating rounds so that both see the same load: the ratio is the measure.
   const int rounds = 5;
+  double seconds[2] = {0, 0};
+  int colliding[2] = {0, 0};
   for (int r = 0; r < rounds; ++r) {
-    for (const Eigen::VectorXd& q : states) colliding += world.Free(q) ? 0 : 1;
+    for (int prefilter = 0; prefilter < 2; ++prefilter) {
+      world.set_prefilter(prefilter == 1);
+      const auto t0 = Clock::now();
+      for (const Eigen::VectorXd& q : states) colliding[prefilter] += world.Free(q) ? 0 : 1;
+      seconds[prefilter] += Micros(t0, Clock::now()) * 1e-6;
+    }
   }
-  auto t1 = Clock::now();
+  world.set_prefilter(true);
   const double checks = static_cast<double>(rounds * states.size());
   std::printf("## Full state collision checks (FK + robot and tool vs %zu obstacles, self-collision), one core\n\n",
               world.obstacle_count());
-  std::printf("| checks | colliding | checks/s |\n|---:|---:|---:|\n| %.0f | %d | %.0f |\n\n", checks,
-              colliding / rounds, checks / (Micros(t0, t1) * 1e-6));
+  std::printf("| checks | path | colliding | checks/s | ratio |\n|---:|---|---:|---:|---:|\n");
+  std::printf("| %.0f | every pair through FCL (baseline) | %d | %.0f | 1.00 |\n", checks,
+              colliding[0] / rounds, checks / seconds[0]);
+  std::printf("| %.0f | bounds first (prefilter) | %d | %.0f | %.2f |\n\n", checks,
+              colliding[1] / rounds, checks / seconds[1], seconds[0] / seconds[1]);
+}
+
+int main(int argc, char** argv) {
+  const std::string root = argc > 1 ? argv[1] : ".";
+  const bool motions_only = argc > 2 && std::string(argv[2]) == "motions";
+  lr::SourceManager sources;
+  lr::DiagnosticSink sink;
+  UrdfOptions options;
+  options.tip_link = "iiwa_link_ee";
+  auto robot = LoadUrdf(root + "/models/robots/iiwa14.urdf", options, sources, sink, lr::Span{});
+  UrdfOptions tool_options;
+  tool_options.chain = false;
+  auto tool = LoadUrdf(root + "/models/robots/parallel_gripper.urdf", tool_options, sources, sink,
+                       lr::Span{});
+  if (!robot || !tool) {
+    std::fprintf(stderr, "cannot read the shipped robots under %s\n", root.c_str());
+    return 2;
+  }
+  Eigen::Isometry3d X_ET = Eigen::Isometry3d::Identity();
+  X_ET.translation() = Eigen::Vector3d(0, 0, 0.12);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  const Kinematics kin(*robot, X_WB, X_ET);
+
+  if (!motions_only) BenchIkAndChecks(robot, tool, kin, X_WB, X_ET);
 
   // --- 3. Motions ----------------------------------------------------------------------------
   WorldBody post;
@@ -209,39 +247,103 @@ int main(int argc, char** argv) {
   const Eigen::VectorXd home = (Eigen::VectorXd(7) << 0, 0.5, 0, -1.0, 0, 1.5, 0).finished();
   const Eigen::VectorXd qa = std::get<Reachable>(kin.Solve(left, home, free)).q;
   const Eigen::VectorXd qb = std::get<Reachable>(kin.Solve(right, qa, free)).q;
-  std::vector<double> ptp_us, plan_us, plan_iterations;
-  std::size_t samples = 0;
-  int found = 0;
-  MotionCheck last;
-  for (int i = 0; i < 100; ++i) {
-    t0 = Clock::now();
-    last = CheckPtp(motion_world, kin, qa, qb);
-    t1 = Clock::now();
-    ptp_us.push_back(Micros(t0, t1));
-    samples = last.samples;
-    // The same query seeded 100 ways (a detour is seeded from its content, so the context
-    // stands in for 100 different layouts).
-    PlanOptions plan;
-    plan.context = static_cast<std::uint64_t>(i);
-    t0 = Clock::now();
-    if (const auto detour = PlanDetour(motion_world, kin, qa, qb, plan)) {
-      ++found;
-      plan_iterations.push_back(static_cast<double>(detour->iterations));
+  Eigen::Isometry3d aside = left;
+  aside.translation() = Eigen::Vector3d(0.35, 0.45, 0.45);
+  const Eigen::VectorXd qc = std::get<Reachable>(kin.Solve(aside, qa, free)).q;
+
+  // Each motion checked 100 times both ways; the ratio is certified over sampled, same run.
+  std::printf("## Motions across the cell (post between two poses), median of 100 checks\n\n");
+  std::printf("| motion | checking | result | states checked | median ms | certified / sampled |\n"
+              "|---|---|---|---:|---:|---:|\n");
+  const struct {
+    const char* name;
+    const Eigen::VectorXd& q0;
+    const Eigen::VectorXd& q1;
+  } ptps[] = {{"PTP through the post", qa, qb}, {"PTP beside the post", qa, qc}};
+  for (const auto& ptp : ptps) {
+    double sampled_ms = 0;
+    for (const lr::MotionChecking checking :
+         {lr::MotionChecking::kSampled, lr::MotionChecking::kCertified}) {
+      MotionOptions options;
+      options.checking = checking;
+      std::vector<double> us;
+      MotionCheck check;
+      for (int i = 0; i < 100; ++i) {
+        const auto t0 = Clock::now();
+        check = CheckPtp(motion_world, kin, ptp.q0, ptp.q1, options);
+        us.push_back(Micros(t0, Clock::now()));
+      }
+      const double ms = Median(us) / 1000;
+      const bool certified = checking == lr::MotionChecking::kCertified;
+      if (!certified) sampled_ms = ms;
+      char ratio[32] = "-";
+      if (certified) std::snprintf(ratio, sizeof ratio, "%.2f", ms / sampled_ms);
+      char result[48] = "free";
+      if (check.verdict == MotionCheck::Verdict::kCollides) {
+        std::snprintf(result, sizeof result, "collides at %.1f %%", 100 * check.fraction);
+      }
+      std::printf("| %s | %s | %s | %zu | %.3f | %s |\n", ptp.name,
+                  certified ? "certified (conservative advancement)" : "sampled, 2 mm", result,
+                  check.samples, ms, ratio);
     }
-    t1 = Clock::now();
-    plan_us.push_back(Micros(t0, t1));
   }
-  std::printf("## Motions across the cell (post between two poses), median of 100 queries\n\n");
-  std::printf("| query | result | states checked | RRTConnect iterations (median, max) | median ms |\n"
-              "|---|---|---:|---:|---:|\n");
-  std::printf("| PTP direct check (2 mm resolution) | %s at %.0f %% | %zu | - | %.2f |\n",
-              last.verdict == MotionCheck::Verdict::kCollides ? "collides" : "free",
-              100 * last.fraction, samples, Median(ptp_us) / 1000);
-  std::printf("| OMPL RRTConnect detour (at most %zu iterations) + shortcuts | %d/100 seeds found "
-              "| - | %.0f, %.0f | %.2f |\n",
-              lr::kDefaultPlanIterations, found, Median(plan_iterations),
-              plan_iterations.empty() ? 0.0
-                                      : *std::max_element(plan_iterations.begin(), plan_iterations.end()),
-              Median(plan_us) / 1000);
+
+  // Detours through the post, the same query seeded 100 ways (a detour is seeded from its
+  // content, so the context stands in for 100 different layouts).
+  struct Variant {
+    const char* name;
+    DetourPlanner planner;
+    lr::MotionChecking checking;
+    bool every_state;
+  };
+  const Variant variants[] = {
+      {"RRTConnect, every state of a motion checked (baseline)", DetourPlanner::kRrtConnect,
+       lr::MotionChecking::kSampled, true},
+      {"RRTConnect, states distances prove free skipped (`verify`)", DetourPlanner::kRrtConnect,
+       lr::MotionChecking::kSampled, false},
+      {"BiTRRT, states proven free skipped", DetourPlanner::kBiTrrt, lr::MotionChecking::kSampled,
+       false},
+      {"LazyRRT, states proven free skipped", DetourPlanner::kLazyRrt,
+       lr::MotionChecking::kSampled, false},
+      {"RRTConnect, certified motions", DetourPlanner::kRrtConnect, lr::MotionChecking::kCertified,
+       false},
+  };
+  std::printf("\n## Detours around the post, %zu iterations at most, 100 seeds\n\n",
+              lr::kDefaultPlanIterations);
+  std::printf("| planner, motion validity | found | waypoints as the baseline's | iterations "
+              "(median, max) | median ms | p95 ms | median / baseline |\n"
+              "|---|---:|---:|---:|---:|---:|---:|\n");
+  std::vector<std::optional<PlannedDetour>> baseline(100);
+  double baseline_ms = 0;
+  for (const Variant& variant : variants) {
+    std::vector<double> us, iterations;
+    int found = 0, same = 0;
+    for (int i = 0; i < 100; ++i) {
+      PlanOptions plan;
+      plan.context = static_cast<std::uint64_t>(i);
+      plan.planner = variant.planner;
+      plan.checking = variant.checking;
+      plan.every_state = variant.every_state;
+      const auto t0 = Clock::now();
+      std::optional<PlannedDetour> detour = PlanDetour(motion_world, kin, qa, qb, plan);
+      us.push_back(Micros(t0, Clock::now()));
+      if (detour) {
+        ++found;
+        iterations.push_back(static_cast<double>(detour->iterations));
+      }
+      if (variant.every_state) {
+        baseline[i] = std::move(detour);
+      } else {
+        same += SameWaypoints(baseline[i], detour) ? 1 : 0;
+      }
+    }
+    const double ms = Median(us) / 1000;
+    if (variant.every_state) baseline_ms = ms;
+    std::printf("| %s | %d/100 | %s | %.0f, %.0f | %.2f | %.2f | %.2f |\n", variant.name, found,
+                variant.every_state ? "-" : (std::to_string(same) + "/100").c_str(),
+                Median(iterations),
+                iterations.empty() ? 0.0 : *std::max_element(iterations.begin(), iterations.end()),
+                ms, Percentile95(us) / 1000, ms / baseline_ms);
+  }
   return 0;
 }

@@ -48,6 +48,7 @@ struct VerifyCommandOptions {
   double min_clearance_mm = 10;
   double joint_limit_margin_deg = 5;
   double resolution_mm = 2;
+  std::string motions = "sampled";  // `--motions`: sampled | certified
   std::size_t plan_iterations = kDefaultPlanIterations;  // RRTConnect iterations per detour
   std::vector<std::string> packages;  // NAME=DIR
   std::string explore = "exhaustive";  // exhaustive | first | scenario (with `scenario`)

@@ -231,6 +231,9 @@ int RunReportCommand(const ReportCommandOptions& options, std::ostream& out, std
         {"joint-limit margin", FormatG(options.verify.joint_limit_margin_deg) + " deg"});
     data.config.push_back(
         {"collision-check resolution", FormatG(options.verify.resolution_mm) + " mm"});
+    if (options.verify.motions == "certified") {
+      data.config.push_back({"motion checking", "certified by conservative advancement"});
+    }
     data.config.push_back(
         {"planning budget", std::to_string(options.verify.plan_iterations) + " iterations"});
     data.config.push_back({"cycle bound K", std::to_string(options.verify.max_cycles)});

@@ -94,6 +94,13 @@ std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options
     return std::nullopt;
   }
   VerifyOptions verify;
+  if (options.motions == "certified") {
+    verify.motions = MotionChecking::kCertified;
+  } else if (options.motions != "sampled") {
+    err << "lightrocks: error: `--motions " << options.motions
+        << "`: expected `sampled` or `certified`\n";
+    return std::nullopt;
+  }
   verify.min_clearance = options.min_clearance_mm / 1000;
   verify.joint_limit_margin = options.joint_limit_margin_deg * std::numbers::pi / 180;
   verify.resolution = options.resolution_mm / 1000;

@@ -25,9 +25,15 @@ void AddToleranceOptions(CLI::App& app, lr::VerifyCommandOptions& verify) {
   app.add_option("--resolution-mm", verify.resolution_mm,
                  "largest robot motion between collision checks in mm (0.1 to 100; default 2)")
       ->check(CLI::Range(0.1, 100.0));
+  app.add_option(
+         "--motions", verify.motions,
+         "how collisions along a motion are checked: `sampled` at the resolution "
+         "(default) or `certified` by conservative advancement on distances, leaving no gap")
+      ->check(CLI::IsMember({"sampled", "certified"}));
   app.add_option("--plan-iterations", verify.plan_iterations,
                  "RRTConnect iterations of the detour search per colliding motion (1 to "
-                 "1000000; default " + std::to_string(lr::kDefaultPlanIterations) + ")")
+                 "1000000; default " +
+                     std::to_string(lr::kDefaultPlanIterations) + ")")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}));
 }
 

@@ -694,9 +694,12 @@ void Machine::ReportMotion(const State& state, const std::string& kind, PoseId t
                   (via.empty() ? std::string("a different joint path") : "joints " + via) +
                   "; teach these as via poses and move through them";
         add_notes(*d);
-        d->notes.push_back({"the path was checked every " +
-                                Millimetres(cell_.options().resolution) + " of robot motion",
-                            Span{}});
+        d->notes.push_back(
+            {cell_.options().motions == MotionChecking::kCertified
+                 ? std::string("the path was certified by conservative advancement on distances")
+                 : "the path was checked every " + Millimetres(cell_.options().resolution) +
+                       " of robot motion",
+             Span{}});
       }
     } else {
       row.verdict = MotionVerdict::kNoPath;

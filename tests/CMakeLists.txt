@@ -110,11 +110,13 @@ add_executable(lr_verification_tests
   verification/kinematics_test.cc
   verification/ik_closed_form_test.cc
   verification/collision_test.cc
+  verification/certified_motion_test.cc
   verification/verify_test.cc
   verification/determinism_test.cc
   verification/robot_loading_test.cc
   verification/self_collision_test.cc
   verification/real_robots_test.cc
+  verification/collision_prefilter_test.cc
 )
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 target_link_libraries(lr_verification_tests PRIVATE lr_verify_driver lr_verification Eigen3::Eigen
@@ -223,6 +225,12 @@ target_link_libraries(lr_diff_tests PRIVATE lr_pipeline_diff lr_reports GTest::g
 target_include_directories(lr_diff_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/diff/diff_repo.h
 target_compile_definitions(lr_diff_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lr_diff_tests PROPERTIES LABELS diff DISCOVERY_TIMEOUT 60)
+add_executable(lr_diff_kinematic_tests diff/diff_kinematic_test.cc)
+target_link_libraries(lr_diff_kinematic_tests PRIVATE lr_pipeline_diff_kinematic lr_reports
+                      GTest::gtest_main)
+target_include_directories(lr_diff_kinematic_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(lr_diff_kinematic_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lr_diff_kinematic_tests PROPERTIES LABELS diff DISCOVERY_TIMEOUT 60)
 add_executable(lr_diff_cli_tests diff/diff_cli_test.cc)
 target_link_libraries(lr_diff_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(lr_diff_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,9 @@ find_package(assimp REQUIRED)
 find_package(pugixml REQUIRED)
 
 add_library(lr_verification
+  certified_motion.cc
+  collision_distance.cc
+  collision_prefilter.cc
   collision_world.cc
   detour.cc
   ik_closed_form.cc
@@ -15,6 +18,7 @@ add_library(lr_verification
   kinematics.cc
   link_graph.cc
   motion.cc
+  segment_sweep.cc
   self_collision_sampler.cc
   verify.cc
   workcell_world.cc

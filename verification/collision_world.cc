@@ -5,9 +5,13 @@
 #include <assimp/scene.h>
 #include <fcl/fcl.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 
+#include "verification/internal/collision_prefilter.h"
 #include "verification/internal/link_graph.h"
 
 namespace lr::verification {
@@ -72,6 +76,50 @@ double PenetrationDepth(const fcl::CollisionObjectd* a, const fcl::CollisionObje
   return depth;
 }
 
+// The bounding volume of a geometry in its own frame: the box itself for a box, and a sphere
+// that holds it (for a mesh around its box's centre, out to its farthest vertex).
+LocalBound BoundOf(const fcl::CollisionGeometryd& geometry) {
+  LocalBound bound;
+  switch (geometry.getNodeType()) {
+    case fcl::GEOM_BOX:
+      bound.box = true;
+      bound.half = 0.5 * static_cast<const fcl::Boxd&>(geometry).side;
+      bound.radius = bound.half.norm();
+      return bound;
+    case fcl::GEOM_SPHERE: bound.radius = static_cast<const fcl::Sphered&>(geometry).radius; return bound;
+    case fcl::GEOM_CYLINDER: {
+      const auto& cylinder = static_cast<const fcl::Cylinderd&>(geometry);
+      bound.radius = std::hypot(cylinder.radius, 0.5 * cylinder.lz);
+      bound.box = true;
+      bound.half = Eigen::Vector3d(cylinder.radius, cylinder.radius, 0.5 * cylinder.lz);
+      bound.capsule = true;
+      bound.half_length = 0.5 * cylinder.lz;
+      bound.capsule_radius = cylinder.radius;
+      return bound;
+    }
+    default: break;
+  }
+  if (geometry.getObjectType() == fcl::OT_BVH) {
+    const auto& model = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(geometry);
+    Eigen::AlignedBox3d box;
+    for (int v = 0; v < model.num_vertices; ++v) box.extend(model.vertices[v]);
+    bound.center = box.center();
+    bound.box = true;
+    bound.box_center = box.center();
+    bound.half = 0.5 * box.sizes();
+    double farthest = 0;
+    for (int v = 0; v < model.num_vertices; ++v) {
+      farthest = std::max(farthest, (model.vertices[v] - bound.center).squaredNorm());
+    }
+    bound.radius = std::sqrt(farthest);
+    return bound;
+  }
+  // Any other geometry: FCL's own bounding sphere of its local box.
+  bound.center = geometry.aabb_center;
+  bound.radius = geometry.aabb_radius;
+  return bound;
+}
+
 struct Part {
   std::string body;  // robot link, tool link or world body name
   bool movable = false;  // world bodies: an `object`
@@ -80,6 +128,35 @@ struct Part {
   int link = -1;       // robot link index that places the part (the mount link for the tool)
   bool tool = false;   // a tool link (rigid with the mount link)
   int graph_link = -1;  // index in the LinkGraph (robot and tool parts)
+  LocalBound bound;    // in the geometry's frame
+  Eigen::Vector3d center_L = Eigen::Vector3d::Zero();  // the bound's sphere in the placing link
+  bool still = false;  // robot and tool parts that no configuration moves (placed once)
+  // Robot and tool parts: the world bodies their reach over all configurations does not rule
+  // out (every movable object among them), by index into `fixed`.
+  std::vector<int> near_fixed;
+};
+
+// A part by reference in Check's passes: `moving[ref]` for ref >= 0, the held object for
+// kAttached, `fixed[FixedIndex(ref)]` below that.
+constexpr int kAttached = -1;
+constexpr int FixedRef(int f) { return -2 - f; }
+constexpr int FixedIndex(int ref) { return -2 - ref; }
+
+// What FCL finds for a part that never moves and a world body that never moves: the same at
+// every configuration, so asked once.
+struct StillPair {
+  bool known = false;
+  bool collides = false;
+  double depth = 0;
+  bool has_distance = false;
+  double distance = 0;
+};
+
+// One pair of Check's clearance pass: `order` is where the unfiltered pass visits it.
+struct PairVisit {
+  double lower_bound;
+  std::size_t order;
+  int a, b;
 };
 
 }  // namespace
@@ -101,6 +178,27 @@ struct CollisionWorld::Impl {
   int attached = -1;  // index into `fixed`
   Eigen::Isometry3d X_MO = Eigen::Isometry3d::Identity();  // attached object in the mount link
   std::optional<Eigen::AlignedBox3d> grasp_zone;  // in the mount link frame
+
+  // The prefilter (collision_prefilter.h) and what one Check has placed so far: parts are put
+  // where FCL needs them only when a bound cannot prove them clear.
+  bool prefilter = true;
+  std::unique_ptr<LinkFrames> frames;
+  std::vector<BodyBound> fixed_bounds;            // world bodies (the held one's is stale)
+  mutable std::vector<BodyBound> moving_bounds;   // at the configuration of the last Check
+  mutable std::vector<char> complete;             // per moving part: its box and capsule placed
+  mutable BodyBound attached_bound;
+  mutable std::vector<Eigen::Isometry3d> X_BL;    // RobotModel::LinkPoses, when needed
+  mutable bool exact_poses = false;
+  mutable std::vector<char> placed;               // per moving part, in this Check
+  mutable bool attached_placed = false;
+  // A Check that left the held object where it was: it is put at `last_q` when a query other
+  // than Check reads its pose (the object is where the last Check saw it, as without the
+  // prefilter).
+  mutable bool attached_stale = false;
+  mutable Eigen::VectorXd last_q;
+  mutable std::vector<int> survivors;
+  mutable std::vector<PairVisit> far_pairs;
+  mutable std::vector<StillPair> still_pairs;  // [moving part * fixed.size() + world body]
 
   explicit Impl(const RobotModel& r) : robot(r) {}
 
@@ -131,7 +229,125 @@ struct CollisionWorld::Impl {
       part.object->setTransform(ToFcl(X_WB * X_BL[mount_link] * X_MO));
       part.object->computeAABB();
     }
+    attached_stale = false;
   }
+
+  // The prefilter's start of a Check: every bound at `q`, nothing placed for FCL yet.
+  void PlaceBounds(const Eigen::VectorXd& q) const {
+    frames->Update(q);
+    // Spheres first: most pairs are apart by them, and the boxes and capsules cost a rotation
+    // each (Complete).
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      const Part& part = moving[i];
+      BodyBound& bound = moving_bounds[i];
+      bound.center = frames->R_WL(part.link) * part.center_L + frames->p_WL(part.link);
+      bound.radius = part.bound.radius;
+      bound.box = bound.capsule = false;
+    }
+    std::fill(complete.begin(), complete.end(), 0);
+    if (attached >= 0) {
+      const Eigen::Matrix3d& R_WM = frames->R_WL(mount_link);
+      attached_bound = PlaceBound(fixed[attached].bound, R_WM * X_MO.linear(),
+                                  R_WM * X_MO.translation() + frames->p_WL(mount_link));
+    }
+    exact_poses = false;
+    std::fill(placed.begin(), placed.end(), 0);
+    attached_placed = false;
+    attached_stale = attached >= 0;
+    last_q = q;
+  }
+  // Puts a part where FCL needs it, with the same arithmetic as Place.
+  void PlaceForFcl(int ref) const {
+    if (ref < kAttached) return;  // a world body stays where it is
+    if (!exact_poses) {
+      X_BL = robot.LinkPoses(last_q);
+      exact_poses = true;
+    }
+    if (ref == kAttached) {
+      if (attached_placed) return;
+      const Part& part = fixed[attached];
+      part.object->setTransform(ToFcl(X_WB * X_BL[mount_link] * X_MO));
+      part.object->computeAABB();
+      attached_placed = true;
+      attached_stale = false;
+      return;
+    }
+    if (placed[ref]) return;
+    const Part& part = moving[ref];
+    if (part.still) return;
+    const Eigen::Isometry3d X_WL = X_WB * X_BL[part.link];
+    part.object->setTransform(ToFcl(X_WL * part.X_LG));
+    part.object->computeAABB();
+    placed[ref] = 1;
+  }
+  // Before a query reads the held object's pose: where the last Check put it.
+  void RefreshAttached() const {
+    if (!attached_stale || attached < 0) return;
+    const Part& part = fixed[attached];
+    part.object->setTransform(ToFcl(X_WB * robot.LinkPoses(last_q)[mount_link] * X_MO));
+    part.object->computeAABB();
+    attached_stale = false;
+  }
+  const Part& PartOf(int ref) const {
+    if (ref >= 0) return moving[ref];
+    return ref == kAttached ? fixed[attached] : fixed[FixedIndex(ref)];
+  }
+  // The box and capsule of a robot or tool part at this Check's configuration.
+  void Complete(int ref) const {
+    if (ref < 0 || complete[ref]) return;
+    const Part& part = moving[ref];
+    const Eigen::Matrix3d& R_WL = frames->R_WL(part.link);
+    moving_bounds[ref] = PlaceBound(part.bound, R_WL * part.X_LG.linear(),
+                                    R_WL * part.X_LG.translation() + frames->p_WL(part.link));
+    complete[ref] = 1;
+  }
+  bool Apart(int a, int b) const {
+    if (SpheresApart(BoundOfRef(a), BoundOfRef(b))) return true;
+    if (ProvablyApart(BoundOfRef(a), BoundOfRef(b))) return true;
+    if ((a < 0 || complete[a]) && (b < 0 || complete[b])) return false;
+    Complete(a);
+    Complete(b);
+    return ProvablyApart(BoundOfRef(a), BoundOfRef(b));
+  }
+  const BodyBound& BoundOfRef(int ref) const {
+    if (ref >= 0) return moving_bounds[ref];
+    return ref == kAttached ? attached_bound : fixed_bounds[FixedIndex(ref)];
+  }
+  // The cached FCL answers for pair (a, b) when neither ever moves, else null.
+  const StillPair* StillPairOf(int a, int b, bool with_distance) const {
+    if (a < 0 || b >= kAttached || !moving[a].still) return nullptr;
+    const int f = FixedIndex(b);
+    const Part& pa = moving[a];
+    const Part& pb = fixed[f];
+    if (pb.movable) return nullptr;
+    StillPair& pair = still_pairs[static_cast<std::size_t>(a) * fixed.size() + f];
+    if (!pair.known) {
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd collision;
+      pair.collides = fcl::collide(pa.object.get(), pb.object.get(), request, collision) > 0;
+      if (pair.collides) pair.depth = PenetrationDepth(pa.object.get(), pb.object.get());
+      pair.known = true;
+    }
+    if (with_distance && !pair.collides && !pair.has_distance) {
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd distance;
+      fcl::distance(pa.object.get(), pb.object.get(), request, distance);
+      pair.distance = distance.min_distance;
+      pair.has_distance = true;
+    }
+    return &pair;
+  }
+  void UpdateFixedBound(std::size_t f) {
+    const fcl::Transform3d& T = fixed[f].object->getTransform();
+    fixed_bounds[f] = PlaceBound(fixed[f].bound, T.linear(), T.translation());
+  }
+
+  bool PairCheck(const Part& pa, const Part& pb, bool with_clearance, bool allow_contacts,
+                 StateCheck& result) const;
+  StateCheck CheckUnfiltered(const Eigen::VectorXd& q, bool with_clearance,
+                             bool allow_contacts) const;
+  StateCheck CheckFirstCollision(const Eigen::VectorXd& q, bool allow_contacts) const;
+  StateCheck CheckWithClearance(const Eigen::VectorXd& q, bool allow_contacts) const;
 };
 
 CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d& X_WB,
@@ -151,7 +367,7 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
       if (!geometry) continue;
       w.moving.push_back({robot.links[l].name, false,
                           std::make_shared<fcl::CollisionObjectd>(geometry), shape.X_LG,
-                          static_cast<int>(l), false, static_cast<int>(l)});
+                          static_cast<int>(l), false, static_cast<int>(l), {}, {}, false, {}});
     }
   }
   if (tool != nullptr && mount_link >= 0) {
@@ -166,7 +382,7 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
         w.moving.push_back({tool->links[l].name, false,
                             std::make_shared<fcl::CollisionObjectd>(geometry),
                             X_ToolL[l] * shape.X_LG, mount_link, true,
-                            static_cast<int>(robot.links.size() + l)});
+                            static_cast<int>(robot.links.size() + l), {}, {}, false, {}});
       }
     }
     // The grasp zone: between the open fingers (links on prismatic joints) along the axis
@@ -248,10 +464,43 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
     if (!geometry) continue;
     auto object = std::make_shared<fcl::CollisionObjectd>(geometry, ToFcl(body.shape.X_LG));
     object->computeAABB();
-    w.fixed.push_back({body.name, body.movable, object, Eigen::Isometry3d::Identity(), -1, false});
+    w.fixed.push_back(
+        {body.name, body.movable, object, Eigen::Isometry3d::Identity(), -1, false, -1, {}, {}, false, {}});
   }
   for (const Part& part : w.fixed) w.world->registerObject(part.object.get());
   w.world->setup();
+
+  for (Part& part : w.moving) part.bound = BoundOf(*part.object->collisionGeometry());
+  for (Part& part : w.fixed) part.bound = BoundOf(*part.object->collisionGeometry());
+  w.fixed_bounds.resize(w.fixed.size());
+  for (std::size_t f = 0; f < w.fixed.size(); ++f) w.UpdateFixedBound(f);
+  w.frames = std::make_unique<LinkFrames>(robot, X_WB);
+  w.moving_bounds.resize(w.moving.size());
+  w.complete.assign(w.moving.size(), 0);
+  for (Part& part : w.moving) part.center_L = part.X_LG * part.bound.center;
+  w.placed.assign(w.moving.size(), 0);
+  w.still_pairs.resize(w.moving.size() * w.fixed.size());
+  // Parts no joint moves are where FCL needs them once and for all, placed as Place places them.
+  const std::vector<Eigen::Isometry3d> X_BL_any =
+      robot.LinkPoses(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(robot.dof())));
+  for (Part& part : w.moving) {
+    part.still = !LinkMoves(robot, part.link);
+    if (!part.still) continue;
+    const Eigen::Isometry3d X_WL = X_WB * X_BL_any[part.link];
+    part.object->setTransform(ToFcl(X_WL * part.X_LG));
+    part.object->computeAABB();
+  }
+  // An obstacle out of a part's reach at every configuration is never asked about it (the
+  // iiwa's base links never reach a post at arm's length); objects move, so they always are.
+  for (Part& part : w.moving) {
+    const BodyBound reach =
+        ReachOf(robot, X_WB, part.link, part.X_LG * part.bound.center, part.bound.radius);
+    for (std::size_t f = 0; f < w.fixed.size(); ++f) {
+      if (w.fixed[f].movable || !(LowerBound(reach, w.fixed_bounds[f]) > kPrefilterMargin)) {
+        part.near_fixed.push_back(static_cast<int>(f));
+      }
+    }
+  }
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -263,6 +512,9 @@ void CollisionWorld::SetAllowedContacts(std::set<std::pair<std::string, std::str
 void CollisionWorld::Attach(const std::string& name, const Eigen::Isometry3d& X_MO) {
   Impl& w = *impl_;
   if (w.attached >= 0) {
+    // Set down where the last Check saw it.
+    w.RefreshAttached();
+    w.UpdateFixedBound(static_cast<std::size_t>(w.attached));
     w.world->registerObject(w.fixed[w.attached].object.get());
     w.attached = -1;
   }
@@ -283,11 +535,14 @@ void CollisionWorld::SetObjectPose(const std::string& name, const Eigen::Isometr
   Part& part = w.fixed[index];
   part.object->setTransform(ToFcl(X_WO));
   part.object->computeAABB();
+  w.UpdateFixedBound(static_cast<std::size_t>(index));
+  if (index == w.attached) w.attached_stale = false;
   if (index != w.attached) w.world->update(part.object.get());
 }
 
 Eigen::Isometry3d CollisionWorld::BodyPose(const std::string& name) const {
   const Impl& w = *impl_;
+  w.RefreshAttached();
   const int index = w.FindBody(name);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   if (index < 0) return X;
@@ -309,6 +564,7 @@ void CollisionWorld::SetIgnoredContacts(std::set<std::pair<std::string, std::str
 std::vector<std::string> CollisionWorld::BodiesNear(const std::string& name,
                                                     double tolerance) const {
   const Impl& w = *impl_;
+  w.RefreshAttached();
   std::vector<std::string> near;
   const int index = w.FindBody(name);
   if (index < 0) return near;
@@ -324,60 +580,69 @@ std::vector<std::string> CollisionWorld::BodiesNear(const std::string& name,
 
 std::size_t CollisionWorld::obstacle_count() const { return impl_->fixed.size(); }
 
-StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
-                                 bool allow_contacts) const {
-  const Impl& w = *impl_;
+// Returns true when the pair collides (and records it); touching within the contact tolerance
+// is not a collision, and for a movable object it is a contact that has no clearance to keep.
+bool CollisionWorld::Impl::PairCheck(const Part& pa, const Part& pb, bool with_clearance,
+                                     bool allow_contacts, StateCheck& result) const {
+  const Impl& w = *this;
+  const Part* attached = w.attached >= 0 ? &w.fixed[w.attached] : nullptr;
+  if (allow_contacts && w.Allowed(pa.body, pb.body)) return false;
+  if (w.Ignored(pa.body, pb.body)) return false;
+  const bool object_pair = pa.movable || pb.movable;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd collision;
+  if (fcl::collide(pa.object.get(), pb.object.get(), request, collision) > 0) {
+    const double tolerance = w.filters.suction && object_pair && (pa.tool || pb.tool)
+                                 ? w.filters.suction_tolerance
+                                 : w.filters.contact_tolerance;
+    const double depth = PenetrationDepth(pa.object.get(), pb.object.get());
+    if (depth > tolerance) {
+      if (!result.in_collision) {
+        result.in_collision = true;
+        result.body_a = pa.body;
+        result.body_b = pb.body;
+        result.self_collision = pa.link >= 0 && pb.link >= 0 && &pa != attached && &pb != attached;
+        result.penetration = depth;
+      }
+      return true;
+    }
+    if (with_clearance && !object_pair && 0 < result.clearance) {
+      result.clearance = 0;
+      result.closest_a = pa.body;
+      result.closest_b = pb.body;
+    }
+    return false;
+  }
+  if (with_clearance) {
+    fcl::DistanceRequestd distance_request;
+    fcl::DistanceResultd distance;
+    fcl::distance(pa.object.get(), pb.object.get(), distance_request, distance);
+    // A movable object touching within the contact tolerance (the suction tolerance for a
+    // cup) is a contact, not a clearance to keep.
+    const double touching = w.filters.suction && object_pair && (pa.tool || pb.tool)
+                                ? w.filters.suction_tolerance
+                                : w.filters.contact_tolerance;
+    if (distance.min_distance < result.clearance &&
+        !(object_pair && distance.min_distance <= touching)) {
+      result.clearance = distance.min_distance;
+      result.closest_a = pa.body;
+      result.closest_b = pb.body;
+    }
+  }
+  return false;
+}
+
+// Every pair through FCL, as before the prefilter: the reference the prefiltered passes must
+// agree with (tests/verification/collision_prefilter_test.cc) and the benchmarks' baseline.
+StateCheck CollisionWorld::Impl::CheckUnfiltered(const Eigen::VectorXd& q, bool with_clearance,
+                                                 bool allow_contacts) const {
+  const Impl& w = *this;
   w.Place(q);
   StateCheck result;
   result.clearance = std::numeric_limits<double>::infinity();
   const Part* attached = w.attached >= 0 ? &w.fixed[w.attached] : nullptr;
-  // Returns true when the pair collides (and records it); touching within the contact tolerance
-  // is not a collision, and for a movable object it is a contact that has no clearance to keep.
   auto pair_check = [&](const Part& pa, const Part& pb) {
-    if (allow_contacts && w.Allowed(pa.body, pb.body)) return false;
-    if (w.Ignored(pa.body, pb.body)) return false;
-    const bool object_pair = pa.movable || pb.movable;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd collision;
-    if (fcl::collide(pa.object.get(), pb.object.get(), request, collision) > 0) {
-      const double tolerance = w.filters.suction && object_pair && (pa.tool || pb.tool)
-                                   ? w.filters.suction_tolerance
-                                   : w.filters.contact_tolerance;
-      const double depth = PenetrationDepth(pa.object.get(), pb.object.get());
-      if (depth > tolerance) {
-        if (!result.in_collision) {
-          result.in_collision = true;
-          result.body_a = pa.body;
-          result.body_b = pb.body;
-          result.self_collision = pa.link >= 0 && pb.link >= 0 && &pa != attached && &pb != attached;
-          result.penetration = depth;
-        }
-        return true;
-      }
-      if (with_clearance && !object_pair && 0 < result.clearance) {
-        result.clearance = 0;
-        result.closest_a = pa.body;
-        result.closest_b = pb.body;
-      }
-      return false;
-    }
-    if (with_clearance) {
-      fcl::DistanceRequestd distance_request;
-      fcl::DistanceResultd distance;
-      fcl::distance(pa.object.get(), pb.object.get(), distance_request, distance);
-      // A movable object touching within the contact tolerance (the suction tolerance for a
-      // cup) is a contact, not a clearance to keep.
-      const double touching = w.filters.suction && object_pair && (pa.tool || pb.tool)
-                                  ? w.filters.suction_tolerance
-                                  : w.filters.contact_tolerance;
-      if (distance.min_distance < result.clearance &&
-          !(object_pair && distance.min_distance <= touching)) {
-        result.clearance = distance.min_distance;
-        result.closest_a = pa.body;
-        result.closest_b = pb.body;
-      }
-    }
-    return false;
+    return w.PairCheck(pa, pb, with_clearance, allow_contacts, result);
   };
   auto part_of = [&](const fcl::CollisionObjectd* object) -> const Part* {
     for (const Part& f : w.fixed) {
@@ -437,6 +702,218 @@ StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
   return result;
 }
 
+// The first collision in the unfiltered pass's order, visiting only the pairs the bounds cannot
+// prove apart: a pair skipped here is one whose FCL check finds nothing, so the verdict and the
+// pair reported are the same.
+StateCheck CollisionWorld::Impl::CheckFirstCollision(const Eigen::VectorXd& q,
+                                                     bool allow_contacts) const {
+  const Impl& w = *this;
+  w.PlaceBounds(q);
+  StateCheck result;
+  result.clearance = std::numeric_limits<double>::infinity();
+  auto pair_check = [&](int a, int b) {
+    w.PlaceForFcl(a);
+    w.PlaceForFcl(b);
+    return w.PairCheck(w.PartOf(a), w.PartOf(b), false, allow_contacts, result);
+  };
+  for (std::size_t i = 0; i < w.moving.size(); ++i) {
+    const Part& part = w.moving[i];
+    std::vector<int>& survivors = w.survivors;
+    survivors.clear();
+    for (int f : part.near_fixed) {
+      if (f == w.attached || w.Apart(static_cast<int>(i), FixedRef(f))) continue;
+      if (const StillPair* still = w.StillPairOf(static_cast<int>(i), FixedRef(f), false)) {
+        if (!still->collides || still->depth <= w.filters.contact_tolerance) continue;
+      }
+      survivors.push_back(f);
+    }
+    if (survivors.empty()) continue;
+    const int ref = static_cast<int>(i);
+    w.PlaceForFcl(ref);
+    // FCL's broad phase hands over only the bodies whose boxes overlap the part's.
+    std::erase_if(survivors, [&](int f) {
+      return !part.object->getAABB().overlap(w.fixed[f].object->getAABB());
+    });
+    if (survivors.size() == 1) {
+      if (pair_check(ref, FixedRef(survivors[0]))) return result;
+      continue;
+    }
+    if (survivors.empty()) continue;
+    // Two or more candidates: the broad phase's order decides which collision is reported.
+    struct Query {
+      const fcl::CollisionObjectd* self;
+      std::vector<fcl::CollisionObjectd*> found;
+    } query{part.object.get(), {}};
+    w.world->collide(part.object.get(), &query,
+                     [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+                       auto* q = static_cast<Query*>(data);
+                       q->found.push_back(a == q->self ? b : a);
+                       return false;
+                     });
+    for (fcl::CollisionObjectd* object : query.found) {
+      for (int f : survivors) {
+        if (w.fixed[f].object.get() == object && pair_check(ref, FixedRef(f))) return result;
+      }
+    }
+  }
+  for (const auto& [a, b] : w.self_pairs) {
+    if (w.Apart(a, b)) continue;
+    w.PlaceForFcl(a);
+    w.PlaceForFcl(b);
+    if (!w.moving[a].object->getAABB().overlap(w.moving[b].object->getAABB())) continue;
+    if (pair_check(a, b)) return result;
+  }
+  if (w.attached >= 0) {
+    for (std::size_t f = 0; f < w.fixed.size(); ++f) {
+      if (static_cast<int>(f) == w.attached) continue;
+      if (w.Apart(kAttached, FixedRef(static_cast<int>(f)))) continue;
+      if (pair_check(kAttached, FixedRef(static_cast<int>(f)))) return result;
+    }
+    for (std::size_t i = 0; i < w.moving.size(); ++i) {
+      const Part& part = w.moving[i];
+      if (part.tool) continue;  // held between the fingers
+      if (part.link == w.mount_link) continue;
+      if (w.Apart(kAttached, static_cast<int>(i))) continue;
+      if (pair_check(kAttached, static_cast<int>(i))) return result;
+    }
+  }
+  return result;
+}
+
+// The unfiltered pass's collision and clearance with fewer distance queries. Pairs the bounds
+// cannot prove apart are checked in that pass's order (so the first collision is the same);
+// the others cannot collide and only offer their distance, which is asked for nearest bound
+// first, seeded with the nearest distance found so far (FCL then prunes everything farther),
+// and not at all once a bound exceeds it. The nearest pair is the first in the unfiltered
+// order among those at the smallest distance, as there.
+StateCheck CollisionWorld::Impl::CheckWithClearance(const Eigen::VectorXd& q,
+                                                    bool allow_contacts) const {
+  const Impl& w = *this;
+  w.PlaceBounds(q);
+  StateCheck result;
+  result.clearance = std::numeric_limits<double>::infinity();
+  std::size_t nearest_order = std::numeric_limits<std::size_t>::max();
+  auto offer = [&](double distance, std::size_t order, const Part& pa, const Part& pb) {
+    if (distance < result.clearance || (distance == result.clearance && order < nearest_order)) {
+      result.clearance = distance;
+      nearest_order = order;
+      result.closest_a = pa.body;
+      result.closest_b = pb.body;
+    }
+  };
+  auto touching_of = [&](const Part& pa, const Part& pb) {
+    return w.filters.suction && (pa.movable || pb.movable) && (pa.tool || pb.tool)
+               ? w.filters.suction_tolerance
+               : w.filters.contact_tolerance;
+  };
+  // The distance of a pair that does not collide, offered as the unfiltered pass would.
+  auto distance_of = [&](const Part& pa, const Part& pb, std::size_t order) {
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd distance;
+    // FCL keeps the smaller of this and what it finds, and prunes what cannot be smaller; the
+    // next number up lets a pair at exactly the nearest distance through, for the order.
+    const bool seeded = result.clearance > 0 && std::isfinite(result.clearance);
+    const double seed = std::nextafter(result.clearance, std::numeric_limits<double>::infinity());
+    if (seeded) distance.min_distance = seed;
+    fcl::distance(pa.object.get(), pb.object.get(), request, distance);
+    if (seeded && !(distance.min_distance < seed)) return;  // no nearer than the nearest so far
+    const bool object_pair = pa.movable || pb.movable;
+    if (!(object_pair && distance.min_distance <= touching_of(pa, pb))) {
+      offer(distance.min_distance, order, pa, pb);
+    }
+  };
+  std::vector<PairVisit>& far = w.far_pairs;
+  far.clear();
+  std::size_t order = 0;
+  auto visit = [&](int a, int b) {
+    const Part& pa = w.PartOf(a);
+    const Part& pb = w.PartOf(b);
+    const std::size_t at = order++;
+    if (allow_contacts && w.Allowed(pa.body, pb.body)) return;
+    if (w.Ignored(pa.body, pb.body)) return;
+    if (const StillPair* still = w.StillPairOf(a, b, true)) {
+      // Neither body is an object: a touch keeps no clearance, as in the visit below.
+      if (!still->collides) {
+        offer(still->distance, at, pa, pb);
+      } else if (still->depth > w.filters.contact_tolerance) {
+        if (!result.in_collision) {
+          result.in_collision = true;
+          result.body_a = pa.body;
+          result.body_b = pb.body;
+          result.self_collision = false;
+          result.penetration = still->depth;
+        }
+      } else {
+        offer(0, at, pa, pb);
+      }
+      return;
+    }
+    w.Complete(a);
+    w.Complete(b);
+    const double lower_bound = LowerBound(w.BoundOfRef(a), w.BoundOfRef(b));
+    if (lower_bound > kPrefilterMargin) {
+      far.push_back({lower_bound, at, a, b});
+      return;
+    }
+    w.PlaceForFcl(a);
+    w.PlaceForFcl(b);
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd collision;
+    if (fcl::collide(pa.object.get(), pb.object.get(), request, collision) > 0) {
+      const double depth = PenetrationDepth(pa.object.get(), pb.object.get());
+      if (depth > touching_of(pa, pb)) {
+        if (!result.in_collision) {
+          result.in_collision = true;
+          result.body_a = pa.body;
+          result.body_b = pb.body;
+          result.self_collision = a != kAttached && b != kAttached && pa.link >= 0 && pb.link >= 0;
+          result.penetration = depth;
+        }
+      } else if (!pa.movable && !pb.movable) {
+        offer(0, at, pa, pb);
+      }
+      return;
+    }
+    distance_of(pa, pb, at);
+  };
+  for (std::size_t i = 0; i < w.moving.size(); ++i) {
+    for (std::size_t f = 0; f < w.fixed.size(); ++f) {
+      if (static_cast<int>(f) != w.attached) visit(static_cast<int>(i), FixedRef(static_cast<int>(f)));
+    }
+  }
+  for (const auto& [a, b] : w.self_pairs) visit(a, b);
+  if (w.attached >= 0) {
+    for (std::size_t f = 0; f < w.fixed.size(); ++f) {
+      if (static_cast<int>(f) != w.attached) visit(kAttached, FixedRef(static_cast<int>(f)));
+    }
+    for (std::size_t i = 0; i < w.moving.size(); ++i) {
+      if (w.moving[i].tool || w.moving[i].link == w.mount_link) continue;
+      visit(kAttached, static_cast<int>(i));
+    }
+  }
+  std::sort(far.begin(), far.end(), [](const PairVisit& x, const PairVisit& y) {
+    return x.lower_bound < y.lower_bound || (x.lower_bound == y.lower_bound && x.order < y.order);
+  });
+  for (const PairVisit& pair : far) {
+    // Bounds are sorted: this pair and every later one are farther than the nearest found.
+    if (pair.lower_bound - kPrefilterMargin > result.clearance) break;
+    w.PlaceForFcl(pair.a);
+    w.PlaceForFcl(pair.b);
+    distance_of(w.PartOf(pair.a), w.PartOf(pair.b), pair.order);
+  }
+  return result;
+}
+
+StateCheck CollisionWorld::Check(const Eigen::VectorXd& q, bool with_clearance,
+                                 bool allow_contacts) const {
+  const Impl& w = *impl_;
+  if (!w.prefilter) return w.CheckUnfiltered(q, with_clearance, allow_contacts);
+  return with_clearance ? w.CheckWithClearance(q, allow_contacts)
+                        : w.CheckFirstCollision(q, allow_contacts);
+}
+
+void CollisionWorld::set_prefilter(bool enabled) { impl_->prefilter = enabled; }
+
 bool CollisionWorld::has_grasp_zone() const {
   return impl_->grasp_zone.has_value() || impl_->filters.suction;
 }
@@ -445,6 +922,7 @@ std::vector<std::string> CollisionWorld::ObjectsInGraspZone(const Eigen::VectorX
   const Impl& w = *impl_;
   std::vector<std::string> found;
   if (!w.grasp_zone) return found;
+  w.RefreshAttached();
   const Eigen::Isometry3d X_WM = w.X_WB * w.robot.LinkPoses(q)[w.mount_link];
   Eigen::Isometry3d X_WZ = X_WM;
   X_WZ.translate(w.grasp_zone->center());
@@ -465,6 +943,7 @@ bool CollisionWorld::Free(const Eigen::VectorXd& q) const { return !Check(q, fal
 std::vector<std::string> CollisionWorld::ObjectsAtPoint(const Eigen::Vector3d& p_W,
                                                         double tolerance) const {
   const Impl& w = *impl_;
+  w.RefreshAttached();
   std::vector<std::pair<double, std::string>> found;
   fcl::CollisionObjectd point(std::make_shared<fcl::Sphered>(1e-6),
                               ToFcl(Eigen::Isometry3d(Eigen::Translation3d(p_W))));
@@ -486,6 +965,7 @@ std::vector<std::string> CollisionWorld::ObjectsAtPoint(const Eigen::Vector3d& p
 std::optional<Eigen::Vector3d> CollisionWorld::NearestPointOn(const std::string& name,
                                                               const Eigen::Vector3d& p_W) const {
   const Impl& w = *impl_;
+  w.RefreshAttached();
   const int index = w.FindBody(name);
   if (index < 0) return std::nullopt;
   fcl::CollisionObjectd point(std::make_shared<fcl::Sphered>(1e-9),
@@ -543,5 +1023,50 @@ std::vector<double> CollisionWorld::SweepRadii() const {
   }
   return radii;
 }
+
+// The same pairs, filters and tolerances as Check, so that a distance-based check of a motion
+// judges exactly what the sampled one does.
+CollisionWorld::CheckedPairs CollisionWorld::PairsChecked(bool allow_contacts) const {
+  const Impl& w = *impl_;
+  CheckedPairs checked;
+  for (const Part& part : w.moving) {
+    checked.parts.push_back({part.object.get(), &part.body, part.link, part.X_LG});
+  }
+  const std::size_t first_fixed = checked.parts.size();
+  for (std::size_t i = 0; i < w.fixed.size(); ++i) {
+    const bool held = static_cast<int>(i) == w.attached;
+    checked.parts.push_back({w.fixed[i].object.get(), &w.fixed[i].body, held ? w.mount_link : -1,
+                             held ? w.X_MO : Eigen::Isometry3d::Identity()});
+  }
+  auto add = [&](std::size_t a, const Part& pa, std::size_t b, const Part& pb) {
+    if (allow_contacts && w.Allowed(pa.body, pb.body)) return;
+    if (w.Ignored(pa.body, pb.body)) return;
+    const bool suction_pair = w.filters.suction && (pa.movable || pb.movable) && (pa.tool || pb.tool);
+    checked.pairs.push_back(
+        {a, b, suction_pair ? w.filters.suction_tolerance : w.filters.contact_tolerance});
+  };
+  for (std::size_t m = 0; m < w.moving.size(); ++m) {
+    for (std::size_t f = 0; f < w.fixed.size(); ++f) {
+      if (static_cast<int>(f) != w.attached) add(m, w.moving[m], first_fixed + f, w.fixed[f]);
+    }
+  }
+  for (const auto& [a, b] : w.self_pairs) {
+    add(static_cast<std::size_t>(a), w.moving[a], static_cast<std::size_t>(b), w.moving[b]);
+  }
+  if (w.attached >= 0) {
+    const std::size_t held = first_fixed + static_cast<std::size_t>(w.attached);
+    const Part& attached = w.fixed[w.attached];
+    for (std::size_t f = 0; f < w.fixed.size(); ++f) {
+      if (static_cast<int>(f) != w.attached) add(held, attached, first_fixed + f, w.fixed[f]);
+    }
+    for (std::size_t m = 0; m < w.moving.size(); ++m) {
+      if (w.moving[m].tool || w.moving[m].link == w.mount_link) continue;  // as in Check
+      add(held, attached, m, w.moving[m]);
+    }
+  }
+  return checked;
+}
+
+void CollisionWorld::Place(const Eigen::VectorXd& q) const { impl_->Place(q); }
 
 }  // namespace lr::verification

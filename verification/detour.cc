@@ -8,9 +8,16 @@
 // (GNAT picks its pivots with an RNG of its own), and the path is shortened by a greedy pass
 // instead of OMPL's randomised PathSimplifier. The search ends after a number of iterations,
 // never after a time.
+//
+// Motions are judged as OMPL's DiscreteMotionValidator judges them (the end state and every
+// state of the discretisation free), but SegmentSweep skips the states that distances prove
+// free, so the same detours come out of far fewer state checks. With certified motions the
+// segments are certified instead (MotionCertifier).
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -18,10 +25,14 @@
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include "verification/internal/certified_motion.h"
 #include "verification/internal/motion.h"
+#include "verification/internal/segment_sweep.h"
 
 namespace lr::verification {
 namespace {
@@ -57,11 +68,100 @@ class SeededSampler : public ob::RealVectorStateSampler {
 // ties by insertion order.
 class SeededRrtConnect : public og::RRTConnect {
  public:
-  SeededRrtConnect(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::RRTConnect(si) {
+  SeededRrtConnect(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed)
+      : og::RRTConnect(si) {
     rng_.setLocalSeed(seed);
     setNearestNeighbors<ompl::NearestNeighborsLinear>();
   }
 };
+
+Eigen::VectorXd ToQ(const ob::State* state, unsigned n) {
+  const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  Eigen::VectorXd q(n);
+  for (unsigned j = 0; j < n; ++j) q[j] = values[j];
+  return q;
+}
+
+// A motion is valid when its end state and the inner states of its discretisation are free, as
+// OMPL's DiscreteMotionValidator has it (the start is valid: a state of a tree or of a path),
+// or, certified, when conservative advancement finds no collision from start to end.
+class SweepMotionValidator : public ob::MotionValidator {
+ public:
+  SweepMotionValidator(ob::SpaceInformation* si, const CollisionWorld& world,
+                       const RobotModel& robot, MotionChecking checking)
+      : ob::MotionValidator(si), sweep_(world, robot) {
+    if (checking == MotionChecking::kCertified) certifier_.emplace(world, robot, false);
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const unsigned n = si_->getStateDimension();
+    bool valid = false;
+    if (certifier_) {
+      valid = !certifier_->Start(ToQ(s1, n)) && !certifier_->Advance(ToQ(s2, n));
+    } else {
+      const unsigned segments = si_->getStateSpace()->validSegmentCount(s1, s2);
+      valid = si_->isValid(s2) &&
+              (segments < 2 || sweep_.InnerStatesFree(ToQ(s1, n), ToQ(s2, n), segments));
+    }
+    ++(valid ? valid_ : invalid_);
+    return valid;
+  }
+
+  // The variant that reports the last valid state (RRTConnect does not ask for it): the states
+  // in order, as DiscreteMotionValidator checks them.
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    const unsigned segments = std::max(1u, space->validSegmentCount(s1, s2));
+    ob::State* test = si_->allocState();
+    bool valid = true;
+    for (unsigned j = 1; j <= segments && valid; ++j) {
+      space->interpolate(s1, s2, static_cast<double>(j) / segments, test);
+      if (si_->isValid(j == segments ? s2 : test)) continue;
+      valid = false;
+      last_valid.second = static_cast<double>(j - 1) / segments;
+      if (last_valid.first != nullptr)
+        space->interpolate(s1, s2, last_valid.second, last_valid.first);
+    }
+    si_->freeState(test);
+    ++(valid ? valid_ : invalid_);
+    return valid;
+  }
+
+ private:
+  mutable SegmentSweep sweep_;
+  mutable std::optional<MotionCertifier> certifier_;
+};
+
+// The planners lr_bench_verification compares with RRTConnect, seeded and with linear
+// nearest-neighbour search in the same way. BiTRRT draws its random numbers from the sampler.
+class SeededLazyRrt : public og::LazyRRT {
+ public:
+  SeededLazyRrt(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::LazyRRT(si) {
+    rng_.setLocalSeed(seed);
+    setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  }
+};
+
+class LinearBiTrrt : public og::BiTRRT {
+ public:
+  explicit LinearBiTrrt(const ob::SpaceInformationPtr& si) : og::BiTRRT(si) {
+    setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  }
+};
+
+ob::PlannerPtr MakePlanner(DetourPlanner kind, const ob::SpaceInformationPtr& si,
+                           std::uint_fast32_t seed) {
+  switch (kind) {
+    case DetourPlanner::kBiTrrt:
+      return std::make_shared<LinearBiTrrt>(si);
+    case DetourPlanner::kLazyRrt:
+      return std::make_shared<SeededLazyRrt>(si, seed);
+    case DetourPlanner::kRrtConnect:
+      break;
+  }
+  return std::make_shared<SeededRrtConnect>(si, seed);
+}
 
 // Greedy shortcuts: from each kept waypoint, on to the farthest later one it reaches by a free
 // straight segment. Deterministic, and the result has at most the waypoints of the input.
@@ -146,14 +246,15 @@ std::optional<PlannedDetour> PlanDetour(const CollisionWorld& world, const Kinem
   space->setStateSamplerAllocator([seed, samplers](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     return std::make_shared<SeededSampler>(s, SeedOf(seed, 2 + (*samplers)++));
   });
-  auto to_q = [n](const ob::State* state) {
-    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    Eigen::VectorXd q(n);
-    for (unsigned j = 0; j < n; ++j) q[j] = values[j];
-    return q;
-  };
+  auto to_q = [n](const ob::State* state) { return ToQ(state, n); };
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([&](const ob::State* state) { return world.Free(to_q(state)); });
+  if (options.every_state) {
+    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si.get()));
+  } else {
+    si->setMotionValidator(std::make_shared<SweepMotionValidator>(
+        si.get(), world, kinematics.robot(), options.checking));
+  }
   // The same no-gap resolution as the direct check: the longest joint-space segment between
   // checks is the resolution over the largest sweep radius, as a fraction of the space extent.
   const std::vector<double> radii = world.SweepRadii();
@@ -169,13 +270,14 @@ std::optional<PlannedDetour> PlanDetour(const CollisionWorld& world, const Kinem
   }
   auto problem = std::make_shared<ob::ProblemDefinition>(si);
   problem->setStartAndGoalStates(start, goal);
-  SeededRrtConnect planner(si, SeedOf(seed, 1));
-  planner.setProblemDefinition(problem);
-  // RRTConnect evaluates the condition once per iteration, before it samples.
+  const ob::PlannerPtr planner = MakePlanner(options.planner, si, SeedOf(seed, 1));
+  planner->setProblemDefinition(problem);
+  // RRTConnect evaluates the condition once per iteration, before it samples (and so do the
+  // others).
   ob::IterationTerminationCondition iterations(
       static_cast<unsigned>(std::min<std::size_t>(options.max_iterations, 1u << 30)));
   const ob::PlannerTerminationCondition condition = iterations;
-  const ob::PlannerStatus status = planner.solve(condition);
+  const ob::PlannerStatus status = planner->solve(condition);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
   auto* path = problem->getSolutionPath()->as<og::PathGeometric>();
   PlannedDetour detour;

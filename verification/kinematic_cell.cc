@@ -400,10 +400,37 @@ MotionResult KinematicCell::Finish(const Joints& q0, MotionResult result) const 
   return result;
 }
 
+const MotionResult* KinematicCell::CheckedMotion(const std::vector<std::uint64_t>& key,
+                                                const ObjectLayout& layout) const {
+  const auto found = motions_.find(key);
+  if (found == motions_.end()) return nullptr;
+  for (const auto& [checked_in, result] : found->second) {
+    if (checked_in == layout) return &result;
+  }
+  return nullptr;
+}
+
+const MotionResult& KinematicCell::KeepMotion(std::vector<std::uint64_t> key,
+                                              const ObjectLayout& layout, MotionResult result) {
+  auto& kept = motions_[std::move(key)];
+  kept.emplace_back(layout, std::move(result));
+  return kept.back().second;
+}
+
 MotionResult KinematicCell::Ptp(const Joints& q0, const Joints& q1, const ObjectLayout& layout) {
+  std::vector<std::uint64_t> key = BitsOf(q0);
+  key.insert(key.begin(), 1);  // the kind
+  for (const std::uint64_t bits : BitsOf(q1)) key.push_back(bits);
+  if (const MotionResult* checked = CheckedMotion(key, layout)) return *checked;
+  return KeepMotion(std::move(key), layout, PtpUnchecked(q0, q1, layout));
+}
+
+MotionResult KinematicCell::PtpUnchecked(const Joints& q0, const Joints& q1,
+                                         const ObjectLayout& layout) {
   Apply(layout);
   verification::MotionOptions options;
   options.resolution = options_.resolution;
+  options.checking = options_.motions;
   const MotionCheck check = verification::CheckPtp(*cell_->world, *cell_->kinematics, ToEigen(q0),
                                                    ToEigen(q1), options);
   MotionResult result = FromCheck(check);
@@ -412,21 +439,45 @@ MotionResult KinematicCell::Ptp(const Joints& q0, const Joints& q1, const Object
 }
 
 MotionResult KinematicCell::Lin(const Joints& q0, PoseId pose, const ObjectLayout& layout) {
+  std::vector<std::uint64_t> key = BitsOf(q0);
+  key.insert(key.begin(), 2);  // the kind
+  key.push_back(static_cast<std::uint64_t>(IndexOf(pose)));
+  if (const MotionResult* checked = CheckedMotion(key, layout)) return *checked;
+  return KeepMotion(std::move(key), layout, LinUnchecked(q0, pose, layout));
+}
+
+MotionResult KinematicCell::LinUnchecked(const Joints& q0, PoseId pose,
+                                         const ObjectLayout& layout) {
   Apply(layout);
   const auto& kin = *cell_->kinematics;
   const verification::TaughtPose& taught = cell_->poses.at(IndexOf(pose));
   const Eigen::Isometry3d target = taught.joints ? kin.X_WT(taught.q) : taught.X_WT;
   verification::MotionOptions options;
   options.resolution = options_.resolution;
+  options.checking = options_.motions;
   const MotionCheck check = verification::CheckLin(*cell_->world, kin, ToEigen(q0), target, options);
   return Finish(q0, FromCheck(check));
 }
 
 MotionResult KinematicCell::Compliant(const Joints& q0, double translation, double rotation,
                                       int axis, const ObjectLayout& layout) {
+  std::vector<std::uint64_t> key = BitsOf(q0);
+  key.insert(key.begin(), 3);  // the kind
+  key.push_back(std::bit_cast<std::uint64_t>(translation));
+  key.push_back(std::bit_cast<std::uint64_t>(rotation));
+  key.push_back(static_cast<std::uint64_t>(axis));
+  if (const MotionResult* checked = CheckedMotion(key, layout)) return *checked;
+  return KeepMotion(std::move(key), layout,
+                    CompliantUnchecked(q0, translation, rotation, axis, layout));
+}
+
+MotionResult KinematicCell::CompliantUnchecked(const Joints& q0, double translation,
+                                               double rotation, int axis,
+                                               const ObjectLayout& layout) {
   Apply(layout);
   verification::MotionOptions options;
   options.resolution = options_.resolution;
+  options.checking = options_.motions;
   const MotionCheck check = verification::CheckCompliant(*cell_->world, *cell_->kinematics,
                                                          ToEigen(q0), translation, rotation,
                                                          Eigen::Vector3d::Unit(std::clamp(axis, 0, 2)),
@@ -440,6 +491,7 @@ std::optional<std::vector<Joints>> KinematicCell::Detour(const Joints& q0, const
   verification::PlanOptions plan;
   plan.max_iterations = options_.plan_iterations;
   plan.context = LayoutHash(layout);
+  plan.checking = options_.motions;
   const auto detour = verification::PlanDetour(*cell_->world, *cell_->kinematics, ToEigen(q0),
                                                ToEigen(q1), plan);
   if (!detour) return std::nullopt;

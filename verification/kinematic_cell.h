@@ -216,6 +216,16 @@ class KinematicCell {
   std::uint64_t LayoutHash(const ObjectLayout& layout) const;
   MotionResult Finish(const Joints& q0, MotionResult result) const;
   PoseSolution SolveUncached(PoseId pose, const Joints& q_from, const ObjectLayout& layout);
+  /// The answer of an earlier motion check with the same key (kind, start and target bits) in
+  /// the same layout, or null.
+  const MotionResult* CheckedMotion(const std::vector<std::uint64_t>& key,
+                                    const ObjectLayout& layout) const;
+  const MotionResult& KeepMotion(std::vector<std::uint64_t> key, const ObjectLayout& layout,
+                                 MotionResult result);
+  MotionResult PtpUnchecked(const Joints& q0, const Joints& q1, const ObjectLayout& layout);
+  MotionResult LinUnchecked(const Joints& q0, PoseId pose, const ObjectLayout& layout);
+  MotionResult CompliantUnchecked(const Joints& q0, double translation, double rotation, int axis,
+                                  const ObjectLayout& layout);
   /// A Cartesian `home` solved once from zero joints (or its `near`), LR601 without solution.
   void SolveCartesianHome(DiagnosticSink& sink);
 
@@ -230,6 +240,11 @@ class KinematicCell {
            std::vector<std::pair<ObjectLayout, PoseSolution>>>
       solutions_;
   SolveStats solve_stats_;
+  /// Ptp, Lin and Compliant answers by key, then by layout: each is a function of its inputs
+  /// and the layout alone, so that a replayed run (the report's) reuses the exhaustive
+  /// simulation's checks.
+  std::map<std::vector<std::uint64_t>, std::vector<std::pair<ObjectLayout, MotionResult>>>
+      motions_;
 };
 
 }  // namespace lr

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
+#include <utility>
+
+#include "verification/internal/certified_motion.h"
 
 namespace lr::verification {
 namespace {
@@ -28,15 +32,110 @@ bool CollidesAt(const CollisionWorld& world, const Eigen::VectorXd& q, double t,
   return true;
 }
 
-}  // namespace
+// Records a collision the certifier found, at path fraction `t`.
+void RecordContact(const MotionCertifier& certifier, std::size_t pair, double t,
+                   MotionCheck& result) {
+  result.verdict = MotionCheck::Verdict::kCollides;
+  result.fraction = t;
+  result.body_a = certifier.pairs().body_a(pair);
+  result.body_b = certifier.pairs().body_b(pair);
+}
 
-MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& /*kinematics: the world places the robot*/,
-                     const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                     const MotionOptions& options) {
+// A PTP certified by conservative advancement. Its path is the sampled check's (a motion at a
+// Cartesian speed lasts as long as the TCP's way along it), up to where a pair collides.
+MotionCheck CertifyPtp(const CollisionWorld& world, const Kinematics& kinematics,
+                       const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                       const MotionOptions& options, std::size_t steps) {
   MotionCheck result;
   result.q_end = q1;
+  MotionCertifier certifier(world, kinematics.robot(), options.allow_contacts);
+  std::optional<MotionCertifier::Contact> contact = certifier.Start(q0);
+  if (!contact) contact = certifier.Advance(q1);
+  result.samples = certifier.placements();
+  for (std::size_t s = 0; s <= steps; ++s) {
+    const double t = static_cast<double>(s) / static_cast<double>(steps);
+    result.path.push_back(q0 + t * (q1 - q0));
+    if (contact && t >= contact->t) break;
+  }
+  if (contact) RecordContact(certifier, contact->pair, contact->t, result);
+  return result;
+}
+
+// What one joint step of a compliant motion meets: nothing, a contact the workcell allows (a
+// push ends there), or a collision.
+struct StepOutcome {
+  enum Kind { kClear, kContact, kCollision } kind = kClear;
+  std::string body_a, body_b;
+};
+
+// Judges the joint steps of a compliant motion, sampled or certified.
+class CompliantSteps {
+ public:
+  CompliantSteps(const CollisionWorld& world, const RobotModel& robot, const MotionOptions& options,
+                 bool push)
+      : world_(world), push_(push) {
+    if (options.checking != MotionChecking::kCertified) return;
+    // A push watches every pair, the allowed ones for the contact that ends it; a turn only
+    // those that may not touch.
+    certifier_.emplace(world, robot, /*allow_contacts=*/!push);
+    const CollisionWorld::CheckedPairs forbidden = world.PairsChecked(true);
+    for (const CollisionWorld::CheckedPair& pair : forbidden.pairs) {
+      forbidden_.insert({*forbidden.parts[pair.a].body, *forbidden.parts[pair.b].body});
+    }
+  }
+
+  // The start: the sampled check takes it as given, the certifier measures from it.
+  StepOutcome Start(const Eigen::VectorXd& q0) {
+    if (!certifier_) return {};
+    return Judge(certifier_->Start(q0));
+  }
+
+  StepOutcome Step(const Eigen::VectorXd& q, const Eigen::VectorXd& next, std::size_t joint_steps) {
+    if (certifier_) return Judge(certifier_->Advance(next));
+    for (std::size_t k = 1; k <= joint_steps; ++k) {
+      const Eigen::VectorXd qs = q + (static_cast<double>(k) / joint_steps) * (next - q);
+      ++samples_;
+      const StateCheck strict = world_.Check(qs, false, false);
+      if (!strict.in_collision) continue;
+      const StateCheck allowed = world_.Check(qs, false, true);
+      if (allowed.in_collision) {
+        return {StepOutcome::kCollision, allowed.body_a, allowed.body_b};
+      }
+      if (push_) return {StepOutcome::kContact, strict.body_a, strict.body_b};
+    }
+    return {};
+  }
+
+  std::size_t samples() const { return certifier_ ? certifier_->placements() : samples_; }
+
+ private:
+  StepOutcome Judge(const std::optional<MotionCertifier::Contact>& contact) const {
+    if (!contact) return {};
+    const std::string& a = certifier_->pairs().body_a(contact->pair);
+    const std::string& b = certifier_->pairs().body_b(contact->pair);
+    const bool allowed = !forbidden_.contains({a, b});
+    return {allowed ? StepOutcome::kContact : StepOutcome::kCollision, a, b};
+  }
+
+  const CollisionWorld& world_;
+  bool push_;
+  std::optional<MotionCertifier> certifier_;
+  std::set<std::pair<std::string, std::string>> forbidden_;  // pairs that may never touch
+  std::size_t samples_ = 0;
+};
+
+}  // namespace
+
+MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& kinematics,
+                     const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                     const MotionOptions& options) {
   const std::vector<double> radii = world.SweepRadii();
   const std::size_t steps = StepsFor(radii, q1 - q0, options.resolution);
+  if (options.checking == MotionChecking::kCertified) {
+    return CertifyPtp(world, kinematics, q0, q1, options, steps);
+  }
+  MotionCheck result;
+  result.q_end = q1;
   for (std::size_t s = 0; s <= steps; ++s) {
     const double t = static_cast<double>(s) / static_cast<double>(steps);
     const Eigen::VectorXd q = q0 + t * (q1 - q0);
@@ -65,6 +164,17 @@ MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
   IkOptions ik;
   ik.max_iterations = 50;
   result.path.push_back(q0);
+  // Certified: one certifier along the whole line, so that each step starts from the distances
+  // the step before left.
+  std::optional<MotionCertifier> certifier;
+  if (options.checking == MotionChecking::kCertified) {
+    certifier.emplace(world, kinematics.robot(), options.allow_contacts);
+    if (const auto contact = certifier->Start(q0)) {
+      RecordContact(*certifier, contact->pair, 0, result);
+      result.samples = certifier->placements();
+      return result;
+    }
+  }
   for (std::size_t s = 1; s <= steps; ++s) {
     const double t = static_cast<double>(s) / static_cast<double>(steps);
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -115,9 +225,18 @@ MotionCheck CheckLin(const CollisionWorld& world, const Kinematics& kinematics,
       result.detail = buffer;
       return result;
     }
-    for (std::size_t k = 1; k <= joint_steps; ++k) {
-      const Eigen::VectorXd qs = q + (static_cast<double>(k) / joint_steps) * (next - q);
-      if (CollidesAt(world, qs, t, options.allow_contacts, result)) return result;
+    if (certifier) {
+      const auto contact = certifier->Advance(next);
+      result.samples = certifier->placements();
+      if (contact) {
+        RecordContact(*certifier, contact->pair, t, result);
+        return result;
+      }
+    } else {
+      for (std::size_t k = 1; k <= joint_steps; ++k) {
+        const Eigen::VectorXd qs = q + (static_cast<double>(k) / joint_steps) * (next - q);
+        if (CollidesAt(world, qs, t, options.allow_contacts, result)) return result;
+      }
     }
     q = next;
     result.path.push_back(q);
@@ -136,12 +255,17 @@ MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinema
       1, static_cast<std::size_t>(std::ceil(std::max(std::abs(translation), std::abs(rotation) * 0.3) /
                                             (0.5 * options.resolution))));
   const std::vector<double> radii = world.SweepRadii();
+  // A push ends at the contact it seeks; a turn goes on through the contacts allowed.
+  const bool push = translation != 0;
+  CompliantSteps judge(world, kinematics.robot(), options, push);
   Eigen::VectorXd q = q0;
   IkOptions ik;
   ik.max_iterations = 50;
   result.path.push_back(q0);
-  for (std::size_t s = 1; s <= steps; ++s) {
-    const double t = static_cast<double>(s) / static_cast<double>(steps);
+  StepOutcome outcome = judge.Start(q0);
+  double t = 0;
+  for (std::size_t s = 1; s <= steps && outcome.kind == StepOutcome::kClear; ++s) {
+    t = static_cast<double>(s) / static_cast<double>(steps);
     const Eigen::Isometry3d X = X_WT_start * Eigen::Translation3d(t * translation * axis) *
                                 Eigen::AngleAxisd(t * rotation, axis);
     Eigen::VectorXd next = q;
@@ -153,33 +277,23 @@ MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinema
       result.stop_reason = "the joint limits";
       break;
     }
-    bool contact = false;
-    for (std::size_t k = 1; k <= joint_steps && !contact; ++k) {
-      const Eigen::VectorXd qs = q + (static_cast<double>(k) / joint_steps) * (next - q);
-      ++result.samples;
-      const StateCheck strict = world.Check(qs, false, false);
-      if (!strict.in_collision) continue;
-      const StateCheck allowed = world.Check(qs, false, true);
-      if (allowed.in_collision) {
-        result.verdict = MotionCheck::Verdict::kCollides;
-        result.fraction = t;
-        result.body_a = allowed.body_a;
-        result.body_b = allowed.body_b;
-        result.q_end = q;
-        return result;
-      }
-      // A push ends at the contact it seeks; a turn goes on through the contacts allowed.
-      if (translation == 0) continue;
-      contact = true;
-      result.stopped = true;
-      result.fraction = t;
-      result.stop_reason = "contact of `" + strict.body_a + "` with `" + strict.body_b + "`";
-    }
-    if (contact) break;
+    outcome = judge.Step(q, next, joint_steps);
+    if (outcome.kind != StepOutcome::kClear) break;
     q = next;
     result.path.push_back(q);
   }
+  result.samples = judge.samples();
   result.q_end = q;
+  if (outcome.kind == StepOutcome::kCollision) {
+    result.verdict = MotionCheck::Verdict::kCollides;
+    result.fraction = t;
+    result.body_a = outcome.body_a;
+    result.body_b = outcome.body_b;
+  } else if (outcome.kind == StepOutcome::kContact) {
+    result.stopped = true;
+    result.fraction = t;
+    result.stop_reason = "contact of `" + outcome.body_a + "` with `" + outcome.body_b + "`";
+  }
   return result;
 }
 

@@ -207,12 +207,18 @@ auto Verify(KinematicCell& cell, const KinematicDemands& demands, DiagnosticSink
   verifier.CheckPoses();
   VerifyReport report = verifier.Take();
   report.world_built = true;
-  char method[160];
-  std::snprintf(method, sizeof method,
-                "resolution-bounded sampling: no point of the robot moves more than %.1f mm between "
-                "collision checks",
-                options.resolution * 1000);
-  report.method = method;
+  if (options.motions == MotionChecking::kCertified) {
+    report.method =
+        "certified by conservative advancement: FCL distances and a bound on how far any point of "
+        "the robot, tool and held object moves leave no configuration along a motion unchecked";
+  } else {
+    char method[160];
+    std::snprintf(method, sizeof method,
+                  "resolution-bounded sampling: no point of the robot moves more than %.1f mm "
+                  "between collision checks",
+                  options.resolution * 1000);
+    report.method = method;
+  }
   return report;
 }
 

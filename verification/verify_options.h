@@ -14,10 +14,16 @@ namespace lr {
 /// 7-joint arm, so an LR604 takes about as long as the 1 s the search once had.
 inline constexpr std::size_t kDefaultPlanIterations = 1'000;
 
+/// How collisions along a motion are checked (`--motions`, docs/verification.md): sampled so
+/// that nothing moves more than the resolution between two checks, or certified by conservative
+/// advancement on distances, which leaves no gap at all.
+enum class MotionChecking { kSampled, kCertified };
+
 struct VerifyOptions {
   double min_clearance = 0.010;                 // m (LR607)
   double joint_limit_margin = 5 * 3.14159265358979323846 / 180;  // rad (LR608)
   double resolution = 0.002;                    // m between collision checks along a motion
+  MotionChecking motions = MotionChecking::kSampled;
   /// RRTConnect iterations per detour search (LR603/LR604): a count, so that the findings
   /// do not depend on the machine or its load.
   std::size_t plan_iterations = kDefaultPlanIterations;

@@ -406,7 +406,7 @@ TEST(CliVerify, NumericOptionsAreCheckedNumbersInRange) {
   for (const char* option : {"--resolution-mm abc", "--resolution-mm 0.0000001", "--resolution-mm nan",
                              "--min-clearance-mm -1", "--plan-iterations 0",
                              "--plan-iterations 2.5", "--plan-iterations 1e9", "--max-cycles 0",
-                             "--joint-margin-deg x"}) {
+                             "--joint-margin-deg x", "--motions exact", "--motions 1"}) {
     const Result bad = Lightrocks(std::string("verify ") + option +
                                       " --workcell models/cells/ScrewCell.workcell models/assembly/screwing",
                                   true);
@@ -449,6 +449,31 @@ TEST(CliVerify, ExitCodesAndTables) {
   EXPECT_TRUE(motion_flow) << faulty.out;
   EXPECT_EQ(Lightrocks("verify models/assembly/screwing").status, 2);  // no --workcell
   EXPECT_EQ(Lightrocks("verify --workcell does/not/exist.workcell models").status, 2);
+}
+
+// `--motions certified` checks every motion by conservative advancement on distances: the
+// shipped screwing study stays clean, the faulty sweep still collides, and the text output says
+// how the motions were checked.
+TEST(CliVerify, CertifiedMotionsGiveTheVerdictsOfSampling) {
+  const std::string screwing =
+      "--workcell models/cells/ScrewCell.workcell models/assembly/screwing";
+  const Result sampled = Lightrocks("verify " + screwing);
+  const Result certified = Lightrocks("verify --motions certified " + screwing);
+  EXPECT_EQ(sampled.status, 0) << sampled.out;
+  EXPECT_EQ(certified.status, 0) << certified.out;
+  EXPECT_NE(sampled.out.find("motions: resolution-bounded sampling"), std::string::npos)
+      << sampled.out;
+  EXPECT_NE(certified.out.find("motions: certified by conservative advancement"),
+            std::string::npos)
+      << certified.out;
+  const Result faulty = Lightrocks(
+      "verify --motions certified --workcell models/examples/faulty/cells/FaultyCell.workcell "
+      "models/examples/faulty/motions/Sweep.skill");
+  EXPECT_EQ(faulty.status, 1) << faulty.out;
+  EXPECT_NE(faulty.out.find("error[LR603]"), std::string::npos) << faulty.out;
+  EXPECT_NE(faulty.out.find("the path was certified by conservative advancement"),
+            std::string::npos)
+      << faulty.out;
 }
 
 // `--workcell` is compared with the loaded files in one canonical form, however it is spelled:

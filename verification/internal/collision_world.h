@@ -11,6 +11,11 @@
 
 #include "verification/internal/robot_model.h"
 
+namespace fcl {
+template <typename S>
+class CollisionObject;
+}
+
 namespace lr::verification {
 
 /// A primitive placed in the world (obstacle or object).
@@ -76,6 +81,11 @@ class CollisionWorld {
                    bool allow_contacts = false) const;
   /// True when `q` is collision-free (fast path for planners and samplers).
   bool Free(const Eigen::VectorXd& q) const;
+  /// Bounding spheres and boxes prove pairs clear before FCL is asked, and clearance asks FCL
+  /// for the distances that can still be the smallest (on by default); they change no verdict,
+  /// pair or distance. Off: every pair goes to FCL (the reference the agreement tests and the
+  /// benchmarks' baselines use).
+  void set_prefilter(bool enabled);
   std::size_t obstacle_count() const;
   /// True when the tool has fingers (links on prismatic joints) and so a grasp zone: the box
   /// between the open fingers.
@@ -95,6 +105,28 @@ class CollisionWorld {
   /// For each degree of freedom, a bound on how far any point of the robot, tool or attached
   /// object moves per radian (or metre) of that joint: the motion-checking resolution bound.
   std::vector<double> SweepRadii() const;
+
+  /// A body `Check` tests, for the distance queries of certified motions
+  /// (internal/collision_distance.h).
+  struct CheckedPart {
+    const fcl::CollisionObject<double>* object = nullptr;  // placed by the last Check or Place
+    const std::string* body = nullptr;                      // its name in findings
+    int link = -1;  // the robot link that carries it (the mount link for the tool and a held object); -1: fixed
+    Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  // in that link's frame
+  };
+  struct CheckedPair {
+    std::size_t a = 0, b = 0;  // indices into `parts`
+    double tolerance = 0;      // m they may overlap and only touch
+  };
+  struct CheckedPairs {
+    std::vector<CheckedPart> parts;
+    std::vector<CheckedPair> pairs;
+  };
+  /// Every pair `Check(q, false, allow_contacts)` tests, whatever `q`, in the state the world is
+  /// in now (what it holds, the contacts it ignores or allows).
+  CheckedPairs PairsChecked(bool allow_contacts) const;
+  /// Places the robot, the tool and the held object at configuration `q`, as `Check` does first.
+  void Place(const Eigen::VectorXd& q) const;
 
  private:
   struct Impl;

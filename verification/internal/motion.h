@@ -29,12 +29,17 @@ struct MotionCheck {
 
 struct MotionOptions {
   double resolution = 0.002;  // m: no point of the robot moves more between two checks
+  /// kCertified: conservative advancement (internal/certified_motion.h) instead of samples;
+  /// `resolution` then only spaces a LIN's or compliant motion's steps along the line.
+  MotionChecking checking = MotionChecking::kSampled;
   bool allow_contacts = false;
   double min_singular_value = 1e-3;
 };
 
 /// Joint-space straight line from `q0` to `q1`, sampled so that no point of the robot, tool or
-/// attached object moves more than `resolution` between checks (a bound from SweepRadii).
+/// attached object moves more than `resolution` between checks (a bound from SweepRadii), or
+/// certified. `samples` counts the configurations checked (certified: those where distances
+/// were measured); `path` holds the resolution's samples either way, up to a collision.
 MotionCheck CheckPtp(const CollisionWorld& world, const Kinematics& kinematics,
                      const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                      const MotionOptions& options = {});
@@ -54,6 +59,10 @@ MotionCheck CheckCompliant(const CollisionWorld& world, const Kinematics& kinema
                            const Eigen::VectorXd& q0, double translation, double rotation,
                            const Eigen::Vector3d& axis, const MotionOptions& options = {});
 
+/// The OMPL planner of a detour search: RRTConnect for `verify`; the others only for
+/// lr_bench_verification's comparison.
+enum class DetourPlanner { kRrtConnect, kBiTrrt, kLazyRrt };
+
 struct PlanOptions {
   /// RRTConnect iterations at most (each samples one configuration, grows one tree towards it
   /// and the other tree towards the first). A count, never a time: a query gives the same
@@ -62,6 +71,13 @@ struct PlanOptions {
   /// What the query depends on besides its two ends: what the tool holds and where the objects
   /// are (KinematicCell::Detour hashes its ObjectLayout). Mixed into the seed.
   std::uint64_t context = 0;
+  /// How a motion between two states is judged: sampled (OMPL's discretisation) or certified.
+  MotionChecking checking = MotionChecking::kSampled;
+  DetourPlanner planner = DetourPlanner::kRrtConnect;
+  /// Sampled motions only: judge each motion with OMPL's DiscreteMotionValidator, which checks
+  /// every state of it, instead of skipping the states distances prove free. The same answers
+  /// and detours, slower: lr_bench_verification's baseline.
+  bool every_state = false;
 };
 
 /// A 64-bit FNV-1a hash over values, for seeds that come from what a query asks: the same
@@ -92,6 +108,8 @@ struct PlannedDetour {
 
 /// A collision-free joint-space path from `q0` to `q1` found with OMPL's RRTConnect and
 /// shortened, nullopt when none is found within `options.max_iterations` or an end collides.
+/// A motion between two states is valid as OMPL's DiscreteMotionValidator judges it (with the
+/// states distances prove free skipped: SegmentSweep), or certified (`options.checking`).
 /// Deterministic: every random number of the search comes from generators seeded with
 /// DetourSeed(q0, q1, options.context), so that the answer depends only on the query (and the
 /// world's state), not on earlier queries, the process or the machine's load.
