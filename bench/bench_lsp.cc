@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "../tests/lsp_stdio/stdio_client.h"
+#include "edited_skill.h"
 
 namespace fs = std::filesystem;
 using lr::test::Json;
@@ -61,26 +62,13 @@ int main(int argc, char** argv) {
   }
   const std::string library = fs::absolute(argv[2]).lexically_normal().generic_string();
   const int edits = argc > 3 ? std::atoi(argv[3]) : 100;
-  // The first skill in path order that has a transition on an outcome of its first node.
-  std::vector<fs::path> skills;
-  for (const auto& entry : fs::recursive_directory_iterator(library)) {
-    if (entry.path().extension() == ".skill") skills.push_back(entry.path());
-  }
-  std::sort(skills.begin(), skills.end());
-  std::string skill_path, skill_text;
-  for (const fs::path& path : skills) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (text.str().find(" n0;") == std::string::npos || text.str().find("n0:") == std::string::npos) continue;
-    skill_path = path.generic_string();
-    skill_text = text.str();
-    break;
-  }
-  if (skill_path.empty()) {
+  const std::optional<lr::bench::EditedSkill> skill = lr::bench::FindEditedSkill(library);
+  if (!skill) {
     std::cerr << "no skill in " << library << "\n";
     return 2;
   }
+  const std::string& skill_path = skill->path;
+  const std::string& skill_text = skill->text;
 
   StdioClient client({argv[1], "lsp", "--debounce-ms", "0"});
   const auto start = Clock::now();

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/edited_skill.h"
 #include "pipeline/check.h"
 
 namespace fs = std::filesystem;
@@ -37,26 +38,13 @@ int main(int argc, char** argv) {
   }
   const std::string library = fs::absolute(argv[1]).lexically_normal().generic_string();
   const int edits = argc > 2 ? std::max(1, std::atoi(argv[2])) : 100;
-  // The first skill in path order, the one lr_bench_lsp edits.
-  std::vector<fs::path> skills;
-  for (const auto& entry : fs::recursive_directory_iterator(library)) {
-    if (entry.path().extension() == ".skill") skills.push_back(entry.path());
-  }
-  std::sort(skills.begin(), skills.end());
-  std::string skill_path, skill_text;
-  for (const fs::path& path : skills) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (text.str().find(" n0;") == std::string::npos || text.str().find("n0:") == std::string::npos) continue;
-    skill_path = path.generic_string();
-    skill_text = text.str();
-    break;
-  }
-  if (skill_path.empty()) {
+  const std::optional<lr::bench::EditedSkill> skill = lr::bench::FindEditedSkill(library);
+  if (!skill) {
     std::fprintf(stderr, "no skill in %s\n", library.c_str());
     return 2;
   }
+  const std::string& skill_path = skill->path;
+  const std::string& skill_text = skill->text;
   const lr::CheckOptions options = lr::CheckOptionsFor({library});
   auto started = std::chrono::steady_clock::now();
   std::unique_ptr<lr::CheckRun> run = lr::RunCheck(options);
