@@ -78,7 +78,7 @@ TEST(RecheckThroughTheServer, UnchangedListsOfClosedFilesAreNotSentAgain) {
   const auto of_noted = [&](const Json& p) { return p.value("uri", "") == noted; };
   const std::optional<Json> first = client.AwaitNotification("textDocument/publishDiagnostics", of_noted);
   ASSERT_TRUE(first);
-  ASSERT_FALSE((*first)["diagnostics"].empty());
+  ASSERT_FALSE((*first)["params"]["diagnostics"].empty());
 
   const std::string path = kRoot + "/models/assembly/screwing/Screwing.skill";
   const std::string uri = UriFromPath(path);
