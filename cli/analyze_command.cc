@@ -9,18 +9,12 @@
 #include "analysis/outcome_stats.h"
 #include "analysis/probability.h"
 #include "cli/commands.h"
+#include "reports/number_format.h"
 
 namespace lr {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::string Number(double value, const char* format = "%.6g") {
-  if (std::isinf(value)) return "unbounded";
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 std::string Steps(const FailurePath& path) {
   std::string out;
@@ -43,20 +37,20 @@ std::string RenderText(const std::vector<NetProbabilities>& results) {
       continue;
     }
     out += "\n  outcomes:";
-    for (const auto& [outcome, p] : r.outcomes) out += " " + outcome + " " + Number(p);
-    if (r.stuck > 0) out += ", stuck " + Number(r.stuck);
-    if (r.livelock > 0) out += ", never finishes " + Number(r.livelock);
+    for (const auto& [outcome, p] : r.outcomes) out += " " + outcome + " " + FormatNumber(p);
+    if (r.stuck > 0) out += ", stuck " + FormatNumber(r.stuck);
+    if (r.livelock > 0) out += ", never finishes " + FormatNumber(r.livelock);
     out += "\n  success (";
     for (std::size_t s = 0; s < r.success.size(); ++s) out += (s ? ", " : "") + r.success[s];
-    out += "): " + Number(r.success_probability) + "\n";
-    out += "  expected time: " + Number(r.expected_time, "%.4g") +
+    out += "): " + FormatNumber(r.success_probability) + "\n";
+    out += "  expected time: " + FormatNumber(r.expected_time, "%.4g") +
            (std::isinf(r.expected_time) ? "" : " s") + " (action durations: " + DurationSources(r) +
            ")\n";
     out += "  expected runs:";
-    for (const auto& [action, count] : r.executions) out += " " + action + " " + Number(count, "%.4g") + ";";
+    for (const auto& [action, count] : r.executions) out += " " + action + " " + FormatNumber(count, "%.4g") + ";";
     out += "\n";
     for (const FailurePath& path : r.failure_paths) {
-      out += "  failure " + Number(path.probability, "%.4g") + ": " + Steps(path) + "\n";
+      out += "  failure " + FormatNumber(path.probability, "%.4g") + ": " + Steps(path) + "\n";
     }
     if (!r.uniform_actions.empty()) {
       out += "  likelihoods assumed uniform:";

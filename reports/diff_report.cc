@@ -7,18 +7,12 @@
 #include "reports/codequality_report.h"
 #include "reports/json_report.h"
 #include "reports/location.h"
+#include "reports/number_format.h"
 
 namespace lr {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::string Number(double value, const char* format = "%.6g") {
-  if (std::isinf(value)) return "unbounded";
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 std::string Count(std::size_t n, std::string_view word) {
   return std::to_string(n) + " " + std::string(word) + (n == 1 ? "" : "s");
@@ -114,13 +108,13 @@ std::string GateText(const ProbabilityChange& p) {
   std::string limit;
   switch (p.crossed) {
     case ProbabilityChange::Gate::kSuccessDrop:
-      limit = Number(p.limit);
+      limit = FormatNumber(p.limit);
       break;
     case ProbabilityChange::Gate::kTimeGrowth:
-      limit = Number(p.limit * 100, "%.4g") + " %";
+      limit = FormatNumber(p.limit * 100, "%.4g") + " %";
       break;
     case ProbabilityChange::Gate::kTimeIncrease:
-      limit = Number(p.limit, "%.4g") + " s";
+      limit = FormatNumber(p.limit, "%.4g") + " s";
       break;
     case ProbabilityChange::Gate::kNone:
       break;
@@ -144,12 +138,12 @@ std::string ProbabilityLine(const ProbabilityChange& p) {
       what = "expected cycle time";
       break;
   }
-  auto value = [&](double v) { return Number(v, format) + (std::isinf(v) ? "" : unit); };
+  auto value = [&](double v) { return FormatNumber(v, format) + (std::isinf(v) ? "" : unit); };
   std::string line = Subject(p.model_kind, p.model) + ": " + what + " " + value(p.before) + " -> " +
                      value(p.after);
   if (std::isfinite(p.before) && std::isfinite(p.after)) {
-    line += " (" + Number(p.absolute(), time ? "%+.4g" : "%+.6g") + unit;
-    if (const auto relative = p.relative()) line += ", " + Number(*relative * 100, "%+.1f") + " %";
+    line += " (" + FormatNumber(p.absolute(), time ? "%+.4g" : "%+.6g") + unit;
+    if (const auto relative = p.relative()) line += ", " + FormatNumber(*relative * 100, "%+.1f") + " %";
     line += ")";
   }
   return line + GateText(p);
