@@ -221,7 +221,7 @@ std::string SolveByComponents(const SystemGraph& graph, const Components& compon
     // Threads only pay for themselves on large systems; each factorisation is the same whichever
     // thread computes it, so the result does not depend on the schedule.
     constexpr std::size_t kStatesPerThread = 50'000;
-    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    static const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());  // read once
     const auto workers = static_cast<unsigned>(
         std::min<std::size_t>({hardware, blocks.size(), 1 + block_states / kStatesPerThread}));
     std::atomic<std::size_t> next{0};

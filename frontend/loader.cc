@@ -555,10 +555,12 @@ auto LoadModels(const LoadOptions& options, DiagnosticSink& sink) -> ModelSet {
     };
     // Starting a thread costs about as much as parsing a small file: a few files (an editor's
     // check, a fuzzer's input) are parsed on this thread alone.
+    // The core count is read once: glibc reads it from sysfs on every call, which cost a tenth
+    // of a fuzzer's check of one small input.
     constexpr std::size_t kFilesPerWorker = 16;
-    const unsigned workers = static_cast<unsigned>(std::min<std::size_t>(
-        std::clamp<unsigned>(std::thread::hardware_concurrency(), 1, 8),
-        (unique.size() + kFilesPerWorker - 1) / kFilesPerWorker));
+    static const unsigned cores = std::clamp<unsigned>(std::thread::hardware_concurrency(), 1, 8);
+    const unsigned workers = static_cast<unsigned>(
+        std::min<std::size_t>(cores, (unique.size() + kFilesPerWorker - 1) / kFilesPerWorker));
     std::vector<std::thread> threads;
     for (unsigned w = 1; w < workers && w < unique.size(); ++w) threads.emplace_back(work);
     work();
