@@ -154,33 +154,32 @@ inline std::string ModelsKey() {
   return buffer;
 }
 
-// The repository, built once for every test process (ctest runs each test in its own): in the
-// temporary folder under a name that hashes its inputs, made in a folder of its own and renamed
-// into place when complete. Its commits are listed in `.git/lr-diff-commits`. The tests only read
-// it; it stays for the next run.
-inline Repo BuildRepo() {
+// A test repository at `shared`, built once for every test process (ctest runs each test in its
+// own): in the temporary folder under a name that hashes its inputs, made by `build` in a folder
+// of its own and renamed into place when complete. Its commits (`commits` of them) are listed in
+// `.git/lr-diff-commits`. The tests only read it; it stays for the next run.
+inline Repo SharedRepo(const fs::path& shared, std::size_t commits, Repo (*build)(const fs::path&)) {
   Repo repo;
   if (!HaveGit()) {
     repo.why = "git is not on PATH (Debian package git)";
     return repo;
   }
-  const fs::path shared = fs::temp_directory_path() / ("lr-diff-repo-" + ModelsKey());
   auto load = [&]() {
     std::ifstream in(shared / ".git/lr-diff-commits");
     std::string name, sha;
     Repo found;
     found.dir = shared;
     while (in >> name >> sha) found.commit[name] = sha;
-    found.ok = found.commit.size() == 6;
+    found.ok = found.commit.size() == commits;
     return found;
   };
   if (Repo found = load(); found.ok) return found;
-  std::string pattern = (fs::temp_directory_path() / "lr-diff-build-XXXXXX").string();
+  std::string pattern = (fs::temp_directory_path() / "lr-diff-build-XXXXXX").string();  // mkdtemp's template
   if (mkdtemp(pattern.data()) == nullptr) {
     repo.why = "cannot create a temporary folder";
     return repo;
   }
-  repo = BuildRepoIn(pattern);
+  repo = build(pattern);
   if (!repo.ok) return repo;
   std::string list;
   for (const auto& [name, sha] : repo.commit) list += name + " " + sha + "\n";
@@ -191,6 +190,11 @@ inline Repo BuildRepo() {
   Repo found = load();
   if (!found.ok) found.why = "the shared test repository at " + shared.string() + " is incomplete";
   return found;
+}
+
+// The shipped models' repository, under a name that hashes them.
+inline Repo BuildRepo() {
+  return SharedRepo(fs::temp_directory_path() / ("lr-diff-repo-" + ModelsKey()), 6, &BuildRepoIn);
 }
 
 }  // namespace lr::testing_diff

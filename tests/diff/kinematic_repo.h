@@ -133,42 +133,11 @@ inline Repo BuildKinematicRepoIn(const fs::path& dir) {
 // Once for every test process, as BuildRepo: under a name that hashes this recipe and the
 // shipped models.
 inline Repo BuildKinematicRepo() {
-  Repo repo;
-  if (!HaveGit()) {
-    repo.why = "git is not on PATH (Debian package git)";
-    return repo;
-  }
   const std::string key =
       ModelsKey() + "-" +
       std::to_string(std::hash<std::string>{}(
           ReadText(fs::path(LR_SOURCE_DIR) / "tests/diff/kinematic_repo.h")));
-  const fs::path shared = fs::temp_directory_path() / ("lr-diff-kinematic-" + key);
-  auto load = [&]() {
-    std::ifstream in(shared / ".git/lr-diff-commits");
-    std::string name, sha;
-    Repo found;
-    found.dir = shared;
-    while (in >> name >> sha) found.commit[name] = sha;
-    found.ok = found.commit.size() == 4;
-    return found;
-  };
-  if (Repo found = load(); found.ok) return found;
-  std::string pattern = (fs::temp_directory_path() / "lr-diff-build-XXXXXX").string();
-  if (mkdtemp(pattern.data()) == nullptr) {
-    repo.why = "cannot create a temporary folder";
-    return repo;
-  }
-  repo = BuildKinematicRepoIn(pattern);
-  if (!repo.ok) return repo;
-  std::string list;
-  for (const auto& [name, sha] : repo.commit) list += name + " " + sha + "\n";
-  WriteText(repo.dir / ".git/lr-diff-commits", list);
-  std::error_code ec;
-  fs::rename(repo.dir, shared, ec);
-  if (ec) fs::remove_all(repo.dir, ec);  // another test process was first
-  Repo found = load();
-  if (!found.ok) found.why = "the shared test repository at " + shared.string() + " is incomplete";
-  return found;
+  return SharedRepo(fs::temp_directory_path() / ("lr-diff-kinematic-" + key), 4, &BuildKinematicRepoIn);
 }
 
 }  // namespace lr::testing_diff
