@@ -134,7 +134,10 @@ std::string InputPath(ast::ModelKind kind, std::string_view text) {
     rest = dot == std::string_view::npos ? std::string_view() : rest.substr(dot + 1);
   }
   const std::string stem = Usable(name) ? std::string(name) : std::string("Fuzz");
-  return std::string(kLibraryRoot) + "/" + folder + stem + std::string(FileExtension(kind));
+  const std::string relative = folder + stem + std::string(FileExtension(kind));
+  const std::string in_library = std::string(kLibraryRoot) + "/" + relative;
+  if (TheLibrary().shipped.count(SourceOverlays::Key(in_library)) > 0) return in_library;
+  return std::string(kInputRoot) + "/" + relative;
 }
 
 void CheckModel(ast::ModelKind kind, const std::uint8_t* data, std::size_t size) {
@@ -146,10 +149,10 @@ void CheckModel(ast::ModelKind kind, const std::uint8_t* data, std::size_t size)
   DiagnosticSink sink;
   LoadOptions load;
   load.paths = {std::string(kLibraryRoot)};
+  if (path.starts_with(kInputRoot)) load.paths.emplace_back(kInputRoot);
   load.overlays = &library.overlays;
   load.use_disk = false;
-  // The library's files are parsed once; only the input (and a file whose id the input's place
-  // shifted) is parsed per run.
+  // The library's files are parsed once; only the input is parsed per run.
   static ParseCache parsed;
   load.parse_cache = &parsed;
   const ModelSet models = LoadModels(load, sink);

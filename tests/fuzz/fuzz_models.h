@@ -19,11 +19,16 @@ namespace lr::fuzz {
 
 /// Where the library lies: a folder that exists in memory only.
 inline constexpr std::string_view kLibraryRoot = "/lightrocks-fuzz/models";
+/// Where an input that stands in for no library file lies: a second model root, after the
+/// library's, so that the library's files keep their file ids (and their cached syntax trees)
+/// whatever the input's path.
+inline constexpr std::string_view kInputRoot = "/lightrocks-fuzz/input";
 
 /// The path the input of `kind` gets: after the package and model name it declares (found by a
-/// scan of the text, not by the lexer), so that an input declaring `skill Screwing` in package
-/// `assembly.screwing` stands in for the shipped `Screwing.skill` as an editor's buffer does;
-/// `Fuzz` with the language's extension at the root when it declares neither.
+/// scan of the text, not by the lexer), so that an input declaring `skill MoveHome` in package
+/// `assembly.common` stands in for the library's `MoveHome.skill` as an editor's buffer does.
+/// Any other input lies under kInputRoot, by its package and name as well; `Fuzz` with the
+/// language's extension at that root when it declares neither.
 std::string InputPath(ast::ModelKind kind, std::string_view text);
 
 /// The check of `lightrocks check` (load, symbol table, resolve with the taught poses of a
