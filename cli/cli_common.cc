@@ -34,7 +34,7 @@ void AddAnalyzeOptions(CLI::App& app, AnalyzeCommandOptions& analyze, std::strin
       ->allow_extra_args(false);
   app.add_option("--outcome-stats", analyze.outcome_stats,
                  "CSV `path,outcome,count` from execution logs (Laplace-smoothed likelihoods)");
-  app.add_option("--failure-paths", analyze.failure_paths,
+  app.add_option("--failure-paths", analyze.goals.failure_paths,
                  "how many of the most likely failure paths to list (default 3)");
   app.add_option("--format", format, "output format")
       ->check(CLI::IsMember({"text", "json", "sarif", "junit"}));
@@ -48,8 +48,8 @@ bool FinishAnalyzeOptions(AnalyzeCommandOptions& analyze, const std::string& for
                           const std::string& config) {
   Config full;
   if (!ApplyConfig(config, analyze.check.check, &full)) return false;
-  analyze.thresholds = full.thresholds;
-  analyze.process_thresholds = full.process_thresholds;
+  analyze.goals.thresholds = full.thresholds;
+  analyze.goals.process_thresholds = full.process_thresholds;
   if (analyze.check.check.paths.empty()) analyze.check.check.paths.push_back(".");
   analyze.check.format = FormatNamed(format);
   analyze.check.color = analyze.check.format == OutputFormat::kText &&

@@ -14,8 +14,9 @@
 
 #include "analysis/outcome_stats.h"
 #include "analysis/probability.h"
-#include "pipeline/config.h"
+#include "pipeline/analyze.h"
 #include "pipeline/check.h"
+#include "pipeline/config.h"
 #include "pipeline/diff.h"
 
 namespace CLI {
@@ -75,37 +76,19 @@ int RunSimulateCommand(const SimulateCommandOptions& options, std::ostream& out,
 struct AnalyzeCommandOptions {
   CheckCommandOptions check;
   std::string outcome_stats;  // CSV `path,outcome,count`
-  Thresholds thresholds;      // lightrocks.toml [thresholds]
-  std::map<std::string, Thresholds> process_thresholds;
-  std::size_t failure_paths = 3;
+  AnalysisGoals goals;        // lightrocks.toml [thresholds], `--failure-paths`
   std::string color = "auto";  // `--color`: auto | always | never, resolved into check.color
 };
 
-/// Mean action durations by instance path (`Root/task/skill/action`), measured by simulating
-/// the requested models in a workcell; `lightrocks-verify` provides it for `--workcell`.
-using DurationProvider =
-    std::function<std::map<std::string, double>(CheckRun& run, DiagnosticSink& sink, bool& ok)>;
-
+/// `durations`: measured action durations (`analyze --workcell` in lightrocks-verify).
 int RunAnalyzeCommand(const AnalyzeCommandOptions& options, std::ostream& out, std::ostream& err,
-                      const DurationProvider& durations = {});
-
-/// The analysis behind `analyze` on a finished check run: every requested net, and the gates
-/// (LR502, LR503) into `sink`.
-std::vector<NetProbabilities> RunProbabilityAnalysis(const CheckRun& run,
-                                                     const AnalyzeCommandOptions& options,
-                                                     const OutcomeStats* stats,
-                                                     const std::map<std::string, double>* durations,
-                                                     DiagnosticSink& sink);
-
-/// For `analyze --workcell`: simulates the requested nets exhaustively in the workcell and
-/// gives the mean duration of every action instance it ran (lr_verify_driver).
-DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::ostream& err);
+                      const DurationSource& durations = {});
 
 /// `lightrocks report` (lightrocks-verify): check, analyze and, with a workcell, verify and
 /// simulate, written as one self-contained HTML page (docs/report.md).
 struct ReportCommandOptions {
   VerifyCommandOptions verify;    // models, roots, severities; the workcell is optional here
-  AnalyzeCommandOptions analyze;  // thresholds and failure paths (its `check` is not used)
+  AnalysisGoals goals;            // thresholds and failure paths
   std::string output = "report.html";
   std::string title;              // default: the top-level processes and the folders given
   bool timestamp = false;         // write the time into the page (otherwise byte-deterministic)

@@ -62,20 +62,6 @@ std::string ResultsJson(const VerifyReport& verify, const std::vector<Simulation
 
 }  // namespace
 
-DurationProvider SimulatedDurations(const VerifyCommandOptions& options, std::ostream& err) {
-  return [options, &err](CheckRun& run, DiagnosticSink& sink, bool& ok) {
-    auto durations =
-        SimulatedActionDurations(run, options.check.check.workcell, options.max_cycles, sink);
-    if (!durations) {
-      err << "lightrocks: error: `" << options.check.check.workcell
-          << "` holds no workcell (give it among the paths too)\n";
-      ok = false;
-      return std::map<std::string, double>{};
-    }
-    return std::move(*durations);
-  };
-}
-
 std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options,
                                              std::ostream& err) {
   // CLI11's range checks let NaN through (every comparison with it is false).

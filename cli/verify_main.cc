@@ -9,6 +9,7 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "pipeline/diff_kinematic.h"
+#include "pipeline/kinematic.h"
 
 namespace {
 
@@ -225,13 +226,18 @@ int main(int argc, char** argv) {
     if (!lr::FinishAnalyzeOptions(analyze, analyze_format, analyze_config)) return 2;
     analyze.check.check.workcell = analyze_verify.check.check.workcell;
     analyze_verify.check.check = analyze.check.check;
-    return lr::RunAnalyzeCommand(analyze, std::cout, std::cerr,
-                                 lr::SimulatedDurations(analyze_verify, std::cerr));
+    return lr::RunAnalyzeCommand(
+        analyze, std::cout, std::cerr,
+        lr::SimulatedDurations(analyze.check.check.workcell, analyze_verify.max_cycles));
   }
   if (report_cmd->parsed()) {
-    report.analyze.check.check = report.verify.check.check;
-    if (!lr::FinishAnalyzeOptions(report.analyze, "text", report_config)) return 2;
-    report.verify.check.check = report.analyze.check.check;
+    // The configuration's severities, roots and thresholds, as `analyze` applies them.
+    lr::AnalyzeCommandOptions configured;
+    configured.check.check = report.verify.check.check;
+    if (!lr::FinishAnalyzeOptions(configured, "text", report_config)) return 2;
+    report.verify.check.check = configured.check.check;
+    report.goals.thresholds = configured.goals.thresholds;
+    report.goals.process_thresholds = configured.goals.process_thresholds;
     std::string config_error;
     if (const auto config = lr::LoadConfig(report_config, config_error)) report.config_path = config->path;
     return lr::RunReportCommand(report, std::cout, std::cerr);

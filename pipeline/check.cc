@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "analysis/net_analysis.h"
 #include "analysis/resolve.h"
@@ -122,6 +124,15 @@ std::optional<std::size_t> FindLoadedFile(const ModelSet& models, const std::str
     if (CanonicalPath(models.files[i].display_path) == wanted) return i;
   }
   return std::nullopt;
+}
+
+std::optional<std::string> ReadSource(const SourceOverlays* overlays, const std::string& path) {
+  if (overlays != nullptr) {
+    if (const std::string* text = overlays->Find(path)) return *text;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 const ModelSymbol* FindWorkcell(const CheckRun& run, const std::string& path) {

@@ -121,6 +121,11 @@ std::filesystem::path CanonicalPath(const std::filesystem::path& path);
 /// loaded file is there.
 std::optional<std::size_t> FindLoadedFile(const ModelSet& models, const std::string& path);
 
+/// The text of a file a run reads beside the models (a scenario, outcome statistics): from
+/// `overlays` when they hold it (an editor's buffer, a test's source), else from the disk;
+/// nullopt when neither has it.
+std::optional<std::string> ReadSource(const SourceOverlays* overlays, const std::string& path);
+
 /// The workcell model in the loaded file at `path` (`--workcell`), or null when that file is not
 /// loaded, holds no workcell or did not parse.
 const ModelSymbol* FindWorkcell(const CheckRun& run, const std::string& path);

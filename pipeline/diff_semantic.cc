@@ -12,6 +12,7 @@
 
 #include "analysis/probability.h"
 #include "codegen/generator.h"
+#include "pipeline/analyze.h"
 #include "pipeline/internal/diff_session.h"
 
 namespace lr::internal {
@@ -235,13 +236,9 @@ void CompareReachability(DiffSession& session) {
 // action durations (`analyze --workcell`); without one an action takes its declared duration.
 ProbabilityOptions ProbabilityOptionsOf(
     const Config& config, const std::optional<std::map<std::string, double>>& durations) {
-  ProbabilityOptions options;
+  ProbabilityOptions options = ProbabilityOptionsFor(
+      AnalysisGoals{config.thresholds, config.process_thresholds, /*failure_paths=*/0});
   if (durations) options.simulated_durations = &*durations;
-  options.default_success = config.thresholds.success_outcomes;
-  for (const auto& [name, t] : config.process_thresholds) {
-    if (!t.success_outcomes.empty()) options.success_by_model[name] = t.success_outcomes;
-  }
-  options.failure_paths = 0;
   return options;
 }
 

@@ -2,17 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 namespace lr {
 namespace {
-
-std::optional<std::string> ReadFileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 // The check, the workcell and the scenario; false when the run stops before the cell.
 bool Prepare(const KinematicOptions& options, KinematicResult& k, DiagnosticSink& sink) {
@@ -29,13 +21,7 @@ bool Prepare(const KinematicOptions& options, KinematicResult& k, DiagnosticSink
     return false;
   }
   if (!options.scenario_path.empty()) {
-    std::optional<std::string> text;
-    if (options.check.overlays != nullptr) {
-      if (const std::string* overlay = options.check.overlays->Find(options.scenario_path)) {
-        text = *overlay;
-      }
-    }
-    if (!text) text = ReadFileText(options.scenario_path);
+    std::optional<std::string> text = ReadSource(options.check.overlays, options.scenario_path);
     if (!text) {
       k.problem = KinematicProblem::kScenarioUnreadable;
       k.problem_message = "cannot read scenario `" + options.scenario_path + "`";
@@ -162,6 +148,12 @@ std::optional<std::map<std::string, double>> SimulatedActionDurations(
     }
   }
   return durations;
+}
+
+DurationSource SimulatedDurations(std::string workcell_path, int max_cycles) {
+  return [workcell_path = std::move(workcell_path), max_cycles](CheckRun& run, DiagnosticSink& sink) {
+    return SimulatedActionDurations(run, workcell_path, max_cycles, sink);
+  };
 }
 
 }  // namespace lr

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/analyze.h"
 #include "pipeline/check.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
@@ -71,5 +72,9 @@ KinematicResult RunSimulation(const KinematicOptions& options, const std::string
 /// nullopt when that file holds no workcell.
 std::optional<std::map<std::string, double>> SimulatedActionDurations(
     CheckRun& run, const std::string& workcell_path, int max_cycles, DiagnosticSink& sink);
+
+/// SimulatedActionDurations in the workcell at `workcell_path` as the analysis's source of
+/// durations (RunAnalysis, `analyze --workcell`).
+DurationSource SimulatedDurations(std::string workcell_path, int max_cycles);
 
 }  // namespace lr

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "pipeline/analyze.h"
 #include "pipeline/check.h"
 #include "cli/explanations.h"
 #include "sim/simulation.h"
@@ -62,30 +63,27 @@ std::vector<Diagnostic> RunExample(const std::vector<ExampleFile>& files, const 
     std::ofstream(dir / file.path, std::ios::binary) << file.text;
     if (file.workcell) workcell = (dir / file.path).string();
     if (file.path == "lightrocks.toml") config = (dir / file.path).string();
-    if (file.path.ends_with(".csv")) stats_file = file.text;
+    if (file.path.ends_with(".csv")) stats_file = (dir / file.path).string();
   }
   auto run = RunCheck(CheckOptionsFor({dir.string()}, {dir.string()}, workcell));
   std::vector<Diagnostic> diagnostics = run->diagnostics;
   // With thresholds or outcome statistics the example is also analysed, as `lightrocks analyze`.
   if (!config.empty() || !stats_file.empty()) {
-    AnalyzeCommandOptions analyze;
+    AnalyzeOptions analyze;
+    analyze.check = CheckOptionsFor({dir.string()}, {dir.string()}, workcell);
+    analyze.outcome_stats = stats_file;
     if (!config.empty()) {
       std::string error;
       const std::optional<Config> loaded = LoadConfig(config, error);
       EXPECT_TRUE(loaded.has_value()) << error;
       if (loaded) {
-        analyze.thresholds = loaded->thresholds;
-        analyze.process_thresholds = loaded->process_thresholds;
+        analyze.goals.thresholds = loaded->thresholds;
+        analyze.goals.process_thresholds = loaded->process_thresholds;
       }
     }
-    DiagnosticSink sink;
-    std::optional<OutcomeStats> stats;
-    if (!stats_file.empty()) {
-      const FileId file = run->models.sources.Add((dir / "outcome-stats.csv").string(), stats_file);
-      stats = ParseOutcomeStats(run->models.sources, file, sink);
-    }
-    RunProbabilityAnalysis(*run, analyze, stats ? &*stats : nullptr, nullptr, sink);
-    for (const Diagnostic& d : sink.diagnostics()) diagnostics.push_back(d);
+    const AnalyzeResult analyzed = RunAnalysis(analyze);
+    EXPECT_TRUE(analyzed.ok()) << analyzed.problem_message;
+    diagnostics = analyzed.run->diagnostics;
   }
   // With a workcell the example is also verified, as `lightrocks verify` does.
   if (!workcell.empty()) {

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands.h"
+#include "pipeline/report.h"
 #include "reports/html/charts.h"
 #include "reports/html/execution_view.h"
 #include "reports/html/html_writer.h"
@@ -33,19 +33,21 @@ std::string Slurp(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// Writes the report of `paths` (with `workcell` when given) and returns the page.
+// The page of the report `options` describes, gathered by the pipeline; `gate_passed` gets
+// the gate's verdict (what `lightrocks report` exits with).
+std::string RenderReport(const ReportOptions& options, bool* gate_passed = nullptr) {
+  const ReportResult result = GatherReport(options);
+  EXPECT_TRUE(result.ok()) << result.problem_message;
+  for (const IoProblem& problem : result.run->io_problems) ADD_FAILURE() << problem.message;
+  if (gate_passed != nullptr) *gate_passed = result.data.gate_passed;
+  return html::RenderHtmlReport(result.data);
+}
+
+// The page of the report of `paths` (with `workcell` when given) against the shipped models.
 std::string Report(std::vector<std::string> paths, const std::string& workcell,
-                   const std::string& name, int* exit_code = nullptr) {
-  ReportCommandOptions options;
-  options.verify.check.check.paths = std::move(paths);
-  options.verify.check.check.roots = {kRoot + "/models"};
-  options.verify.check.check.workcell = workcell;
-  options.output = (fs::temp_directory_path() / ("lr_report_test_" + name + ".html")).string();
-  std::ostringstream out, err;
-  const int code = RunReportCommand(options, out, err);
-  if (exit_code != nullptr) *exit_code = code;
-  EXPECT_TRUE(err.str().empty()) << err.str();
-  return Slurp(options.output);
+                   bool* gate_passed = nullptr) {
+  return RenderReport(ReportOptionsFor(std::move(paths), {kRoot + "/models"}, workcell),
+                      gate_passed);
 }
 
 struct Page {
@@ -93,19 +95,19 @@ class ScrewingReport : public ::testing::Test {
   static void SetUpTestSuite() {
     html_ = new std::string(
         Report({kRoot + "/models/assembly/screwing", kRoot + "/models/cells/ScrewCell.workcell"},
-               kRoot + "/models/cells/ScrewCell.workcell", "screwing", &exit_code_));
+               kRoot + "/models/cells/ScrewCell.workcell", &gate_passed_));
   }
   static void TearDownTestSuite() { delete html_; }
   static std::string* html_;
-  static int exit_code_;
+  static bool gate_passed_;
 };
 std::string* ScrewingReport::html_ = nullptr;
-int ScrewingReport::exit_code_ = -1;
+bool ScrewingReport::gate_passed_ = false;
 
 TEST_F(ScrewingReport, IsWellFormedAndSelfContained) {
   Page page(*html_);
   ASSERT_TRUE(page.parsed) << page.parsed.description() << " at " << page.parsed.offset;
-  EXPECT_EQ(exit_code_, 0);
+  EXPECT_TRUE(gate_passed_);
   // Nothing is loaded from elsewhere: no external scripts, styles, images or frames, and every
   // link stays inside the page.
   EXPECT_EQ(Count(page, "//*[@src]"), 0u);
@@ -233,7 +235,7 @@ TEST_F(ScrewingReport, ProbabilitiesAndExecutionView) {
 TEST_F(ScrewingReport, SameInputsSameBytes) {
   const std::string again =
       Report({kRoot + "/models/assembly/screwing", kRoot + "/models/cells/ScrewCell.workcell"},
-             kRoot + "/models/cells/ScrewCell.workcell", "screwing_again");
+             kRoot + "/models/cells/ScrewCell.workcell");
   EXPECT_TRUE(again == *html_);
 }
 
@@ -242,16 +244,13 @@ TEST(HtmlReport, ReplaysAScenario) {
   const fs::path scenario = fs::temp_directory_path() / "lr_report_test_missed.scenario";
   std::ofstream(scenario) << "first/pick/grasp missed\nretry/pick/grasp grasped\n"
                              "retry/place/seat inContact\nretry/screwing/spin tightened\n";
-  ReportCommandOptions options;
-  options.verify.check.check.paths = {kRoot + "/models/assembly/screwing",
-                                      kRoot + "/models/cells/ScrewCell.workcell"};
-  options.verify.check.check.roots = {kRoot + "/models"};
-  options.verify.check.check.workcell = kRoot + "/models/cells/ScrewCell.workcell";
-  options.verify.scenario = scenario.string();
-  options.output = (fs::temp_directory_path() / "lr_report_test_scenario.html").string();
-  std::ostringstream out, err;
-  EXPECT_EQ(RunReportCommand(options, out, err), 0) << err.str();
-  Page page(Slurp(options.output));
+  ReportOptions options = ReportOptionsFor(
+      {kRoot + "/models/assembly/screwing", kRoot + "/models/cells/ScrewCell.workcell"},
+      {kRoot + "/models"}, kRoot + "/models/cells/ScrewCell.workcell");
+  options.scenario_path = scenario.string();
+  bool gate_passed = false;
+  Page page(RenderReport(options, &gate_passed));
+  EXPECT_TRUE(gate_passed);
   ASSERT_TRUE(page.parsed);
   EXPECT_EQ(Count(page, "//article[@data-code='LR614']"), 0u);
   const std::string summary =
@@ -272,11 +271,11 @@ TEST(HtmlReport, ReplaysAScenario) {
 }
 
 TEST(HtmlReport, FaultyLibraryMarksUnreachableNodesAndDeadTransitions) {
-  int code = -1;
-  const std::string html = Report({kRoot + "/models/examples/faulty"}, "", "faulty", &code);
+  bool gate_passed = true;
+  const std::string html = Report({kRoot + "/models/examples/faulty"}, "", &gate_passed);
   Page page(html);
   ASSERT_TRUE(page.parsed) << page.parsed.description();
-  EXPECT_EQ(code, 1);
+  EXPECT_FALSE(gate_passed);
   EXPECT_STREQ(page.One("//span[@id='verdict']").text().get(), "failed");
   const pugi::xml_node spare =
       DiagramNode(page, NetId(page, "examples.faulty.PlaceTwice"), "spare");
@@ -438,13 +437,10 @@ TEST(HtmlReport, FindingsOnProcessTransitionsColourTheProcessDiagram) {
          "                              threadPose = @thread, bogus = @thread);\n"
          "  pickUp:notPickedUp -> failed;\n  deliver:delivered -> delivered;\n"
          "  deliver:notDelivered -> failed;\n}\n";
-  ReportCommandOptions options;
-  options.verify.check.check.paths = {dir.string()};
-  options.verify.check.check.roots = {dir.string(), kRoot + "/models"};
-  options.output = (dir / "report.html").string();
-  std::ostringstream out, err;
-  EXPECT_EQ(RunReportCommand(options, out, err), 1) << err.str();
-  Page page(Slurp(options.output));
+  bool gate_passed = true;
+  Page page(RenderReport(ReportOptionsFor({dir.string()}, {dir.string(), kRoot + "/models"}, ""),
+                         &gate_passed));
+  EXPECT_FALSE(gate_passed);
   ASSERT_TRUE(page.parsed);
   const pugi::xml_node finding = page.One("//article[@data-code='LR304']");
   ASSERT_TRUE(finding);
