@@ -168,7 +168,8 @@ gtest_discover_tests(lr_promela_tests PROPERTIES LABELS codegen DISCOVERY_TIMEOU
 
 # The HTML report: structure tests (parsed with pugixml) and the end-to-end test in headless
 # Chromium, whose screenshot stays in report-artifacts/ of the build folder for CI.
-add_executable(lr_report_tests reports/html_report_test.cc reports/report_browser_test.cc)
+add_executable(lr_report_tests reports/html_report_test.cc reports/report_browser_test.cc
+               reports/report_pipeline_test.cc)
 target_link_libraries(lr_report_tests PRIVATE lr_pipeline_kinematic lr_html_report pugixml::pugixml
                       GTest::gtest_main)
 target_compile_definitions(lr_report_tests PRIVATE LR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,5 +1,5 @@
 #pragma once
-/// What the HTML report shows, gathered by `lightrocks report` (cli/report_command.cc) from the
+/// What the HTML report shows, gathered by GatherReport (pipeline/report.h) from the
 /// check, analyze, verify and simulate phases. Plain data: strings, numbers and indices, so that
 /// the renderer (html_report.h) is a pure function of it and tests can build one by hand.
 
