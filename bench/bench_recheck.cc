@@ -1,7 +1,8 @@
 // lr_bench_recheck: the editor's re-check in process, without the server around it. Checks a
 // library whole, then edits one skill N times (a comment line at its top whose text changes, as
 // lr_bench_lsp does over pipes) and re-checks each edit with Recheck. Prints the whole check's
-// time and the median and p95 of the re-checks: what the language server's latency is made of.
+// time, the median and p95 of the re-checks and of freeing the run each replaces: what the
+// language server's latency is made of.
 //   lr_bench_recheck LIBRARY [EDITS]
 #include <algorithm>
 #include <chrono>
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   auto started = std::chrono::steady_clock::now();
   std::unique_ptr<lr::CheckRun> run = lr::RunCheck(options);
   const double whole = Ms(std::chrono::steady_clock::now() - started);
-  std::vector<double> latencies;
+  std::vector<double> latencies, frees;
   std::size_t incremental = 0, rechecked = 0;
   for (int v = 0; v < edits; ++v) {
     const std::string text = "// edit " + std::to_string(v) + "\n" + skill_text;
@@ -58,7 +59,10 @@ int main(int argc, char** argv) {
     latencies.push_back(Ms(std::chrono::steady_clock::now() - started));
     incremental += next->incremental ? 1 : 0;
     rechecked = next->models_rechecked;
+    // What the editor's checker pays after each check: the replaced run freed.
+    started = std::chrono::steady_clock::now();
     run = std::move(next);
+    frees.push_back(Ms(std::chrono::steady_clock::now() - started));
   }
   std::printf("| measure | value |\n|---|---:|\n");
   std::printf("| models | %zu |\n", run->models.files.size());
@@ -66,6 +70,8 @@ int main(int argc, char** argv) {
   std::printf("| re-check of one skill edit, median of %d | %.1f ms |\n", edits,
               Percentile(latencies, 0.5));
   std::printf("| re-check, p95 | %.1f ms |\n", Percentile(latencies, 0.95));
+  std::printf("| freeing the replaced run, median | %.1f ms |\n", Percentile(frees, 0.5));
+  std::printf("| freeing the replaced run, p95 | %.1f ms |\n", Percentile(frees, 0.95));
   std::printf("| incremental | %zu of %d |\n", incremental, edits);
   std::printf("| models re-checked per edit | %zu |\n", rechecked);
   return 0;
