@@ -184,9 +184,11 @@ std::vector<std::pair<std::string, std::string>> ConfigRows(const ReportOptions&
 
 ReportOptions ReportOptionsFor(std::vector<std::string> paths, std::vector<std::string> roots,
                                std::string workcell) {
+  KinematicOptions kinematic =
+      KinematicOptionsFor(std::move(paths), std::move(roots), std::move(workcell));
   ReportOptions options;
-  options.check = CheckOptionsFor(std::move(paths), std::move(roots), std::move(workcell));
-  options.verify.model_roots = MeshFolders(options.check);
+  options.check = std::move(kinematic.check);
+  options.verify = std::move(kinematic.verify);
   return options;
 }
 
