@@ -512,8 +512,8 @@ void Server::Publish(const Snapshot& snapshot) {
   // and those with kinematic findings (merged into their lists below).
   std::vector<bool> rechecked_id;
   const auto id_of = [&](const std::string& path) -> FileId {
-    const auto file = snapshot.file_of_path.find(path);
-    return file == snapshot.file_of_path.end() ? kNoFile : snapshot.run->models.files[file->second].id;
+    const auto file = snapshot.file_of_path->find(path);
+    return file == snapshot.file_of_path->end() ? kNoFile : snapshot.run->models.files[file->second].id;
   };
   if (rechecked) {
     rechecked_id.assign(snapshot.run->models.sources.size(), false);

@@ -10,8 +10,8 @@ namespace fs = std::filesystem;
 
 const LoadedFile* Snapshot::FileAt(std::string_view path) const {
   if (run == nullptr) return nullptr;
-  const auto it = file_of_path.find(SourceOverlays::Key(path));
-  return it == file_of_path.end() ? nullptr : &run->models.files[it->second];
+  const auto it = file_of_path->find(SourceOverlays::Key(path));
+  return it == file_of_path->end() ? nullptr : &run->models.files[it->second];
 }
 
 std::string Snapshot::PathOf(FileId id) const {
@@ -122,10 +122,10 @@ std::unique_ptr<Snapshot> Workspace::Check(const std::map<std::string, Document>
     snapshot->file_of_path = previous->file_of_path;  // the same files
     snapshot->derived.lineage = previous->derived.lineage;  // its symbol index can be updated
   } else {
+    auto file_of_path = std::make_shared<Snapshot::FileOfPath>();
     const std::vector<LoadedFile>& files = snapshot->run->models.files;
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      snapshot->file_of_path[snapshot->PathOf(files[i].id)] = i;
-    }
+    for (std::size_t i = 0; i < files.size(); ++i) (*file_of_path)[snapshot->PathOf(files[i].id)] = i;
+    snapshot->file_of_path = std::move(file_of_path);
   }
   return snapshot;
 }

@@ -35,7 +35,11 @@ struct Snapshot {
   SourceOverlays overlays;                 // the open documents' texts the check read
   std::map<std::string, std::int64_t> versions;  // path key → document version checked
   std::unique_ptr<CheckRun> run;
-  std::map<std::string, std::size_t, std::less<>> file_of_path;  // path key → run->models.files
+  /// Path key → index into run->models.files. Shared with the snapshot this one was re-checked
+  /// from (a re-check loads the same files): a map of every file of a large workspace copied
+  /// and freed on each keystroke cost milliseconds.
+  using FileOfPath = std::map<std::string, std::size_t, std::less<>>;
+  std::shared_ptr<const FileOfPath> file_of_path = std::make_shared<const FileOfPath>();
 
   /// The loaded model file at `path` (any form), or null.
   const LoadedFile* FileAt(std::string_view path) const;
