@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "analysis/internal/fix_edits.h"
+#include "analysis/internal/name_index.h"
 
 namespace lr {
 namespace {
@@ -41,9 +42,8 @@ class NetAnalyzer {
 
  private:
   bool structure_broken_;
-  const std::vector<std::string>& Declared(int node) const {
-    return program_.info(info_.node_models[node]).outcomes;
-  }
+  // The node's model's declared outcomes; only for a resolved node.
+  const std::vector<std::string>& Declared(int node) const { return *declared_[node]; }
   const OutcomeSummary& Possible(int node) const {
     return analysis_.summaries[SummaryIndex(info_.node_models[node])];
   }
@@ -51,18 +51,9 @@ class NetAnalyzer {
     return static_cast<std::size_t>(symbol - program_.symbols().models().data());
   }
   // Indices into Declared(node) of the outcomes the node's model can finish with, computed once
-  // per model (the hot loops compare ints, not strings).
-  const std::vector<int>& PossibleIndices(int node) {
-    const ModelSymbol* model = info_.node_models[node];
-    auto [it, inserted] = possible_cache_.try_emplace(model);
-    if (inserted) {
-      for (const std::string& outcome : Possible(node).outcomes) {
-        const int index = IndexOf(Declared(node), outcome);
-        if (index != kNone) it->second.push_back(index);
-      }
-    }
-    return it->second;
-  }
+  // per model (the hot loops compare ints, not strings); only for a resolved node.
+  const std::vector<int>& PossibleIndices(int node) const { return *possible_[node]; }
+  void IndexNodeModels();
   static int IndexOf(const std::vector<std::string>& names, std::string_view name) {
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (names[i] == name) return static_cast<int>(i);
@@ -101,19 +92,66 @@ class NetAnalyzer {
   // Exploration.
   std::vector<int> distance_;
   std::vector<int> parent_;            // node before, kNone for the start node
-  std::vector<std::string> via_;       // outcome of the parent that led here
+  std::vector<int> via_;               // outcome of the parent that led here (declared index)
   std::vector<Span> via_span_;
   std::vector<int> order_;             // nodes in BFS order
   std::vector<bool> outcome_reached_;
   std::vector<bool> co_reachable_;
-  std::unordered_map<const ModelSymbol*, std::vector<int>> possible_cache_;
+  // Per node, for the hot loops: no lookup by model. Null for an unresolved node.
+  std::vector<const std::vector<std::string>*> declared_;
+  std::vector<const std::vector<int>*> possible_;
+  // PossibleIndices of each distinct node model; possible_ points into it.
+  std::vector<std::vector<int>> possible_by_model_;
 };
+
+void NetAnalyzer::IndexNodeModels() {
+  const std::size_t n = net_.nodes.size();
+  declared_.assign(n, nullptr);
+  possible_.assign(n, nullptr);
+  std::vector<int> slot_of_node(n, kNone);
+  // A net uses few distinct models (40 in a net of 100,000 nodes from lr_gen_library).
+  std::unordered_map<const ModelSymbol*, int> slot_of_model;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ModelSymbol* model = info_.node_models[i];
+    if (model == nullptr) continue;
+    const auto [slot, inserted] =
+        slot_of_model.try_emplace(model, static_cast<int>(possible_by_model_.size()));
+    if (inserted) {
+      std::vector<int>& indices = possible_by_model_.emplace_back();
+      const std::vector<std::string>& declared = program_.info(model).outcomes;
+      for (const std::string& outcome : Possible(static_cast<int>(i)).outcomes) {
+        const int index = IndexOf(declared, outcome);
+        if (index != kNone) indices.push_back(index);
+      }
+    }
+    declared_[i] = &program_.info(model).outcomes;
+    slot_of_node[i] = slot->second;
+  }
+  // possible_by_model_ no longer grows: its elements keep their addresses.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (slot_of_node[i] != kNone) possible_[i] = &possible_by_model_[slot_of_node[i]];
+  }
+}
 
 bool NetAnalyzer::BuildEdges() {
   const int node_count = static_cast<int>(net_.nodes.size());
-  std::unordered_map<std::string_view, int> node_index;
-  node_index.reserve(net_.nodes.size());
-  for (int i = 0; i < node_count; ++i) node_index.try_emplace(net_.nodes[i].name.name, i);
+  IndexNodeModels();
+  // The nodes the transitions name, as resolution found them (ModelInfo::target_nodes and
+  // source_nodes). A program whose resolution did not record them has its names looked up here;
+  // both ways give the same nodes (tests/analysis/net_property_test.cc).
+  const bool recorded = info_.target_nodes.size() == net_.transitions.size();
+  internal::NameIndex node_index(recorded ? 0 : net_.nodes.size(), [this](int i) {
+    return std::string_view(net_.nodes[static_cast<std::size_t>(i)].name.name);
+  });
+  if (!recorded) {
+    for (int i = 0; i < node_count; ++i) node_index.TryEmplace(i);
+  }
+  std::size_t next_source = 0;  // into info_.source_nodes
+  auto source_node = [&](const ast::TransitionSource& source) {
+    if (!recorded) return node_index.Find(source.node.name);
+    const std::size_t k = next_source++;
+    return k < info_.source_nodes.size() ? info_.source_nodes[k] : kNone;
+  };
   edge_begin_.assign(net_.nodes.size() + 1, 0);
   for (int i = 0; i < node_count; ++i) {
     const int count = info_.node_models[i] == nullptr ? 0 : static_cast<int>(Declared(i).size());
@@ -130,19 +168,20 @@ bool NetAnalyzer::BuildEdges() {
   std::vector<Omitted> omitted;
   for (std::size_t t = 0; t < net_.transitions.size(); ++t) {
     const ast::Transition& transition = net_.transitions[t];
-    if (auto it = node_index.find(transition.target.name); it != node_index.end()) {
-      targets_[t].node = it->second;
+    if (const int node = recorded ? info_.target_nodes[t] : node_index.Find(transition.target.name);
+        node != kNone) {
+      targets_[t].node = node;
     } else {
       targets_[t].outcome = IndexOf(info_.outcomes, transition.target.name);
     }
     if (transition.from_start) {
       starts_.push_back(static_cast<int>(t));
+      next_source += transition.sources.size();
       continue;
     }
     for (const ast::TransitionSource& source : transition.sources) {
-      auto it = node_index.find(source.node.name);
-      if (it == node_index.end() || info_.node_models[it->second] == nullptr) continue;
-      const int node = it->second;
+      const int node = source_node(source);
+      if (node == kNone || info_.node_models[node] == nullptr) continue;
       const auto& declared = Declared(node);
       int outcome = kNone;
       if (source.outcome) {
@@ -225,16 +264,14 @@ void NetAnalyzer::Explore() {
   const std::size_t n = net_.nodes.size();
   distance_.assign(n, kNone);
   parent_.assign(n, kNone);
-  via_.assign(n, {});
+  via_.assign(n, kNone);
   via_span_.assign(n, {});
   outcome_reached_.assign(info_.outcomes.size(), false);
   distance_[start_node_] = 0;
   order_.push_back(start_node_);
   for (std::size_t head = 0; head < order_.size(); ++head) {
     const int u = order_[head];
-    const auto& declared = Declared(u);
     for (int index : PossibleIndices(u)) {
-      const std::string& outcome = declared[index];
       const Edge& edge = EdgeAt(u, index);
       if (edge.transition == kNone) continue;
       const Target& target = targets_[edge.transition];
@@ -242,7 +279,7 @@ void NetAnalyzer::Explore() {
       if (target.node != kNone && distance_[target.node] == kNone) {
         distance_[target.node] = distance_[u] + 1;
         parent_[target.node] = u;
-        via_[target.node] = outcome;
+        via_[target.node] = index;
         via_span_[target.node] = edge.source_span;
         order_.push_back(target.node);
       }
@@ -253,7 +290,7 @@ void NetAnalyzer::Explore() {
 std::vector<WitnessStep> NetAnalyzer::PathTo(int node) const {
   std::vector<WitnessStep> steps;
   for (int v = node; parent_[v] != kNone; v = parent_[v]) {
-    steps.push_back({NodeName(parent_[v]) + ":" + via_[v], via_span_[v]});
+    steps.push_back({NodeName(parent_[v]) + ":" + Declared(parent_[v])[via_[v]], via_span_[v]});
   }
   std::reverse(steps.begin(), steps.end());
   return steps;
@@ -423,13 +460,29 @@ void NetAnalyzer::ReportFindings() {
 void NetAnalyzer::ReportCycles() {
   // Strongly connected components of the live graph over co-reachable nodes (iterative Tarjan).
   const int n = static_cast<int>(net_.nodes.size());
-  std::vector<std::vector<int>> successors(n);
-  for (int u : order_) {
-    if (!co_reachable_[u]) continue;
-    for (int index : PossibleIndices(u)) {
-      if (EdgeAt(u, index).transition == kNone) continue;
-      const int v = targets_[EdgeAt(u, index).transition].node;
-      if (v != kNone && co_reachable_[v]) successors[u].push_back(v);
+  // Successors in compressed rows, in the order of the possible outcomes.
+  std::vector<int> successor_begin(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int> successors;
+  {
+    std::vector<int> count(static_cast<std::size_t>(n), 0);
+    for (int u : order_) {
+      if (!co_reachable_[u]) continue;
+      for (int index : PossibleIndices(u)) {
+        if (EdgeAt(u, index).transition == kNone) continue;
+        const int v = targets_[EdgeAt(u, index).transition].node;
+        if (v != kNone && co_reachable_[v]) ++count[u];
+      }
+    }
+    for (int u = 0; u < n; ++u) successor_begin[u + 1] = successor_begin[u] + count[u];
+    successors.resize(static_cast<std::size_t>(successor_begin[n]));
+    for (int u : order_) {
+      if (!co_reachable_[u]) continue;
+      int fill = successor_begin[u];
+      for (int index : PossibleIndices(u)) {
+        if (EdgeAt(u, index).transition == kNone) continue;
+        const int v = targets_[EdgeAt(u, index).transition].node;
+        if (v != kNone && co_reachable_[v]) successors[static_cast<std::size_t>(fill++)] = v;
+      }
     }
   }
   std::vector<int> index(n, kNone), low(n, 0), component(n, kNone);
@@ -446,8 +499,8 @@ void NetAnalyzer::ReportCycles() {
     on_stack[root] = true;
     while (!call.empty()) {
       auto& [u, next] = call.back();
-      if (next < successors[u].size()) {
-        const int v = successors[u][next++];
+      if (next < static_cast<std::size_t>(successor_begin[u + 1] - successor_begin[u])) {
+        const int v = successors[static_cast<std::size_t>(successor_begin[u]) + next++];
         if (index[v] == kNone) {
           index[v] = low[v] = counter++;
           stack.push_back(v);

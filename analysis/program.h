@@ -42,6 +42,12 @@ struct ModelInfo {
   std::vector<std::string> outcomes;   // exits of an action, declared outcomes of a net
   // Nets: the model of each node (parallel to ast::Net::nodes), nullptr when unresolved.
   std::vector<const ModelSymbol*> node_models;
+  // Nets: the node each transition's target names (parallel to ast::Net::transitions), and the
+  // node each transition source names (the sources of all transitions, in order), as indices
+  // into ast::Net::nodes, -1 for an outcome or an unknown name. Resolution looks every name up
+  // once; the net analyses use these instead of looking the names up again.
+  std::vector<int> target_nodes;
+  std::vector<int> source_nodes;
   // Actions: the calls in the execution block and in the entry/exit rules.
   std::vector<CallSite> execution_calls;
   std::vector<CallSite> rule_calls;

@@ -7,6 +7,7 @@
 
 #include "analysis/internal/closest_name.h"
 #include "analysis/internal/fix_edits.h"
+#include "analysis/internal/name_index.h"
 #include "analysis/internal/resolve_context.h"
 
 namespace lr::internal {
@@ -192,7 +193,9 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
 
   // Nodes.
   info.node_models.assign(net.nodes.size(), nullptr);
-  std::map<std::string, std::size_t> node_index;
+  NameIndex node_index(net.nodes.size(), [&net](int i) -> std::string_view {
+    return net.nodes[static_cast<std::size_t>(i)].name.name;
+  });
   for (std::size_t n = 0; n < net.nodes.size(); ++n) {
     const ast::NetNode& node = net.nodes[n];
     const ModelSymbol* node_model = scope.ResolveModel(node.model, "model");
@@ -213,11 +216,12 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
                          node_model->file->model_name()->span});
       node_model = nullptr;
     }
-    if (auto [it, inserted] = node_index.try_emplace(node.name.name, n); !inserted) {
+    if (auto [first, inserted] = node_index.TryEmplace(static_cast<int>(n)); !inserted) {
       Diagnostic& d = context.sink.Report(Code::LR102, node.name.span,
                                           "node `" + node.name.name + "` is declared twice in " +
                                               Where(model));
-      d.notes.push_back({"first declared here", net.nodes[it->second].name.span});
+      d.notes.push_back(
+          {"first declared here", net.nodes[static_cast<std::size_t>(first)].name.span});
       continue;
     }
     if (info.HasOutcome(node.name.name)) {
@@ -230,15 +234,23 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
     info.node_models[n] = node_model;
   }
   auto find_node = [&](std::string_view name) -> const ast::NetNode* {
-    auto it = node_index.find(std::string(name));
-    return it == node_index.end() ? nullptr : &net.nodes[it->second];
+    const int index = node_index.Find(name);
+    return index < 0 ? nullptr : &net.nodes[static_cast<std::size_t>(index)];
   };
   auto model_of = [&](const ast::NetNode* node) {
     return info.node_models[static_cast<std::size_t>(node - net.nodes.data())];
   };
 
+  // The node names for suggestions, made on the first finding that needs them (a net of
+  // 100,000 nodes without findings never copies them).
   std::vector<std::string> node_names;
-  for (const ast::NetNode& node : net.nodes) node_names.push_back(node.name.name);
+  auto all_node_names = [&]() -> const std::vector<std::string>& {
+    if (node_names.empty()) {
+      node_names.reserve(net.nodes.size());
+      for (const ast::NetNode& node : net.nodes) node_names.push_back(node.name.name);
+    }
+    return node_names;
+  };
 
   ExprEnv env;
   env.params = info.params;
@@ -247,16 +259,23 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
   std::vector<CallSite> calls;
   env.calls = &calls;
 
+  auto index_of = [&](const ast::NetNode* node) {
+    return node == nullptr ? -1 : static_cast<int>(node - net.nodes.data());
+  };
+  info.target_nodes.clear();
+  info.target_nodes.reserve(net.transitions.size());
+  info.source_nodes.clear();
   for (const ast::Transition& transition : net.transitions) {
     // Sources.
     for (std::size_t s = 0; s < transition.sources.size(); ++s) {
       const ast::TransitionSource& source = transition.sources[s];
       const ast::NetNode* node = find_node(source.node.name);
+      info.source_nodes.push_back(index_of(node));
       if (node == nullptr) {
         Diagnostic& d = context.sink.Report(Code::LR104, source.node.span,
                                             "transition from unknown node `" + source.node.name +
                                                 "` in " + Where(model));
-        if (std::string best = ClosestName(source.node.name, node_names); !best.empty()) {
+        if (std::string best = ClosestName(source.node.name, all_node_names()); !best.empty()) {
           HelpWithNearSource(d, net, source, best, source.outcome ? source.outcome->name : "",
                              source.node.span, source.node.name);
         }
@@ -299,6 +318,7 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
     }
     // Target.
     const ast::NetNode* target = find_node(transition.target.name);
+    info.target_nodes.push_back(index_of(target));
     const bool target_is_outcome = target == nullptr && info.HasOutcome(transition.target.name);
     if (target == nullptr && !target_is_outcome) {
       Diagnostic& d = context.sink.Report(Code::LR104, transition.target.span,
@@ -309,7 +329,7 @@ void CheckNetBody(ResolveContext& context, const ModelSymbol& model) {
         d.notes.push_back({"the outcomes are " + JoinQuoted(info.outcomes), net.outcomes_span});
       }
       // A start transition, or one with assignments, leads to a node.
-      std::vector<std::string> targets = node_names;
+      std::vector<std::string> targets = all_node_names();
       if (!transition.from_start && transition.assignments.empty()) {
         targets.insert(targets.end(), info.outcomes.begin(), info.outcomes.end());
       }

@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
   // The edit: a comment line at the top of the skill whose text changes with every edit. The
   // skill's models are re-checked each time (a comment moves every span after it).
   std::vector<double> latencies;
+  std::vector<double> server_ms;  // the check alone, as the server times it
   std::vector<double> rechecked;  // models re-checked per edit
   int incremental = 0;
   for (int v = 2; v < edits + 2; ++v) {
@@ -109,6 +110,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     latencies.push_back(Ms(Clock::now() - sent));
+    server_ms.push_back((*done)["params"].value("milliseconds", 0.0));
     incremental += (*done)["params"].value("incremental", false) ? 1 : 0;
     rechecked.push_back((*done)["params"].value("modelsChecked", 0.0));
     client.seen.clear();
@@ -156,6 +158,9 @@ int main(int argc, char** argv) {
               Percentile(latencies, 0.5));
   std::printf("| edit of one skill to its check finished, p95 | %.0f ms | 50 ms |\n",
               Percentile(latencies, 0.95));
+  std::printf("| the check alone on the server (its `milliseconds`), median | %.0f ms | |\n",
+              Percentile(server_ms, 0.5));
+  std::printf("| the check alone on the server, p95 | %.0f ms | |\n", Percentile(server_ms, 0.95));
   std::printf("| edits re-checked incrementally | %d of %d | |\n", incremental, edits);
   std::printf("| models re-checked per edit, median | %.0f | |\n", Percentile(rechecked, 0.5));
   if (!hovers.empty()) {

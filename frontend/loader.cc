@@ -1,13 +1,18 @@
 #include "frontend/loader.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <filesystem>
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <system_error>
 #include <thread>
-#include <atomic>
 
 #include "frontend/overlays.h"
 #include "frontend/parser.h"
@@ -67,31 +72,56 @@ bool Excluded(const std::vector<std::string>& patterns, const fs::path& start,
   return false;
 }
 
+std::string TooLargeError(std::uintmax_t size, std::size_t max_bytes) {
+  return "is " + std::to_string(size >> 20) + " MiB; model files are limited to " +
+         std::to_string(max_bytes >> 20) + " MiB";
+}
+
+// One open, one fstat and (for a file of the size fstat gave) two reads, into the text itself:
+// stdio's buffer per file, the copy out of it and the stats before it were over a quarter of a
+// check of the 10,000-model library.
 bool ReadFile(const fs::path& path, std::size_t max_bytes, std::string& text,
               std::string& error) {
-  std::error_code ec;
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > max_bytes) {
-    error = "is " + std::to_string(size >> 20) + " MiB; model files are limited to " +
-            std::to_string(max_bytes >> 20) + " MiB";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    error = !ec && size > max_bytes ? TooLargeError(size, max_bytes) : "cannot be opened";
     return false;
   }
-  std::FILE* in = std::fopen(path.c_str(), "rb");
-  if (in == nullptr) {
-    error = "cannot be opened";
-    return false;
+  struct ::stat info {};
+  // The size is a hint (the file may change or be a pipe): read to the end whatever it says.
+  std::size_t hint = 0;
+  if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode)) {
+    const auto size = static_cast<std::uintmax_t>(info.st_size);
+    if (size > max_bytes) {
+      ::close(fd);
+      error = TooLargeError(size, max_bytes);
+      return false;
+    }
+    hint = static_cast<std::size_t>(size);
   }
-  // Read in chunks: the size from `file_size` is a hint (the file may change or be a pipe).
   text.clear();
-  if (!ec) text.reserve(size);
-  char buffer[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, in)) > 0) {
-    text.append(buffer, n);
-    if (text.size() > max_bytes) break;
+  // Room for one byte more than the hint, so that the read that finds the end finds no data.
+  text.resize(S_ISREG(info.st_mode) ? hint + 1 : 4096);
+  std::size_t used = 0;
+  bool failed = false;
+  for (;;) {
+    if (used == text.size()) {
+      if (used > max_bytes) break;
+      text.resize(std::min(text.size() * 2, max_bytes + 1));
+    }
+    const ::ssize_t n = ::read(fd, text.data() + used, text.size() - used);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      failed = true;
+      break;
+    }
+    if (n == 0) break;
+    used += static_cast<std::size_t>(n);
   }
-  const bool failed = std::ferror(in) != 0;
-  std::fclose(in);
+  ::close(fd);
+  text.resize(used);
   if (failed) {
     error = "cannot be read";
     return false;
@@ -164,8 +194,11 @@ class FileView {
       }
       for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
         const fs::path& path = it->path();
+        // The entry knows its type from the listing; only a symbolic link is looked up (and
+        // followed), so a folder of files costs no stat per file.
         std::error_code status_ec;
-        const auto status = fs::status(path, status_ec);  // follows symlinks
+        const bool is_folder = it->is_directory(status_ec);
+        const bool is_file = !is_folder && !status_ec && it->is_regular_file(status_ec);
         if (status_ec) {
           if (IsModelFileName(path.filename().string())) {
             problems.push_back({"cannot read `" + DisplayString(path) + "`: " +
@@ -174,9 +207,9 @@ class FileView {
           }
           continue;
         }
-        if (fs::is_directory(status)) {
+        if (is_folder) {
           folders.push_back(path);
-        } else if (fs::is_regular_file(status) && IsModelFileName(path.filename().string())) {
+        } else if (is_file && IsModelFileName(path.filename().string())) {
           files.push_back(path);
         }
       }
@@ -204,8 +237,7 @@ class FileView {
     if (overlays_ != nullptr) {
       if (const std::string* overlay = overlays_->Find(path.native())) {
         if (overlay->size() > max_bytes) {
-          error = "is " + std::to_string(overlay->size() >> 20) +
-                  " MiB; model files are limited to " + std::to_string(max_bytes >> 20) + " MiB";
+          error = TooLargeError(overlay->size(), max_bytes);
           return false;
         }
         text = *overlay;
@@ -258,8 +290,11 @@ void Discover(const FileView& view, const fs::path& display_root,
     }
     std::sort(files.begin(), files.end());
     std::sort(folders.begin(), folders.end(), std::greater<>());  // stack: pop in name order
+    // A listed name has no `.` or `..` part: the folder's absolute path, made once, joined
+    // with it is the file's absolute normal path (one working-folder lookup per folder).
+    const fs::path folder_absolute = files.empty() ? fs::path() : AbsoluteNormal(folder);
     for (const fs::path& file : files) {
-      const fs::path absolute = AbsoluteNormal(file);
+      const fs::path absolute = folder_absolute / file.filename();
       if (!Excluded(exclude, start, absolute)) found.push_back({file, absolute});
     }
     for (const fs::path& sub : folders) stack.push_back(sub);
@@ -284,7 +319,8 @@ fs::path InferRoot(const fs::path& file, const ast::ModelFile& parsed) {
 void ParseThroughCache(const SourceFile& source, FileId id, std::uint32_t error_limit,
                        ParseCache* cache, std::shared_ptr<const ast::ModelFile>& ast,
                        std::vector<Diagnostic>& diagnostics) {
-  const std::string key = SourceOverlays::Key(source.path());
+  // The key needs the working folder for a relative path: only made when there is a cache.
+  const std::string key = cache != nullptr ? SourceOverlays::Key(source.path()) : std::string();
   if (cache != nullptr) {
     if (auto entry = cache->Find(key, id, source.text(), error_limit)) {
       ast = entry->ast;

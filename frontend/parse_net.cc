@@ -1,11 +1,38 @@
 // Skills, tasks and processes (docs/language.md).
+#include <algorithm>
+
 #include "frontend/internal/parser_impl.h"
 
 namespace lr::internal {
+namespace {
+
+// Room for the nodes and transitions of a net whose text is `rest` (the file from the net's
+// keyword on), so that their vectors are allocated once: a net of 100,000 nodes otherwise copies
+// its 600,000 transitions some twenty times while the vector grows, and every small net
+// reallocates five times. Every transition has a `->` and ends in a `;`, every node ends in a
+// `;`; comments may add a few. The room is bounded by the text's size (a transition written in
+// fewer than 32 bytes is rare) so that hostile input, a comment of a million `->`, reserves
+// about 4 bytes per byte of text for each vector, untouched.
+void ReserveNet(std::string_view rest, ast::Net& net) {
+  std::size_t arrows = 0;
+  std::size_t semicolons = 0;
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const char c = rest[i];
+    semicolons += c == ';';
+    arrows += c == '-' && i + 1 < rest.size() && rest[i + 1] == '>';
+  }
+  const std::size_t nodes = semicolons > arrows ? semicolons - arrows : 0;
+  const std::size_t bound = rest.size() / 32;
+  net.transitions.reserve(std::min(arrows, bound));
+  net.nodes.reserve(std::min(nodes, bound));
+}
+
+}  // namespace
 
 ast::Net Parser::ParseNet() {
   ast::Net net;
   const std::uint32_t begin = current_.span.begin;
+  ReserveNet(file_.text().substr(begin), net);
   net.kind = At(TokenKind::kSkill)  ? ast::NetKind::kSkill
              : At(TokenKind::kTask) ? ast::NetKind::kTask
                                     : ast::NetKind::kProcess;
@@ -111,6 +138,7 @@ bool Parser::ParseTransition(ast::Net& net) {
   if (!target) return false;
   transition.target = std::move(*target);
   if (Accept(TokenKind::kLeftParen)) {
+    assignments_.clear();
     do {
       const std::uint32_t assign_begin = current_.span.begin;
       ast::Assignment assignment;
@@ -121,9 +149,13 @@ bool Parser::ParseTransition(ast::Net& net) {
       assignment.value = ParseExpression();
       if (panic_) return false;
       assignment.span = SpanFrom(assign_begin);
-      transition.assignments.push_back(std::move(assignment));
+      assignments_.push_back(std::move(assignment));
     } while (Accept(TokenKind::kComma));
     if (!Expect(TokenKind::kRightParen, "to close the assignments")) return false;
+    transition.assignments.reserve(assignments_.size());
+    for (ast::Assignment& assignment : assignments_) {
+      transition.assignments.push_back(std::move(assignment));
+    }
   }
   if (!Expect(TokenKind::kSemicolon, "after the transition")) return false;
   transition.span = SpanFrom(begin);

@@ -273,12 +273,17 @@ std::optional<ast::QualifiedName> Parser::ParseQualifiedName(std::string_view co
   ast::QualifiedName name;
   auto first = ParseIdentifier(context);
   if (!first) return std::nullopt;
-  name.parts.push_back(std::move(*first));
+  // The parts are gathered in a buffer reused across names, so that a name allocates its parts
+  // once, at their number (`lib.p000.Tighten00042` grew its vector three times).
+  name_parts_.clear();
+  name_parts_.push_back(std::move(*first));
   while (At(TokenKind::kDot) && Peek().kind == TokenKind::kIdentifier) {
     Advance();
     Token part = Advance();
-    name.parts.push_back(ast::Identifier{std::string(part.text), part.span});
+    name_parts_.push_back(ast::Identifier{std::string(part.text), part.span});
   }
+  name.parts.reserve(name_parts_.size());
+  for (ast::Identifier& part : name_parts_) name.parts.push_back(std::move(part));
   name.span = Cover(name.parts.front().span, name.parts.back().span);
   return name;
 }

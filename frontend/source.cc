@@ -1,6 +1,7 @@
 #include "frontend/source.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace lr {
 
@@ -14,8 +15,13 @@ SourceFile::SourceFile(std::string path, std::string text)
     : path_(std::move(path)), text_(std::move(text)) {
   line_starts_.reserve(1 + static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '\n')));
   line_starts_.push_back(0);
-  for (std::uint32_t i = 0; i < text_.size(); ++i) {
-    if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  // memchr skips to each line break (a byte loop was 2 % of loading a large file).
+  const char* const begin = text_.data();
+  const char* const end = begin + text_.size();
+  for (const char* at = begin; (at = static_cast<const char*>(std::memchr(
+                                    at, '\n', static_cast<std::size_t>(end - at)))) != nullptr;) {
+    ++at;
+    line_starts_.push_back(static_cast<std::uint32_t>(at - begin));
   }
 }
 

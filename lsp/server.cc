@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <istream>
+#include <utility>
 
 #include "lsp/index.h"
 #include "lsp/text.h"
@@ -383,6 +384,7 @@ void Server::ScheduleCheck(Change change) {
     if (change == Change::kWhole) whole_check_wanted_ = true;
     check_at_ = std::chrono::steady_clock::now() + options_.debounce;
   }
+  last_change_ = std::chrono::steady_clock::now().time_since_epoch().count();
   state_changed_.notify_all();
 }
 
@@ -474,10 +476,24 @@ void Server::IndexLoop() {
       index_wanted_.wait(lock, [&] {
         return index_stopping_ || index_next_ != nullptr;
       });
+      // Until the edits pause; a newer snapshot that comes meanwhile takes this one's place.
+      while (!index_stopping_) {
+        if (index_next_ != nullptr) {
+          std::shared_ptr<const Snapshot> older = std::exchange(snapshot, std::move(index_next_));
+          index_next_ = nullptr;
+          workcell = index_workcell_;
+          // Freed (milliseconds for a large workspace) without the lock the checker takes.
+          lock.unlock();
+          older = nullptr;
+          lock.lock();
+          continue;
+        }
+        const std::chrono::steady_clock::time_point due{
+            std::chrono::steady_clock::duration(last_change_.load())};
+        if (std::chrono::steady_clock::now() >= due + kIndexQuiet) break;
+        index_wanted_.wait_until(lock, due + kIndexQuiet);
+      }
       if (index_stopping_) return;
-      snapshot = std::move(index_next_);
-      index_next_ = nullptr;
-      workcell = index_workcell_;
     }
     if (snapshot != nullptr) SymbolIndex::Of(*snapshot, workcell);
   }

@@ -115,8 +115,12 @@ class Server {
   std::thread checker_;
   // The indexer builds the symbol index of the latest checked snapshot beside the checks, so
   // that neither a check nor the first hover after it waits for the last one's index; a
-  // snapshot that a newer one replaced before its turn is skipped.
+  // snapshot that a newer one replaced before its turn is skipped. It starts once the edits
+  // pause (kIndexQuiet after the last change): each index of a burst of keystrokes would be
+  // obsolete at once and, on a machine with few cores, would take one from the next check.
   void IndexLoop();
+  static constexpr std::chrono::milliseconds kIndexQuiet{150};
+  std::atomic<std::chrono::steady_clock::rep> last_change_{0};  // steady clock, the last change
   std::mutex index_mutex_;
   std::condition_variable index_wanted_;
   std::shared_ptr<const Snapshot> index_next_;

@@ -128,6 +128,11 @@ class Parser {
   bool unclosed_at_end_reported_ = false;  // one "found end of file" for all open blocks
   int depth_ = 0;
   bool too_deep_reported_ = false;
+  // The assignments of the transition being parsed, reused from one transition to the next so
+  // that each transition allocates its assignments once, at their number.
+  std::vector<ast::Assignment> assignments_;
+  // The parts of the qualified name being parsed, reused likewise.
+  std::vector<ast::Identifier> name_parts_;
 };
 
 template <typename ItemFn>

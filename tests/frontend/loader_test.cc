@@ -1,12 +1,15 @@
+#include "frontend/loader.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
-#include "pipeline/check.h"
-#include "frontend/loader.h"
 #include "frontend/symbol_table.h"
+#include "pipeline/check.h"
 
 namespace lr {
 namespace {
@@ -344,6 +347,73 @@ TEST(Loader, WithoutTheDiskFilesDoNotExist) {
   ASSERT_EQ(set.io_problems.size(), 1u);
   EXPECT_TRUE(set.io_problems[0].fatal);
   EXPECT_NE(set.io_problems[0].message.find("does not exist"), std::string::npos);
+}
+
+// Files are read with one open, one fstat and reads until the end: every size loads its bytes
+// exactly (empty, one byte, across read sizes, at the limit), a file over the limit is an LR001
+// and not read, and a folder named like a model file is no model file.
+TEST(Loader, FilesAreReadExactlyAtEverySizeAndCappedAtTheLimit) {
+  TempDir dir("read-sizes");
+  const std::vector<std::size_t> sizes = {0, 1, 4095, 4096, 4097, 65536, 1u << 20};
+  for (std::size_t size : sizes) {
+    std::string text = "package demo;\n";
+    text.resize(std::max(size, text.size()), ' ');
+    if (size < text.size()) text.resize(size);
+    dir.Write("demo/S" + std::to_string(size) + ".action", text);
+  }
+  dir.Write("demo/Over.action", std::string((1u << 20) + 1, ' '));
+  fs::create_directories(dir.path() / "demo/Folder.action");
+  LoadOptions options;
+  options.paths = {dir.path().string()};
+  options.max_file_bytes = 1u << 20;
+  DiagnosticSink sink;
+  ModelSet set = LoadModels(options, sink);
+  EXPECT_TRUE(set.io_problems.empty());
+  std::size_t checked = 0;
+  for (const LoadedFile& file : set.files) {
+    const std::string name = fs::path(file.display_path).filename().string();
+    if (name == "Over.action") {
+      EXPECT_TRUE(set.sources.file(file.id).text().empty());
+      continue;
+    }
+    std::ifstream in(file.display_path, std::ios::binary);
+    const std::string expected((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
+    EXPECT_EQ(set.sources.file(file.id).text(), expected) << name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, sizes.size());
+  EXPECT_EQ(set.files.size(), sizes.size() + 1);  // the folder is not among them
+  std::size_t over = 0;
+  for (const Diagnostic& d : sink.diagnostics()) {
+    if (d.code == Code::LR001 && d.message.find("Over.action` is 1 MiB; model files are limited to "
+                                                "1 MiB; it was not read") != std::string::npos) {
+      ++over;
+    }
+  }
+  EXPECT_EQ(over, 1u);
+}
+
+// A symbolic link to a model file is followed, a broken one is reported and skipped: the folder
+// search looks up only the entries the listing says are links.
+TEST(Loader, LinksToFilesAreFollowedAndBrokenOnesReported) {
+  TempDir dir("links");
+  dir.Write("demo/Open.action", kOpen);
+  dir.Write("elsewhere/Real.action", "package demo;\naction Linked {\n  exit done: true;\n}\n");
+  fs::create_symlink(dir.path() / "elsewhere/Real.action", dir.path() / "demo/Linked.action");
+  fs::create_symlink(dir.path() / "missing.action", dir.path() / "demo/Broken.action");
+  LoadOptions options;
+  options.paths = {(dir.path() / "demo").string()};
+  DiagnosticSink sink;
+  ModelSet set = LoadModels(options, sink);
+  std::vector<std::string> names;
+  for (const LoadedFile& file : set.files) {
+    names.push_back(fs::path(file.display_path).filename().string());
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"Linked.action", "Open.action"}));
+  ASSERT_EQ(set.io_problems.size(), 1u);
+  EXPECT_FALSE(set.io_problems[0].fatal);
+  EXPECT_NE(set.io_problems[0].message.find("Broken.action"), std::string::npos);
 }
 
 TEST(Loader, OverlaysAreExcludedAndCappedAsFiles) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "frontend/ast_dump.h"
 #include "tests/frontend/test_util.h"
 
@@ -81,6 +83,70 @@ skill Screwing {
   EXPECT_EQ(net.transitions[0].assignments.size(), 2u);
   EXPECT_EQ(net.transitions[2].sources.size(), 2u);
   EXPECT_FALSE(net.transitions[3].sources[0].outcome.has_value());
+}
+
+// The parser reserves a net's nodes and transitions from a count of `;` and `->` in its text,
+// bounded by the text's size: comments full of both, and transitions written shorter than the
+// bound assumes, parse to the same tree as the plain net, every transition kept.
+TEST(Parser, NetVectorsReservedFromTheTextGiveTheSameTree) {
+  std::string plain = "package demo;\nskill S {\n  outcomes ok;\n  A a;\n  B b;\n  start -> a;\n";
+  std::string terse = plain;
+  for (int i = 0; i < 300; ++i) {
+    plain += "  a:x" + std::to_string(i) + " -> b;\n";
+    terse += "a:x" + std::to_string(i) + "->b;";
+  }
+  plain += "  b -> ok (p = 1, q = 2, r = 3);\n}\n";
+  terse += "b->ok(p=1,q=2,r=3);}";
+  // The comments lie inside the net, where the counting starts.
+  std::string noisy = plain;
+  noisy.insert(noisy.find("  A a;"),
+               "  // -> -> ; ; -> ;\n  /* " + std::string(500, ';') + " -> */\n");
+  auto without_comments = [](const std::string& dump) {
+    std::string kept;
+    for (std::size_t begin = 0; begin < dump.size();) {
+      const std::size_t end = std::min(dump.find('\n', begin), dump.size());
+      if (dump.compare(begin, 8, "comment ") != 0) kept += dump.substr(begin, end + 1 - begin);
+      begin = end + 1;
+    }
+    return kept;
+  };
+  auto a = ParseText(plain);
+  auto b = ParseText(terse);
+  auto c = ParseText(noisy);
+  EXPECT_TRUE(a->codes.empty()) << ::testing::PrintToString(a->codes);
+  EXPECT_TRUE(b->codes.empty()) << ::testing::PrintToString(b->codes);
+  EXPECT_TRUE(c->codes.empty()) << ::testing::PrintToString(c->codes);
+  const auto& net = std::get<ast::Net>(a->file.model);
+  ASSERT_EQ(net.transitions.size(), 302u);
+  ASSERT_EQ(net.transitions.back().assignments.size(), 3u);
+  EXPECT_EQ(net.transitions.back().assignments[2].parameter.name, "r");
+  EXPECT_EQ(DumpAst(a->file), DumpAst(b->file));
+  EXPECT_EQ(DumpAst(a->file), without_comments(DumpAst(c->file)));
+  EXPECT_EQ(c->file.comments.size(), 2u);
+}
+
+// The assignments of one transition never leak into the next, also when a transition's
+// assignments break off at a syntax error.
+TEST(Parser, AssignmentsBelongToTheirTransition) {
+  auto p = ParseText(R"(package demo;
+skill S {
+  outcomes ok;
+  A a;
+  B b;
+  start -> a (x = 1, y = 2);
+  a:one -> b (z = 3, = 4);
+  a:two -> b (w = 5);
+  b -> ok;
+}
+)");
+  EXPECT_EQ(p->codes, (std::vector<std::string>{"LR003@7:22"}));
+  const auto& net = std::get<ast::Net>(p->file.model);
+  ASSERT_EQ(net.transitions.size(), 3u);  // the broken one is dropped
+  ASSERT_EQ(net.transitions[0].assignments.size(), 2u);
+  EXPECT_EQ(net.transitions[0].assignments[1].parameter.name, "y");
+  ASSERT_EQ(net.transitions[1].assignments.size(), 1u);
+  EXPECT_EQ(net.transitions[1].assignments[0].parameter.name, "w");
+  EXPECT_TRUE(net.transitions[2].assignments.empty());
 }
 
 TEST(Parser, Workcell) {
