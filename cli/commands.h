@@ -51,6 +51,7 @@ struct VerifyCommandOptions {
   double resolution_mm = 2;
   std::string motions = "sampled";  // `--motions`: sampled | certified
   std::size_t plan_iterations = kDefaultPlanIterations;  // RRTConnect iterations per detour
+  std::size_t jobs = 0;  // `--jobs`: threads for independent checks, 0 every core
   std::vector<std::string> packages;  // NAME=DIR
   std::string explore = "exhaustive";  // exhaustive | first | scenario (with `scenario`)
   int max_cycles = 2;                  // K

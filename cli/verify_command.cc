@@ -91,6 +91,7 @@ std::optional<VerifyOptions> ToVerifyOptions(const VerifyCommandOptions& options
   verify.joint_limit_margin = options.joint_limit_margin_deg * std::numbers::pi / 180;
   verify.resolution = options.resolution_mm / 1000;
   verify.plan_iterations = options.plan_iterations;
+  verify.jobs = options.jobs;
   for (const std::string& package : options.packages) {
     const auto eq = package.find('=');
     if (eq == std::string::npos || eq == 0) {

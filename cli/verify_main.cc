@@ -36,6 +36,10 @@ void AddToleranceOptions(CLI::App& app, lr::VerifyCommandOptions& verify) {
                  "1000000; default " +
                      std::to_string(lr::kDefaultPlanIterations) + ")")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000}));
+  app.add_option("--jobs,-j", verify.jobs,
+                 "threads for independent checks: taught poses, PTP motions, detour searches (1 to "
+                 "1024; default: every core); the findings are the same for any number")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
 }
 
 // The options both commands take.

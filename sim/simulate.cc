@@ -202,8 +202,41 @@ void ReportUnreachedOutcomes(const Program& program, const ModelSymbol& root,
 
 }  // namespace
 
+namespace {
+
+SimulationReport SimulateOnce(const Program& program, const ModelSymbol& root, KinematicCell& cell,
+                              DiagnosticSink& sink, const SimOptions& options);
+
+}  // namespace
+
 SimulationReport Simulate(const Program& program, const ModelSymbol& root, KinematicCell& cell,
                           DiagnosticSink& sink, const SimOptions& options) {
+  if (cell.usable() && cell.jobs() > 1) {
+    // The checks of PTP motions and the detour searches of colliding motions are independent
+    // of each other and steer no path (a PTP ends at its target whatever it meets; a detour
+    // only words the finding): a first run, its findings thrown away, notes them; they run
+    // over the threads; the run that counts then finds every answer where it asks, as one
+    // thread would have found it. Its other checks and IK come from the first run's
+    // (KinematicCell keeps each answer).
+    DiagnosticSink scratch(sink.error_limit());
+    {
+      // Checks are made again however the first run ends.
+      struct Deferring {
+        KinematicCell& cell;
+        ~Deferring() { cell.DeferChecks(false); }
+      } deferring{cell};
+      cell.DeferChecks(true);
+      SimulateOnce(program, root, cell, scratch, options);
+    }
+    cell.RunDeferredChecks();
+  }
+  return SimulateOnce(program, root, cell, sink, options);
+}
+
+namespace {
+
+SimulationReport SimulateOnce(const Program& program, const ModelSymbol& root, KinematicCell& cell,
+                              DiagnosticSink& sink, const SimOptions& options) {
   SimulationReport report;
   report.root = root.name;
   if (!cell.usable()) return report;
@@ -296,6 +329,8 @@ SimulationReport Simulate(const Program& program, const ModelSymbol& root, Kinem
   }
   return report;
 }
+
+}  // namespace
 
 std::vector<const ModelSymbol*> SimulationRoots(const Program& program,
                                                 const std::vector<bool>& requested) {

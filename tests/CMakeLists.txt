@@ -113,6 +113,7 @@ add_executable(lr_verification_tests
   verification/certified_motion_test.cc
   verification/verify_test.cc
   verification/determinism_test.cc
+  verification/jobs_test.cc
   verification/robot_loading_test.cc
   verification/self_collision_test.cc
   verification/real_robots_test.cc

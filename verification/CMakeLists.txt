@@ -15,6 +15,7 @@ add_library(lr_verification
   detour.cc
   ik_closed_form.cc
   kinematic_cell.cc
+  kinematic_cell_jobs.cc
   kinematics.cc
   link_graph.cc
   motion.cc

@@ -166,6 +166,7 @@ struct CollisionWorld::Impl {
   Eigen::Isometry3d X_WB;
   const RobotModel* tool = nullptr;
   int mount_link = -1;
+  Eigen::Isometry3d X_MTool = Eigen::Isometry3d::Identity();  // as built, for Clone
   std::vector<Eigen::Isometry3d> X_MountTool;  // tool link poses in the mount link (rigid)
   std::vector<Part> moving;                    // robot and tool parts
   std::vector<Part> fixed;                     // world bodies
@@ -359,6 +360,7 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
   w.X_WB = X_WB;
   w.tool = tool;
   w.mount_link = mount_link;
+  w.X_MTool = X_MTool;
   w.bodies = std::move(bodies);
   w.filters = std::move(filters);
   for (std::size_t l = 0; l < robot.links.size(); ++l) {
@@ -504,6 +506,15 @@ CollisionWorld::CollisionWorld(const RobotModel& robot, const Eigen::Isometry3d&
 }
 
 CollisionWorld::~CollisionWorld() = default;
+
+std::unique_ptr<CollisionWorld> CollisionWorld::Clone() const {
+  const Impl& w = *impl_;
+  auto copy = std::make_unique<CollisionWorld>(w.robot, w.X_WB, w.tool, w.mount_link, w.bodies,
+                                               w.X_MTool, w.filters);
+  copy->impl_->allowed = w.allowed;
+  copy->impl_->prefilter = w.prefilter;
+  return copy;
+}
 
 void CollisionWorld::SetAllowedContacts(std::set<std::pair<std::string, std::string>> allowed) {
   impl_->allowed = std::move(allowed);

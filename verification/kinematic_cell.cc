@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 
+#include "verification/internal/kinematic_cell_jobs.h"
 #include "verification/internal/motion.h"
 #include "verification/internal/self_collision_sampler.h"
 #include "verification/internal/workcell_world.h"
@@ -76,8 +78,10 @@ bool BoxCorners(const verification::CollisionShape& shape, const Eigen::Isometry
   return true;
 }
 
-// The bits of each joint value: a start that differs in any bit (0.0 and -0.0 too) is another
-// start.
+}  // namespace
+
+namespace verification {
+
 std::vector<std::uint64_t> BitsOf(const Joints& q) {
   std::vector<std::uint64_t> bits;
   bits.reserve(q.size());
@@ -85,13 +89,22 @@ std::vector<std::uint64_t> BitsOf(const Joints& q) {
   return bits;
 }
 
-}  // namespace
+std::size_t CoreCount() {
+  static const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  return cores;
+}
+
+}  // namespace verification
+
+using verification::BitsOf;
+using verification::CoreCount;
 
 std::unique_ptr<KinematicCell> KinematicCell::Build(const WorkcellValue& workcell,
                                                     SourceManager& sources, DiagnosticSink& sink,
                                                     const VerifyOptions& options) {
   std::unique_ptr<KinematicCell> cell(new KinematicCell());
   cell->options_ = options;
+  cell->jobs_ = options.jobs != 0 ? options.jobs : CoreCount();
   cell->cell_ = verification::BuildCell(workcell, sources, sink, options);
   for (const auto& [name, X_WO] : cell->cell_->objects) cell->object_names_.push_back(name);
   if (cell->usable()) {
@@ -198,19 +211,27 @@ KinematicCell::PoseSolution KinematicCell::Solve(PoseId pose, const Joints& q_fr
     throw std::invalid_argument("KinematicCell::Solve: pose `" + taught.name +
                                 "` cannot be used (HasPose is false)");
   }
-  // A joint pose, and a Cartesian one with `near`, does not depend on where the robot comes
-  // from.
-  const bool from_matters = !taught.joints && !taught.near;
-  auto& solved = solutions_[{pose, from_matters ? BitsOf(q_from) : std::vector<std::uint64_t>{}}];
-  for (const auto& [known_layout, solution] : solved) {
-    if (known_layout == layout) {
-      ++solve_stats_.reused;
-      return solution;
+  auto& solved = solutions_[SolutionKey(pose, q_from)];
+  for (KeptSolution& kept : solved) {
+    if (kept.layout == layout) {
+      // A prefetched answer counts as solved here, where the sequential run solves it.
+      ++(kept.prefetched ? solve_stats_.solved : solve_stats_.reused);
+      kept.prefetched = false;
+      return kept.solution;
     }
   }
   ++solve_stats_.solved;
-  solved.emplace_back(layout, SolveUncached(pose, q_from, layout));
-  return solved.back().second;
+  solved.push_back({layout, SolveUncached(pose, q_from, layout), false});
+  return solved.back().solution;
+}
+
+std::pair<PoseId, std::vector<std::uint64_t>> KinematicCell::SolutionKey(
+    PoseId pose, const Joints& q_from) const {
+  // A joint pose, and a Cartesian one with `near`, does not depend on where the robot comes
+  // from.
+  const verification::TaughtPose& taught = cell_->poses.at(IndexOf(pose));
+  const bool from_matters = !taught.joints && !taught.near;
+  return {pose, from_matters ? BitsOf(q_from) : std::vector<std::uint64_t>{}};
 }
 
 KinematicCell::PoseSolution KinematicCell::SolveUncached(PoseId pose, const Joints& q_from,
@@ -369,7 +390,13 @@ void KinematicCell::Apply(const ObjectLayout& layout) {
         static_cast<int>(i) != applied_.held) {
       continue;
     }
-    world.SetObjectPose(object_names_[i], FromPlacement(layout.poses[i]));
+    // An object back where the workcell put it is placed with the workcell's bits, as the
+    // world was built: what the world holds is a function of `layout` alone, whatever was
+    // applied before (the caches and the workers, which start as built, rely on it).
+    const Placement initial = ToPlacement(cell_->objects[i].second);
+    world.SetObjectPose(object_names_[i], layout.poses[i] == initial
+                                              ? cell_->objects[i].second
+                                              : FromPlacement(layout.poses[i]));
   }
   std::set<std::pair<std::string, std::string>> ignored;
   if (layout.held >= 0) {
@@ -422,6 +449,12 @@ MotionResult KinematicCell::Ptp(const Joints& q0, const Joints& q1, const Object
   key.insert(key.begin(), 1);  // the kind
   for (const std::uint64_t bits : BitsOf(q1)) key.push_back(bits);
   if (const MotionResult* checked = CheckedMotion(key, layout)) return *checked;
+  if (deferring_) {
+    deferred_ptps_.push_back({q0, q1, layout});
+    MotionResult guess;
+    guess.q_end = q1;
+    return Finish(q0, std::move(guess));
+  }
   return KeepMotion(std::move(key), layout, PtpUnchecked(q0, q1, layout));
 }
 
@@ -485,8 +518,9 @@ MotionResult KinematicCell::CompliantUnchecked(const Joints& q0, double translat
   return Finish(q0, FromCheck(check));
 }
 
-std::optional<std::vector<Joints>> KinematicCell::Detour(const Joints& q0, const Joints& q1,
-                                                         const ObjectLayout& layout) {
+std::optional<std::vector<Joints>> KinematicCell::DetourUncached(const Joints& q0,
+                                                                 const Joints& q1,
+                                                                 const ObjectLayout& layout) {
   Apply(layout);
   verification::PlanOptions plan;
   plan.max_iterations = options_.plan_iterations;
@@ -606,7 +640,8 @@ void KinematicCell::ExplainSelfCollision(const std::string& a, const std::string
   if (!usable()) return;
   if (!sampler_) {
     sampler_ = std::make_unique<verification::SelfCollisionSampler>(
-        *cell_->robot, cell_->tool ? &*cell_->tool : nullptr, cell_->mount_link, cell_->X_MTool);
+        *cell_->robot, cell_->tool ? &*cell_->tool : nullptr, cell_->mount_link, cell_->X_MTool,
+        static_cast<unsigned>(jobs_));
   }
   double rate = 0;
   try {

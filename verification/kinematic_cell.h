@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -206,6 +207,34 @@ class KinematicCell {
   /// "(0.0, 30.0, …) deg"
   static std::string Degrees(const Joints& q);
 
+  /// The threads independent checks are spread over: `options().jobs`, 0 made every core.
+  std::size_t jobs() const { return jobs_; }
+  /// A taught pose to solve ahead of `Solve`.
+  struct SolveQuery {
+    PoseId pose;
+    Joints from;
+    ObjectLayout layout;
+  };
+  /// Solves `queries` ahead, spread over `jobs()` threads (each on its own copy of the
+  /// collision world); `Solve` then answers them with the same bits, and counts them in
+  /// `solve_stats()` as if it had solved them itself. Queries `Solve` has answered are skipped.
+  /// @pre `HasPose(query.pose)` for every query.
+  void PrefetchSolutions(const std::vector<SolveQuery>& queries);
+  /// Runs `task(cell, i)` for every `i < count`, spread over `jobs()` threads, each with its own
+  /// copy of the cell (robot, world, poses) holding `layout`; with one job, on this cell. A task
+  /// writes its result into its own slot `i`: which thread runs which `i` varies from run to run.
+  void ForEach(std::size_t count, const ObjectLayout& layout,
+               const std::function<void(verification::Cell& cell, std::size_t i)>& task);
+  /// While deferring, `Ptp` and `Detour` note each query they cannot answer from what was
+  /// checked before and answer a guess: a PTP free of collisions, ending at `q1`, and no detour
+  /// (for a run whose findings are thrown away: neither answer steers a path, the guess only
+  /// leaves the verdict to the check). `RunDeferredChecks` then checks the noted motions, and
+  /// searches a detour for those that collide and for the noted detours, spread over `jobs()`
+  /// threads; later calls with the same query answer what was found (each check is a function
+  /// of its query and layout alone).
+  void DeferChecks(bool defer) { deferring_ = defer; }
+  void RunDeferredChecks();
+
   /// For the other verification passes.
   verification::Cell& internal() { return *cell_; }
 
@@ -228,17 +257,44 @@ class KinematicCell {
                                   const ObjectLayout& layout);
   /// A Cartesian `home` solved once from zero joints (or its `near`), LR601 without solution.
   void SolveCartesianHome(DiagnosticSink& sink);
+  /// Solve's key: the pose, and the start's bits when the answer depends on it.
+  std::pair<PoseId, std::vector<std::uint64_t>> SolutionKey(PoseId pose, const Joints& q_from) const;
+  /// A cell of its own for thread `w` of ForEach (w >= 1; thread 0 is this cell), made on first
+  /// use: the same robot and kinematics, a clone of the world as it was built.
+  KinematicCell& Worker(std::size_t w);
+  std::optional<std::vector<Joints>> DetourUncached(const Joints& q0, const Joints& q1,
+                                                    const ObjectLayout& layout);
+  /// Runs `task(cell, i)` for every `i < count` on up to `jobs()` threads, thread 0 on this cell
+  /// and thread w on Worker(w).
+  void Spread(std::size_t count, const std::function<void(KinematicCell& cell, std::size_t i)>& task);
 
   std::unique_ptr<verification::Cell> cell_;
   std::unique_ptr<verification::SelfCollisionSampler> sampler_;  // made on first use
   VerifyOptions options_;
   std::vector<std::string> object_names_;
   ObjectLayout applied_;  // what the collision world currently holds
+  std::size_t jobs_ = 1;
+  std::vector<std::unique_ptr<KinematicCell>> workers_;  // [w - 1] is thread w's
   /// Solve's answers by pose and start (the start's bits; empty where it does not matter), then
-  /// by layout.
-  std::map<std::pair<PoseId, std::vector<std::uint64_t>>,
-           std::vector<std::pair<ObjectLayout, PoseSolution>>>
-      solutions_;
+  /// by layout; `prefetched` until Solve first answers it (PrefetchSolutions).
+  struct KeptSolution {
+    ObjectLayout layout;
+    PoseSolution solution;
+    bool prefetched = false;
+  };
+  std::map<std::pair<PoseId, std::vector<std::uint64_t>>, std::vector<KeptSolution>> solutions_;
+  /// Queries noted while deferring (DeferChecks), and the detour answers by start and target
+  /// bits, then by layout.
+  bool deferring_ = false;
+  struct MotionQuery {
+    Joints q0, q1;
+    ObjectLayout layout;
+  };
+  std::vector<MotionQuery> deferred_ptps_;
+  std::vector<MotionQuery> deferred_detours_;
+  std::map<std::vector<std::uint64_t>,
+           std::vector<std::pair<ObjectLayout, std::optional<std::vector<Joints>>>>>
+      detours_;
   SolveStats solve_stats_;
   /// Ptp, Lin and Compliant answers by key, then by layout: each is a function of its inputs
   /// and the layout alone, so that a replayed run (the report's) reuses the exhaustive

@@ -41,9 +41,32 @@ class Verifier {
   VerifyReport Take() { return std::move(report_); }
 
  private:
-  void Pose(const std::string& name, Span use);
-  void StateFindings(const std::string& name, const Eigen::VectorXd& q, Span use, Span taught,
-                     PoseRow& row);
+  // One taught pose on its way to its row: where it stands before the state check, which
+  // runs for every pose at once (over `--jobs` threads), and its findings after it, in use
+  // order.
+  struct PendingPose {
+    enum class Step { kOutsideLimits, kHomeFailed, kUnreachable, kCheck };
+    std::string name;
+    Span use;
+    const TaughtPose* taught = nullptr;
+    Step step = Step::kCheck;
+    PoseRow row;
+    Eigen::VectorXd q;
+    Eigen::Index joint = -1;  // kOutsideLimits: the first joint outside its limits
+    std::string why;          // kUnreachable
+    verification::StateCheck state;  // kCheck
+  };
+  // Where IK for Cartesian pose `name` starts: the simulation's first motion from `home` solves
+  // it from there (one answer per start, KinematicCell::Solve keeps it). A Cartesian `home`
+  // itself was solved from zero joints (or its `near`) when the cell was built: that is where
+  // every run starts.
+  Joints StartFor(const std::string& name) const {
+    const bool is_solved_home = name == "home" && cell_.home_solved;
+    return is_solved_home ? Joints(kinematic_cell_.dof(), 0.0) : JointsOf(cell_.home);
+  }
+  std::optional<PendingPose> Prepare(const std::string& name, Span use);
+  void Emit(PendingPose& pose);
+  void StateFindings(PendingPose& pose);
 
   KinematicCell& kinematic_cell_;
   Cell& cell_;
@@ -74,10 +97,14 @@ void Verifier::CheckBindings() {
   }
 }
 
-void Verifier::StateFindings(const std::string& name, const Eigen::VectorXd& q, Span use,
-                             Span taught, PoseRow& row) {
+void Verifier::StateFindings(PendingPose& pose) {
+  const std::string& name = pose.name;
+  const Eigen::VectorXd& q = pose.q;
+  const Span use = pose.use;
+  const Span taught = pose.taught->span;
+  PoseRow& row = pose.row;
   const auto& kin = *cell_.kinematics;
-  const verification::StateCheck state = cell_.world->Check(q, true);
+  const verification::StateCheck& state = pose.state;
   row.clearance = state.in_collision ? std::numeric_limits<double>::quiet_NaN() : state.clearance;
   row.closest = state.in_collision ? std::pair(state.body_a, state.body_b)
                                    : std::pair(state.closest_a, state.closest_b);
@@ -119,61 +146,52 @@ void Verifier::StateFindings(const std::string& name, const Eigen::VectorXd& q, 
   row.worst_margin = worst;
 }
 
-// The row of one taught pose, made once, at its first use.
-void Verifier::Pose(const std::string& name, Span use) {
-  if (!solved_.insert(name).second) return;
+// The row of one taught pose, made once, at its first use: everything up to its state check.
+auto Verifier::Prepare(const std::string& name, Span use) -> std::optional<PendingPose> {
+  if (!solved_.insert(name).second) return std::nullopt;
   const std::optional<PoseId> id = kinematic_cell_.FindPose(name);
-  if (!id || !kinematic_cell_.HasPose(*id)) return;  // LR109 by check, or LR610 at the workcell
-  const TaughtPose& taught = cell_.poses[IndexOf(*id)];
+  if (!id || !kinematic_cell_.HasPose(*id)) return std::nullopt;  // LR109 by check, or LR610
+  PendingPose pose;
+  pose.name = name;
+  pose.use = use;
+  pose.taught = &cell_.poses[IndexOf(*id)];
+  const TaughtPose& taught = *pose.taught;
   const auto& kin = *cell_.kinematics;
-  PoseRow row;
+  PoseRow& row = pose.row;
   row.pose = name;
   row.clearance = std::numeric_limits<double>::quiet_NaN();
-  Eigen::VectorXd q;
   if (taught.joints) {
-    q = taught.q;
+    const Eigen::VectorXd& q = taught.q;
     for (Eigen::Index j = 0; j < q.size(); ++j) {
       if (q[j] < kin.lower()[j] - 1e-9 || q[j] > kin.upper()[j] + 1e-9) {
-        const auto& joint = kin.robot().joints[kin.robot().dof_joints[j]];
-        char buffer[200];
-        std::snprintf(buffer, sizeof buffer,
-                      "taught pose `%s` puts joint `%s` at %.1f°, outside its limits %.0f° to %.0f°",
-                      name.c_str(), joint.name.c_str(), q[j] * 180 / M_PI,
-                      kin.lower()[j] * 180 / M_PI, kin.upper()[j] * 180 / M_PI);
-        Diagnostic& d = sink_.Report(Code::LR601, use, buffer);
-        d.notes.push_back({"pose `" + name + "` is taught here", taught.span});
+        pose.step = PendingPose::Step::kOutsideLimits;
+        pose.joint = j;
         row.verdict = PoseVerdict::kOutsideJointLimits;
         row.q = JointsOf(q);
         row.solved_from = PoseSource::kTaughtJoints;
-        report_.poses.push_back(row);
-        return;
+        return pose;
       }
     }
+    pose.q = q;
     row.solved_from = taught.from_srdf ? PoseSource::kSrdfGroupState : PoseSource::kTaughtJoints;
   } else if (taught.failed) {
     // A Cartesian `home` without IK solution: LR601 at the workcell's pose, where every run
     // starts (KinematicCell::Build), and not once more here.
+    pose.step = PendingPose::Step::kHomeFailed;
     row.verdict = PoseVerdict::kUnreachable;
-    report_.poses.push_back(row);
-    return;
+    return pose;
   } else {
-    // The same solve as the simulation's first motion from `home`: one answer per start, solved
-    // once (KinematicCell::Solve keeps it). A Cartesian `home` itself was solved from zero joints
-    // (or its `near`) when the cell was built: that is where every run starts.
     const bool is_solved_home = name == "home" && cell_.home_solved;
-    const Joints from = is_solved_home ? Joints(kinematic_cell_.dof(), 0.0) : JointsOf(cell_.home);
     const KinematicCell::PoseSolution solution =
-        kinematic_cell_.Solve(*id, from, kinematic_cell_.InitialLayout());
+        kinematic_cell_.Solve(*id, StartFor(name), kinematic_cell_.InitialLayout());
     if (!solution.reachable) {
-      Diagnostic& d = sink_.Report(Code::LR601, use,
-                                   "taught pose `" + name + "` is unreachable: " + solution.why);
-      d.notes.push_back({"pose `" + name + "` is taught here", taught.span});
+      pose.step = PendingPose::Step::kUnreachable;
+      pose.why = solution.why;
       row.verdict = PoseVerdict::kUnreachable;
-      report_.poses.push_back(row);
-      return;
+      return pose;
     }
-    q = Eigen::Map<const Eigen::VectorXd>(solution.q.data(),
-                                          static_cast<Eigen::Index>(solution.q.size()));
+    pose.q = Eigen::Map<const Eigen::VectorXd>(solution.q.data(),
+                                               static_cast<Eigen::Index>(solution.q.size()));
     if (taught.near) {
       row.solved_from = PoseSource::kIkNear;
       row.near = JointsOf(*taught.near);
@@ -183,17 +201,73 @@ void Verifier::Pose(const std::string& name, Span use) {
     }
   }
   row.verdict = PoseVerdict::kOk;
-  row.q = JointsOf(q);
-  const std::size_t before = sink_.diagnostics().size();
-  StateFindings(name, q, use, taught.span, row);
-  if (sink_.diagnostics().size() != before && row.verdict == PoseVerdict::kOk) {
-    row.verdict = PoseVerdict::kWarning;
+  row.q = JointsOf(pose.q);
+  return pose;
+}
+
+// The findings and the row of one prepared pose.
+void Verifier::Emit(PendingPose& pose) {
+  const std::string& name = pose.name;
+  const TaughtPose& taught = *pose.taught;
+  switch (pose.step) {
+    case PendingPose::Step::kOutsideLimits: {
+      const auto& kin = *cell_.kinematics;
+      const Eigen::Index j = pose.joint;
+      const auto& joint = kin.robot().joints[kin.robot().dof_joints[j]];
+      char buffer[200];
+      std::snprintf(buffer, sizeof buffer,
+                    "taught pose `%s` puts joint `%s` at %.1f°, outside its limits %.0f° to %.0f°",
+                    name.c_str(), joint.name.c_str(), taught.q[j] * 180 / M_PI,
+                    kin.lower()[j] * 180 / M_PI, kin.upper()[j] * 180 / M_PI);
+      Diagnostic& d = sink_.Report(Code::LR601, pose.use, buffer);
+      d.notes.push_back({"pose `" + name + "` is taught here", taught.span});
+      break;
+    }
+    case PendingPose::Step::kHomeFailed: break;
+    case PendingPose::Step::kUnreachable: {
+      Diagnostic& d = sink_.Report(Code::LR601, pose.use,
+                                   "taught pose `" + name + "` is unreachable: " + pose.why);
+      d.notes.push_back({"pose `" + name + "` is taught here", taught.span});
+      break;
+    }
+    case PendingPose::Step::kCheck: {
+      const std::size_t before = sink_.diagnostics().size();
+      StateFindings(pose);
+      if (sink_.diagnostics().size() != before && pose.row.verdict == PoseVerdict::kOk) {
+        pose.row.verdict = PoseVerdict::kWarning;
+      }
+      break;
+    }
   }
-  report_.poses.push_back(row);
+  report_.poses.push_back(std::move(pose.row));
 }
 
 void Verifier::CheckPoses() {
-  for (const KinematicDemands::PoseUse& use : demands_.poses) Pose(use.pose, use.span);
+  // The Cartesian poses' IK first, each solved ahead on its own thread (the same start and
+  // layout as Prepare asks below, which then finds the answers).
+  const ObjectLayout initial = kinematic_cell_.InitialLayout();
+  std::vector<KinematicCell::SolveQuery> queries;
+  std::set<std::string> asked;
+  for (const KinematicDemands::PoseUse& use : demands_.poses) {
+    if (!asked.insert(use.pose).second) continue;
+    const std::optional<PoseId> id = kinematic_cell_.FindPose(use.pose);
+    if (!id || !kinematic_cell_.HasPose(*id)) continue;
+    const TaughtPose& taught = cell_.poses[IndexOf(*id)];
+    if (taught.joints || taught.failed) continue;
+    queries.push_back({*id, StartFor(use.pose), initial});
+  }
+  kinematic_cell_.PrefetchSolutions(queries);
+  std::vector<PendingPose> poses;
+  for (const KinematicDemands::PoseUse& use : demands_.poses) {
+    if (std::optional<PendingPose> pose = Prepare(use.pose, use.span)) {
+      poses.push_back(std::move(*pose));
+    }
+  }
+  // The state checks (collision and clearance), one world per thread.
+  kinematic_cell_.ForEach(poses.size(), initial, [&](Cell& cell, std::size_t i) {
+    if (poses[i].step == PendingPose::Step::kCheck) poses[i].state = cell.world->Check(poses[i].q, true);
+  });
+  for (PendingPose& pose : poses) Emit(pose);
 }
 
 }  // namespace

@@ -34,6 +34,10 @@ struct VerifyOptions {
   double contact_tolerance = 1e-4;
   /// A suction cup grasps the object whose surface its TCP touches within this distance (m).
   double suction_tolerance = 0.002;
+  /// Threads that independent checks are spread over (`--jobs`): taught poses, detour
+  /// searches, self-collision sampling. 0: every core (std::thread::hardware_concurrency, read
+  /// once per process); 1: everything on the calling thread. Findings do not depend on it.
+  std::size_t jobs = 0;
 };
 
 }  // namespace lr

@@ -60,6 +60,13 @@ class CollisionWorld {
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
+  /// A world built from what this one was built from (the same robot and tool, which must
+  /// outlive it, bodies and filters), with its allowed contacts and prefilter setting, in the
+  /// state it was built in: every movable object where the workcell put it, nothing attached,
+  /// no ignored contacts. Its own FCL objects and scratch state: one thread may query it while
+  /// another queries this one (meshes' BVHs are shared, read only).
+  std::unique_ptr<CollisionWorld> Clone() const;
+
   /// Pairs allowed to touch (during compliant motions): names of bodies or links.
   void SetAllowedContacts(std::set<std::pair<std::string, std::string>> allowed);
   /// Attaches the movable body `name` to the mount link, at pose `X_MO` in that link's frame (it

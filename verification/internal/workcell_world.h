@@ -41,7 +41,8 @@ struct Cell {
   int mount_link = -1;  // robot link the tool (and so the TCP) is on
   Eigen::Isometry3d X_MTool = Eigen::Isometry3d::Identity();  // tool root in the mount link
   bool suction = false;
-  std::unique_ptr<Kinematics> kinematics;
+  /// Shared with the cell's workers (KinematicCell, `--jobs`): its queries are const.
+  std::shared_ptr<const Kinematics> kinematics;
   std::unique_ptr<CollisionWorld> world;
   /// By PoseId: the workcell's poses in its order (WorkcellValue::poses), then the SRDF group
   /// states no workcell pose shadows.
