@@ -99,6 +99,11 @@ std::string FileScope::Suggest(std::string_view name) const {
       const auto dot = candidate.rfind('.');
       if (dot != std::string_view::npos) compared = candidate.substr(dot + 1);
     }
+    // The distance is at least the lengths' difference: most names of a large library are
+    // ruled out without computing it.
+    const std::size_t difference =
+        compared.size() > name.size() ? compared.size() - name.size() : name.size() - compared.size();
+    if (difference >= best_distance) continue;
     const std::size_t distance = EditDistance(name, compared);
     if (distance < best_distance) {
       best_distance = distance;
